@@ -219,6 +219,28 @@ def _experiment_artifact_location(store: Store, experiment: str) -> str | None:
     return str(store.artifact_root / folder)
 
 
+_READY_STORES: set[str] = set()
+
+
+def ensure_store(store: Store) -> None:
+    """Create or migrate a SQLite store's database once, under the store's file lock.
+
+    Every entry point calls this before any MLflow client touches the store (a client's first
+    request runs MLflow's migrations, and concurrent first-time migrations of one SQLite file
+    corrupt it for good). Idempotent: later calls in the same process return at once; in
+    another process the lock serialises them and the migration finds the tables in place. A
+    server store needs nothing (the server serialises).
+    """
+    if store.sqlite_path is None or store.tracking_uri in _READY_STORES:
+        return
+    with exclusive_lock(store.lock_path):
+        store.sqlite_path.parent.mkdir(parents=True, exist_ok=True)
+        assert store.artifact_root is not None
+        store.artifact_root.mkdir(parents=True, exist_ok=True)
+        _initialise_sqlite(store)
+    _READY_STORES.add(store.tracking_uri)
+
+
 def prepare(store: Store, experiment: str) -> str:
     """Create the store's database and the experiment if missing; return the experiment id.
 
@@ -233,12 +255,8 @@ def prepare(store: Store, experiment: str) -> str:
     mlflow = _mlflow()
     from mlflow.exceptions import MlflowException
 
+    ensure_store(store)
     with exclusive_lock(store.lock_path):
-        if store.sqlite_path is not None:
-            store.sqlite_path.parent.mkdir(parents=True, exist_ok=True)
-            assert store.artifact_root is not None
-            store.artifact_root.mkdir(parents=True, exist_ok=True)
-            _initialise_sqlite(store)
         client = _client(store)
         found = client.get_experiment_by_name(experiment)
         if found is None:
@@ -423,6 +441,7 @@ class Tracker:
     def __init__(self, store: Store | None = None, root: Path | None = None):
         self.store = store if store is not None else resolve_store(None, root)
         self.root = Path(root) if root is not None else project_root()
+        ensure_store(self.store)  # before the client: its first request would migrate
         self.client = _client(self.store)
         self._skipped: dict[str, dict[str, str]] = {}
 
