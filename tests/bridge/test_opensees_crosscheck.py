@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 
 from conftest import load_bridge_preset
+from optional_engines import optional_import
 from vbisim.bridge.beam import DOF_PER_NODE
 from vbisim.bridge.girder import build_girder_fe, read_girder_params
 from vbisim.bridge.modal import solve_modes
 
-ops = pytest.importorskip(
+ops = optional_import(
     "openseespy.opensees",
     reason="OpenSeesPy is not installed or cannot load (it needs Debian's libblas3 and "
     "liblapack3; .ci/run installs them)",
