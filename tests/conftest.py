@@ -19,4 +19,3 @@ def dump_params():
 def preset():
     """``preset(group, name)``: a conf/ group option as a plain dict."""
     return load_preset
-

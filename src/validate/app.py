@@ -34,8 +34,18 @@ def _output_dir() -> Path:
 def run_single(cfg: dict, out_dir: Path) -> None:
     """One simulation; logged as one run (a child of the sweep's parent in a multirun)."""
     from validate import tracking_glue
+    from validate.build import build_models
 
-    out = simulate_config(cfg, out_dir)
+    models = build_models(cfg)
+    advice = models.time_step
+    if advice is not None:
+        if advice.auto:
+            log.info("time step %.3g s (auto: %s)", advice.dt_s, advice.reason)
+            if advice.message:  # modes above the cut-off, left coarse on purpose
+                log.info("%s", advice.message)
+        elif advice.message:
+            log.warning("%s", advice.message)
+    out = simulate_config(cfg, out_dir, models=models)
     log.info("run directory %s (%.2f s)", out.run_dir, out.seconds)
     for wid in out.result.wheel_ids:
         log.info(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -12,14 +13,17 @@ import numpy as np
 from validate.errors import ConfigError
 from vbisim.road.profile import RoadProfile
 from vbisim.solve import Scenario
+from vbisim.solve.timestep import (
+    AUTO_MAX_DT_S,
+    STEPS_PER_PERIOD,
+    TimeStepAdvice,
+    TimeStepError,
+    auto_time_step,
+    time_step_advice,
+)
 from vbisim.units import kmh_to_ms
 from vbisim.vehicle import BUILDERS, Vehicle, build_vehicle, vehicle_modes
 from vbisim.vehicle.modal import VehicleModes
-
-STEPS_PER_PERIOD = 20
-"""Default minimum time steps per period of the highest retained frequency
-(``solver.min_steps_per_period``; Newmark's period error is about (omega dt)^2 / 12, i.e.
-< 1 % at 20 steps per period)."""
 
 
 @dataclass
@@ -31,6 +35,7 @@ class Models:
     road: RoadProfile
     bridge: Any
     scenario: Scenario
+    time_step: TimeStepAdvice | None = None
 
 
 def _vehicle(cfg: Mapping) -> Vehicle:
@@ -62,9 +67,17 @@ def _bridge(cfg: Mapping):
         ) from None
 
 
+def is_auto(dt_s) -> bool:
+    """True for ``solver.dt_s: auto``."""
+    return isinstance(dt_s, str) and dt_s.strip().lower() == "auto"
+
+
 def _scenario(cfg: Mapping, bridge) -> Scenario:
     sc = dict(cfg["scenario"])
     solver = cfg["solver"]
+    dt_s = solver["dt_s"]
+    if is_auto(dt_s):
+        dt_s = 1e-3  # placeholder: replaced once the road is known (build_models)
     run_m = float(sc["run_m"])
     if bridge is not None:
         run_m = float(bridge.span_m)  # on a bridge the evaluation window is the span
@@ -75,7 +88,7 @@ def _scenario(cfg: Mapping, bridge) -> Scenario:
             run_m=run_m,
             exit_m=float(sc["exit_m"]),
             lateral_offset_m=float(sc["lateral_offset_m"]),
-            dt_s=float(solver["dt_s"]),
+            dt_s=float(dt_s),
             beta=float(solver["beta"]),
             gamma=float(solver["gamma"]),
             initial_state=str(sc["initial_state"]),
@@ -139,27 +152,40 @@ def check_on_deck(vehicle: Vehicle, bridge, lateral_offset_m: float) -> None:
         )
 
 
-def check_time_step(
-    dt_s: float, modes: VehicleModes, bridge, steps_per_period: float = STEPS_PER_PERIOD
-) -> None:
-    """Refuse a step too coarse for the highest retained frequency (0 disables the check)."""
-    if steps_per_period <= 0:
-        return
-    freqs = list(modes.freq_hz)
-    if bridge is not None:
-        freqs += list(bridge.freq_hz)
-    if not freqs:
-        return
-    f_max = max(freqs)
-    limit = 1.0 / (steps_per_period * f_max)
-    if dt_s > limit * (1 + 1e-12):
-        raise ConfigError(
-            "solver.dt_s",
-            dt_s,
-            f"0 < dt_s <= {limit:.3g} s",
-            f"solver.min_steps_per_period = {steps_per_period:g} steps per period of the "
-            f"highest retained frequency, {f_max:.1f} Hz",
+def choose_time_step(
+    cfg: Mapping, modes: VehicleModes, bridge, road: RoadProfile, scenario: Scenario
+) -> tuple[Scenario, TimeStepAdvice]:
+    """The scenario with its time step (``solver.dt_s``, or chosen for ``auto``) and the
+    advice on it; ConfigError only for an unstable conditionally stable rule."""
+    solver = cfg["solver"]
+    steps = float(solver.get("min_steps_per_period", STEPS_PER_PERIOD))
+    auto = is_auto(solver["dt_s"])
+    reason = ""
+    if auto:
+        kwargs = {}
+        if solver.get("auto_bridge_cutoff_hz") is not None:
+            kwargs["bridge_cutoff_hz"] = float(solver["auto_bridge_cutoff_hz"])
+        dt, reason = auto_time_step(
+            modes.freq_hz, bridge, road, scenario.speed_m_s, steps_per_period=steps, **kwargs
         )
+        scenario = dataclasses.replace(scenario, dt_s=dt)
+    try:
+        advice = time_step_advice(
+            scenario.dt_s,
+            modes.freq_hz,
+            modes.labels,
+            bridge,
+            beta=scenario.beta,
+            gamma=scenario.gamma,
+            steps_per_period=steps,
+            auto=auto,
+            reason=reason,
+        )
+    except TimeStepError as exc:
+        raise ConfigError(
+            "solver.dt_s", solver["dt_s"], "a step within the stability limit", str(exc)
+        ) from None
+    return scenario, advice
 
 
 def build_models(cfg: Mapping) -> Models:
@@ -170,12 +196,9 @@ def build_models(cfg: Mapping) -> Models:
     scenario = _scenario(cfg, bridge)
     if bridge is not None:
         check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
-    check_time_step(
-        scenario.dt_s,
-        modes,
-        bridge,
-        float(cfg["solver"].get("min_steps_per_period", STEPS_PER_PERIOD)),
-    )
     x_from, x_to = scenario.road_range(vehicle.length_m)
+    if is_auto(cfg["solver"]["dt_s"]):
+        x_to += scenario.speed_m_s * AUTO_MAX_DT_S  # covers the last step of any auto step
     road = _road(cfg, x_from, x_to, vehicle)
-    return Models(vehicle, modes, road, bridge, scenario)
+    scenario, advice = choose_time_step(cfg, modes, bridge, road, scenario)
+    return Models(vehicle, modes, road, bridge, scenario, advice)

@@ -161,10 +161,11 @@ class GirderBridgeConfig:
 class SolverConfig:
     """Newmark-beta (Section 2); default average acceleration."""
 
-    dt_s: float = 1e-3
+    dt_s: Any = "auto"  # [s], or "auto" (vbisim.solve.timestep.auto_time_step)
     beta: float = 0.25
     gamma: float = 0.5
     min_steps_per_period: float = 20.0
+    auto_bridge_cutoff_hz: float = 30.0
 
 
 @dataclass
@@ -184,6 +185,8 @@ class OutputConfig:
 
     plots: bool = True
     record_before_m: float = 20.0  # approach kept in timeseries.parquet before x = 0 [m]
+    timeseries: bool = True  # write timeseries.parquet (false: summary and config only)
+    psd: bool = False  # write psd.npz (wheel-load and girder PSDs up to 30 Hz)
 
 
 @dataclass
@@ -244,10 +247,11 @@ def _between(lo, hi, lo_open=False, hi_open=False):
 
 RULES: tuple[Rule, ...] = (
     Rule("speed_kmh", _between(0, 300, lo_open=True), "0 < speed_kmh <= 300 [km/h]"),
-    Rule("solver.dt_s", _between(0, 0.05, lo_open=True), "0 < dt_s <= 0.05 [s]"),
+    Rule("solver.dt_s", _between(0, 0.05, lo_open=True), "auto, or 0 < dt_s <= 0.05 [s]"),
     Rule("solver.beta", _between(0, 0.5, lo_open=True), "0 < beta <= 0.5"),
     Rule("solver.gamma", _between(0.5, 1.0), "0.5 <= gamma <= 1"),
-    Rule("solver.min_steps_per_period", _between(0, 1000), "0 (no check) .. 1000"),
+    Rule("solver.min_steps_per_period", _between(0, 1000), "0 (no advice) .. 1000"),
+    Rule("solver.auto_bridge_cutoff_hz", _gt(0), "> 0 [Hz]"),
     Rule("scenario.approach_m", _ge(0), ">= 0 [m]"),
     Rule("scenario.run_m", _gt(0), "> 0 [m]"),
     Rule("scenario.exit_m", _ge(0), ">= 0 [m]"),
@@ -302,6 +306,10 @@ def check_ranges(cfg: Mapping) -> None:
     ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``).
     """
     for key, value in _leaves({k: v for k, v in cfg.items() if k not in ("hydra", "case")}):
+        if key == "solver.dt_s" and isinstance(value, str):
+            if value.strip().lower() != "auto":
+                raise ConfigError(key, value, "auto, or 0 < dt_s <= 0.05 [s]")
+            continue
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
         for rule in RULES:

@@ -36,6 +36,9 @@ def case_tags(cfg: Mapping, gate=None, models=None) -> dict:
     bridge = getattr(models, "bridge", None)
     if bridge is not None and hasattr(bridge, "mode_type_tags"):
         tags.update(bridge.mode_type_tags())
+    advice = getattr(models, "time_step", None)
+    if advice is not None:
+        tags.update(advice.tags())
     return tags
 
 
@@ -53,11 +56,11 @@ def log_single(cfg: Mapping, out) -> str | None:
             params=cfg,
             metrics=out.summary,
             artifacts=out.artifacts,
-            tags=case_tags(cfg),
+            tags=case_tags(cfg, models=out.models),
             base_dir=out.run_dir,
         )
     run_id = tracker.start_parent(
-        tracking.experiment_name(cfg), name, tags=case_tags(cfg), params=cfg
+        tracking.experiment_name(cfg), name, tags=case_tags(cfg, models=out.models), params=cfg
     )
     tracker.finish(
         run_id, "FINISHED", metrics=out.summary, artifacts=out.artifacts, base_dir=out.run_dir

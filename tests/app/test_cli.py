@@ -12,7 +12,7 @@ BAD_INPUT = [
     (["speed_kmh=abc"], "speed_kmh"),
     (["solver.dt_s=0"], "solver.dt_s"),
     (["solver.dt_s=-0.001"], "solver.dt_s"),
-    (["solver.dt_s=0.01"], "solver.dt_s"),  # too coarse for the 22.7 Hz axle modes
+    (["solver.dt_s=fast"], "solver.dt_s"),  # a number or auto
     (["vehicle=no_such_truck"], "vehicle/no_such_truck"),
     (["vehicle.mass_kg.body=-1"], "vehicle.mass_kg.body"),
     (["road=file", "road.path=/nonexistent/profile.csv"], "road.path"),

@@ -2,9 +2,15 @@
 defaults:
   - newmark_schema
   - _self_
-dt_s: 0.001   # time step [s]; must give >= 20 steps per period of the highest retained mode
+# Time step [s], or auto: min_steps_per_period steps per period of the highest frequency that
+# matters (vehicle modes, bridge modes up to auto_bridge_cutoff_hz, the road's content at the
+# speed), rounded down to a round number (vbisim.solve.timestep). Any explicit step
+# is valid for beta = 1/4, gamma = 1/2 (unconditionally stable): a step coarse for a retained
+# mode is reported as a warning naming the mode and its share of the static response.
+dt_s: auto
 beta: 0.25
 gamma: 0.5
-# dt_s must give at least this many steps per period of the highest retained frequency (vehicle
-# and bridge modes); 0 switches the check off (e.g. many barely excited modes kept on purpose).
+# steps per period that count as resolved (the advice and the automatic step); 0: no advice
 min_steps_per_period: 20
+# bridge modes above this [Hz] do not set the automatic step (they are still integrated)
+auto_bridge_cutoff_hz: 30.0
