@@ -842,7 +842,9 @@ def parse_case_label(label: str) -> dict[str, Any]:
 
 
 def _md_escape(text: str) -> str:
-    return text.replace("|", "\\|").replace("\n", " ")
+    from validate.text import md_escape
+
+    return md_escape(text)
 
 
 def render_readme_catalogue(

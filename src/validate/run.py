@@ -17,6 +17,7 @@ from validate import plots
 from validate.build import Models, build_models
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
+from vbisim.spectral import spectral_metrics, write_psds
 
 
 @dataclass
@@ -34,10 +35,12 @@ class RunOutput:
 def run_summary(models: Models, result: SimulationResult) -> dict:
     """summary.json: DESIGN section 5 metrics plus the vehicle's and bridge's frequencies."""
     summary = summary_metrics(result)
+    summary.update(spectral_metrics(result))
     summary.update(models.modes.metrics())
     if models.bridge is not None:
         summary.update(models.bridge.metrics())
     summary["speed_kmh"] = result.speed_m_s * 3.6
+    summary["dt_s"] = float(models.scenario.dt_s)
     return summary
 
 
@@ -53,10 +56,12 @@ def simulate_config(
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots", True)
     kept = result.cropped(-float(output.get("record_before_m", 20.0)))
-    files = write_run_dir(kept, run_dir, summary)
+    files = write_run_dir(kept, run_dir, summary, timeseries=bool(output.get("timeseries", True)))
     config_path = run_dir / "config_resolved.yaml"
     config_path.write_text(yaml.safe_dump(_plain(cfg), sort_keys=False))
-    artifacts = [files["timeseries"], files["summary"], config_path]
+    artifacts = [*files.values(), config_path]
+    if output.get("psd", False):
+        artifacts.append(write_psds(result, run_dir / "psd.npz"))
     if make_plots:
         label = f"{result.speed_m_s * 3.6:.2f} km/h"
         title = f"{models.vehicle.name} on {models.road.name or 'road'}, {label}"

@@ -212,6 +212,8 @@ def summary_metrics(
             internal = [out[f"dif.{g}"] for g in ids[1:-1]]
             out["dif_external.max"] = max(external)
             out["dif_internal.max"] = max(internal)
+            out["dif_external.mean"] = float(np.mean(external))
+            out["dif_internal.mean"] = float(np.mean(internal))
     return {k: float(v) for k, v in out.items()}
 
 
@@ -227,20 +229,27 @@ def _jsonable(value):
     return value
 
 
-def write_run_dir(result: SimulationResult, path, summary: dict) -> dict[str, Path]:
-    """Write ``timeseries.parquet`` and ``summary.json`` into ``path`` (created if needed).
+def write_run_dir(
+    result: SimulationResult, path, summary: dict, timeseries: bool = True
+) -> dict[str, Path]:
+    """Write ``timeseries.parquet`` (unless ``timeseries`` is False) and ``summary.json`` into
+    ``path`` (created if needed).
 
     Non-finite metric values are written as JSON ``null``. Files are written to a temporary
     name and renamed, so a crash never leaves a half-written file behind.
     """
     path = Path(path)
     path.mkdir(parents=True, exist_ok=True)
-    ts = path / "timeseries.parquet"
+    files = {}
+    if timeseries:
+        ts = path / "timeseries.parquet"
+        tmp = path / ".timeseries.parquet.tmp"
+        result.to_frame().to_parquet(tmp, index=False)
+        tmp.replace(ts)
+        files["timeseries"] = ts
     sm = path / "summary.json"
-    tmp = path / ".timeseries.parquet.tmp"
-    result.to_frame().to_parquet(tmp, index=False)
-    tmp.replace(ts)
     tmp = path / ".summary.json.tmp"
     tmp.write_text(json.dumps(_jsonable(summary), indent=2, sort_keys=True))
     tmp.replace(sm)
-    return {"timeseries": ts, "summary": sm}
+    files["summary"] = sm
+    return files

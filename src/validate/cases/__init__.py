@@ -71,7 +71,7 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
             tracker.log_child(
                 parent,
                 sim.key,
-                params=sim.cfg,
+                params={k: v for k, v in sim.cfg.items() if k != "case"},
                 metrics=out.summary,
                 artifacts=out.artifacts,
                 tags=tracking_glue.case_tags(cfg, models=out.models),
@@ -79,12 +79,22 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
             )
 
     try:
-        sweep = run_sweep(sims, out_dir / "sims", on_done=log_child)
-        values = simulated_values(sweep, case.get("items") or {})
+        sweep = run_sweep(sims, out_dir / "sims", on_done=log_child, case=case)
+        study = case.get("study")
+        extra = None
+        if study == "parametric":
+            from validate.cases import parametric
+
+            extra = parametric.sources(items)
+        values = simulated_values(sweep, case.get("items") or {}, extra=extra)
         card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
+        study_metrics = {}
+        if study == "parametric":
+            study_files, study_metrics = parametric.report(cfg, sweep, items, card, out_dir)
+            files += study_files
         print(card.to_text(gates), flush=True)
         if tracker is not None:
-            metrics = {**card.metrics(), **report.aggregate_metrics(sweep)}
+            metrics = {**card.metrics(), **report.aggregate_metrics(sweep), **study_metrics}
             tracker.finish(
                 parent,
                 "FINISHED",

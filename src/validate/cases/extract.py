@@ -230,5 +230,5 @@ def simulated_values(sweep: SweepResults, items: Mapping[str, Mapping], extra=No
         source = spec.get("from")
         if source not in sources:
             raise ValueError(f"case.items.{item_id}.from must be one of {sorted(sources)}")
-        values[item_id] = sources[source](sweep, spec)
+        values[item_id] = sources[source](sweep, {**spec, "item_id": item_id})
     return values

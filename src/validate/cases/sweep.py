@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import copy
 import sys
-import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,7 +20,7 @@ import pandas as pd
 from validate.build import Models, build_models
 from validate.errors import ConfigError
 from validate.presets import load_preset, options
-from validate.run import RunOutput, simulate_config
+from validate.run import RunOutput
 from validate.schema import check_ranges
 
 
@@ -50,7 +49,17 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     value}}``: each run starts from the composed config, replaces whole config groups by the
     named presets of ``conf/`` (``presets: {vehicle: dump_8dof}``), then applies the settings
     of its ``group`` (``case.run_groups[group]``, which may carry ``presets`` too) and its own
-    ``set``. Without ``runs`` there is one variant, the composed config.
+    ``set``. Without ``runs`` there is one variant, the composed config. A run's ``labels``
+    (``{vehicle: 7dof, road: scr}``) are added to each of its simulations' labels, which the
+    case's items select by.
+
+    ``case.rigid_twins: true`` pairs every simulation on a bridge with one on the rigid surface
+    (bridge ``rigid``, ``scenario.run_m`` = the bridge's span, the same road realisation and
+    approach): its key ends in ``-R``, the bridge run's in ``-B``, and their labels carry
+    ``surface`` (bridge / rigid), ``bridge`` (the preset, or rigid) and ``span`` (the bridge
+    preset of the pair). ``case.approach_s`` sets ``scenario.approach_m`` to the distance the
+    vehicle covers in that time at each speed (the transient of a lightly damped vehicle decays
+    in time, not in distance).
     """
     case = cfg["case"]
     speeds = list(case.get("speeds_kmh") or [cfg["speed_kmh"]])
@@ -69,6 +78,7 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
         variants.append(
             {
                 "name": run.get("name", ""),
+                "labels": dict(run.get("labels") or {}),
                 "presets": {**(group_cfg.get("presets") or {}), **(run.get("presets") or {})},
                 "set": {
                     **{k: v for k, v in group_cfg.items() if k != "presets"},
@@ -82,8 +92,6 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
             for seed in seeds:
                 c = copy.deepcopy({k: v for k, v in cfg.items() if k != "hydra"})
                 c["speed_kmh"] = float(speed)
-                if seed is not None:
-                    c["road"]["seed"] = int(seed)
                 for group_name, option in (variant.get("presets") or {}).items():
                     try:
                         c[group_name] = load_preset(group_name, option)
@@ -95,18 +103,48 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                         ) from exc
                 for key, value in (variant.get("set") or {}).items():
                     _set(c, key, copy.deepcopy(value))
+                if seed is not None:  # after the presets, which would replace the road node
+                    c["road"]["seed"] = int(seed)
                 speed = c["speed_kmh"]
+                if case.get("approach_s") is not None:
+                    c["scenario"]["approach_m"] = float(speed) / 3.6 * float(case["approach_s"])
                 name = variant.get("name") or ""
                 key = "_".join(
                     x
                     for x in (name, f"v{float(speed):g}", f"s{seed}" if seed is not None else "")
                     if x
                 )
-                labels = {"variant": name, "speed_kmh": float(speed), "seed": seed}
-                if any(s.key == key for s in sims):
-                    raise ConfigError("case.runs", name, "unique run names")
-                sims.append(Simulation(key, c, labels))
+                labels = {
+                    "variant": name,
+                    "speed_kmh": float(speed),
+                    "seed": seed,
+                    **variant["labels"],
+                }
+                pairs = [(key, c, labels)]
+                bridge_model = (c.get("bridge") or {}).get("model", "rigid")
+                if case.get("rigid_twins") and bridge_model != "rigid":
+                    pairs = _twins(key, c, labels)
+                for k, conf, lab in pairs:
+                    if any(s.key == k for s in sims):
+                        raise ConfigError("case.runs", name, "unique run names")
+                    sims.append(Simulation(k, conf, lab))
     return sims
+
+
+def _twins(key: str, cfg: dict, labels: dict) -> list[tuple[str, dict, dict]]:
+    """The bridge run and its rigid-surface twin over the span's length (same road, approach
+    and exit, so the same road realisation under the wheels)."""
+    bridge = cfg["bridge"]
+    span = bridge.get("span_m")
+    if span is None:
+        raise ConfigError("case.rigid_twins", True, "bridges with a span_m")
+    name = bridge.get("name", bridge.get("model"))
+    on_bridge = {**labels, "surface": "bridge", "bridge": name, "span": name, "run_m": span}
+    twin = copy.deepcopy(cfg)
+    twin["bridge"] = load_preset("bridge", "rigid")
+    twin["scenario"]["run_m"] = float(span)
+    on_rigid = {**labels, "surface": "rigid", "bridge": "rigid", "span": name, "run_m": span}
+    return [(f"{key}-B", cfg, on_bridge), (f"{key}-R", twin, on_rigid)]
 
 
 def build_all(sims: Sequence[Simulation]) -> None:
@@ -127,7 +165,7 @@ class SweepResults:
     """Outputs of a case's simulations, in plan order."""
 
     sims: list[Simulation]
-    outputs: list[RunOutput]
+    outputs: list  # RunOutput or validate.cases.runner.RunRecord (same fields)
 
     @property
     def table(self) -> pd.DataFrame:
@@ -153,19 +191,30 @@ class SweepResults:
         return picked
 
 
-def run_sweep(sims: Sequence[Simulation], sims_dir: Path, on_done=None) -> SweepResults:
-    """Run every simulation into ``sims_dir/<key>/``; print one progress line per run."""
-    outputs = []
-    t0 = time.perf_counter()
-    for i, sim in enumerate(sims, 1):
-        out = simulate_config(sim.cfg, sims_dir / sim.key, make_plots=False, models=sim.models)
-        outputs.append(out)
-        if on_done is not None:
-            on_done(sim, out)
-        print(
-            f"[{i}/{len(sims)}] {sim.key} done in {out.seconds:.2f} s "
-            f"(elapsed {time.perf_counter() - t0:.1f} s)",
-            file=sys.stderr,
-            flush=True,
-        )
-    return SweepResults(list(sims), outputs)
+def run_sweep(
+    sims: Sequence[Simulation],
+    sims_dir: Path,
+    on_done=None,
+    case: Mapping | None = None,
+    stream=sys.stderr,
+) -> SweepResults:
+    """Run (or reuse) every simulation into ``sims_dir/<key>/``, in parallel and resumable
+    (:mod:`validate.cases.runner`; ``case.n_jobs``, ``case.resume``, ``case.cache_dir``,
+    ``case.keep_results``, ``case.executor``, ``case.dask_address``); one progress line per
+    finished simulation."""
+    from validate.cases.runner import run_simulations
+
+    case = case or {}
+    records = run_simulations(
+        sims,
+        sims_dir,
+        on_done=on_done,
+        n_jobs=case.get("n_jobs"),
+        resume=bool(case.get("resume", True)),
+        cache_dir=case.get("cache_dir"),
+        keep_results=bool(case.get("keep_results", True)),
+        executor=str(case.get("executor") or "local"),
+        dask_address=case.get("dask_address"),
+        stream=stream,
+    )
+    return SweepResults(list(sims), records)

@@ -53,6 +53,11 @@ SCORED = "scored"
 INVALID = "invalid"
 NO_SIMULATED = "no simulated value"
 NO_REFERENCE = "no reference data"
+#: A seed-spread item whose seeds' central interval is wider than its own acceptance band
+#: (2 x tolerance): the simulation cannot tell agreement from disagreement. Not counted.
+INCONCLUSIVE = "inconclusive"
+#: An item the case's inputs were fitted to (``role: calibration``): shown, never counted.
+CALIBRATION = "calibration"
 COUNTED = (SCORED, INVALID)
 
 
@@ -265,13 +270,19 @@ def _score_scalar_value(item: ReferenceItem, reference: float, value: Any) -> tu
         central = float(item.scoring.params.get("central", 0.9))
         lo, hi = seed_interval(array, central)
         score = seed_spread_score(array, reference, tolerance, zero_at, central)
-        return score, {
+        detail = {
             "reference": reference,
             "tolerance": tolerance,
             "seed_mean": float(array.mean()),
             "seed_interval": [lo, hi],
             "n_seeds": int(array.size),
         }
+        if hi - lo > 2.0 * tolerance:
+            detail["inconclusive"] = (
+                f"seed interval [{lo:.4g}, {hi:.4g}] is wider than the acceptance band "
+                f"+-{tolerance:.4g} around {reference:.4g}"
+            )
+        return score, detail
     simulated = _finite_float(value, "simulated value")
     score = scalar_score(simulated, reference, tolerance, zero_at)
     relative = (simulated - reference) / reference if reference != 0 else math.nan
@@ -489,7 +500,32 @@ def score_item(
         return ItemResult(**base, status=INVALID, score=0.0, message=str(error))
     if not math.isfinite(score):
         return ItemResult(**base, status=INVALID, score=0.0, message="non-finite score")
+    if item.role == "calibration":
+        return ItemResult(
+            **base,
+            status=CALIBRATION,
+            score=float(score),
+            detail=detail,
+            message="calibration target: the inputs were fitted to it, so it is not counted",
+        )
+    if _inconclusive(detail):
+        return ItemResult(
+            **base, status=INCONCLUSIVE, score=float(score), detail=detail,
+            message=_inconclusive(detail),
+        )
     return ItemResult(**base, status=SCORED, score=float(score), detail=detail)
+
+
+def _inconclusive(detail: Mapping[str, Any]) -> str:
+    """The reason a (possibly per-channel) seed-spread score is inconclusive, or ''."""
+    if not isinstance(detail, Mapping):
+        return ""
+    if isinstance(detail.get("inconclusive"), str):
+        return detail["inconclusive"]
+    subs = [v for v in detail.values() if isinstance(v, Mapping) and v.get("inconclusive")]
+    return subs[0]["inconclusive"] if subs and len(subs) == len(
+        [v for v in detail.values() if isinstance(v, Mapping) and "score" in v]
+    ) else ""
 
 
 # ----------------------------------------------------------------------------- gates
@@ -637,8 +673,12 @@ class Scorecard:
     # ------------------------------------------------------------------ outputs
 
     def metrics(self) -> dict[str, float]:
-        """``{"score.<item>": s, "score.total": t}`` for the counted items (MLflow-safe keys)."""
+        """``{"score.<item>": s, "score.total": t}`` for the counted items (MLflow-safe keys),
+        and ``score.claim.<item>`` once more for each counted claim (kind CLAIM)."""
         metrics = {r.metric_key: float(r.score) for r in self.counted}
+        for r in self.counted:
+            if r.kind == "CLAIM":
+                metrics[f"score.claim.{metric_safe(r.item_id)}"] = float(r.score)
         if not math.isnan(self.total):
             metrics["score.total"] = self.total
         return metrics
@@ -780,7 +820,9 @@ def _clip(text: str, width: int) -> str:
 
 
 def _md(text: str) -> str:
-    return text.replace("|", "\\|")
+    from validate.text import md_escape
+
+    return md_escape(text)
 
 
 def _json_detail(detail: Mapping[str, Any]) -> str:

@@ -12,6 +12,13 @@ scenario:
   approach_m: 500.0    # near-stationary response of the lightly damped 7-DOF truck (docs/validation_cases.md)
 
 case:
+  # the case runner (validate/cases/runner.py): parallel workers (null = every core), reuse of
+  # finished simulations after an interrupt, where they are kept, the executor
+  n_jobs: null
+  resume: true
+  cache_dir: null          # null: <project root>/.vbisim_cache/sims
+  executor: local          # local | dask (with dask_address: tcp://host:8786)
+  dask_address: null
   name: tno
   suite: tno
   description: 7-DOF truck, rigid surface, SCR stand-in, measured TNO speeds, 5 roughness seeds

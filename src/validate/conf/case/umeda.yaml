@@ -13,6 +13,13 @@ scenario:
   lateral_offset_m: 0.0   # single-lane ramp: the truck on the deck centreline (an assumption)
 
 case:
+  # the case runner (validate/cases/runner.py): parallel workers (null = every core), reuse of
+  # finished simulations after an interrupt, where they are kept, the executor
+  n_jobs: null
+  resume: true
+  cache_dir: null          # null: <project root>/.vbisim_cache/sims
+  executor: local          # local | dask (with dask_address: tcp://host:8786)
+  dask_address: null
   name: umeda
   suite: umeda
   description: 8-DOF truck, Umeda steel bridge, UER stand-in, measured speeds, 5 roughness seeds

@@ -11,6 +11,13 @@ scenario:
   exit_m: 0.0
 
 case:
+  # the case runner (validate/cases/runner.py): parallel workers (null = every core), reuse of
+  # finished simulations after an interrupt, where they are kept, the executor
+  n_jobs: null
+  resume: true
+  cache_dir: null          # null: <project root>/.vbisim_cache/sims
+  executor: local          # local | dask (with dask_address: tcp://host:8786)
+  dask_address: null
   name: verify
   suite: verify
   description: Fryba moving force, VBI-2D sprung mass, crawl DIF, bridge equilibrium, rigid limit

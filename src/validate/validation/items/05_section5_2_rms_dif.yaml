@@ -14,8 +14,11 @@
 # and by each pair of columns covering the same runs: SCR/UER, 7/8 DOF and short/medium each
 # average 1.130 (1.131, 1.129, 1.130). Result: SCR 1.060, UER 1.202, 7 DOF 1.150, 8 DOF 1.108,
 # short 1.136, medium 1.124. The largest and smallest values (1.202, 1.060) can only be the
-# road pair (no other pair's mean stays 1.130 with them), which fixes the rest. Items from this
-# reading are tagged `derived_reading`.
+# road pair (no other pair's mean stays 1.130 with them); the remaining four are NOT fixed by
+# that: reading B (the printed order rotated by one column: 7 DOF 1.136, 8 DOF 1.124, short
+# 1.150, medium 1.108) satisfies every stated inequality and pair mean too. The items carry
+# reading A; the parametric case scores both side by side (table3.md). Items from this reading
+# are tagged `derived_reading`.
 # The same pair check on the mean RMS: SCR/UER 0.605, 7/8 DOF 0.610, short/medium 0.607 kN
 # (mean of front and rear), i.e. the printed RMS are consistent to ~1 %.
 #

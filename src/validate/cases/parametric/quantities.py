@@ -1,0 +1,498 @@
+"""The quantities of the paper's Section 5, computed from a parametric sweep's table.
+
+The table has one row per simulation (:attr:`validate.cases.sweep.SweepResults.table`): its
+labels ``vehicle`` (``tno_7dof``, ``dump_8dof``), ``road`` (``scr``, ``uer``), ``bridge``
+(``pc_18m``, ``umeda_steel_40m`` or ``rigid``), ``surface`` (bridge / rigid), ``span`` (the
+bridge of a rigid run's pair), ``run_m``, ``speed_kmh``, ``seed``, and its summary metrics
+(``rms_kN.<wheel>``, ``dif.<girder>``, ``domfreq_hz.<channel>``, ``ms_kN2.<wheel>``,
+``ms_w_mm2.<girder>``, ``hop_frac.<channel>``, ...).
+
+A catalogue item names its quantity and its conditions (validation/items/*.yaml):
+:func:`evaluate` selects the rows its conditions describe and forms the value its scoring
+rule needs, one value per roughness seed (:class:`~validate.scoring.Seeds`) so that the
+reference is scored against the seeds' spread. The readings behind each quantity (what is
+averaged over what, which runs pair with which) are stated next to each definition below and
+in the items' notes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from validate.reference import Curve
+from validate.scoring import Seeds
+from vbisim.signals import pearson
+
+#: Label columns of the table and the item-condition keys that select on them.
+CONDITION_COLUMNS = {"vehicle": "vehicle", "road": "road", "bridge": "bridge", "run_m": "run_m"}
+#: Left/right wheel pairs of each axle (both trucks).
+LR_PAIRS = (("FL", "FR"), ("RL", "RR"), ("RFL", "RFR"), ("RRL", "RRR"))
+#: Keys of a row that identify the pair of a bridge run and its rigid twin.
+PAIR_KEYS = ("vehicle", "road", "span", "speed_kmh", "seed")
+
+
+class QuantityError(ValueError):
+    """A quantity this module cannot form from the table (or no rows match)."""
+
+
+# -------------------------------------------------------------------------------- selection
+
+
+def _as_list(value) -> list:
+    return list(value) if isinstance(value, list | tuple) else [value]
+
+
+def select(table: pd.DataFrame, conditions: Mapping) -> pd.DataFrame:
+    """Rows matching an item's conditions (``speeds_kmh: sweep`` = every speed)."""
+    mask = np.ones(len(table), dtype=bool)
+    for key, column in CONDITION_COLUMNS.items():
+        if key not in conditions or conditions[key] is None:
+            continue
+        if column not in table:
+            raise QuantityError(f"the sweep has no label {column!r} (condition {key})")
+        wanted = _as_list(conditions[key])
+        if key == "run_m":
+            mask &= np.isin(np.round(table[column].astype(float), 6), np.round(wanted, 6))
+        else:
+            mask &= table[column].isin(wanted).to_numpy()
+    speeds = conditions.get("speeds_kmh")
+    if speeds not in (None, "sweep"):
+        mask &= np.isin(
+            np.round(table["speed_kmh"].astype(float), 6), np.round(_as_list(speeds), 6)
+        )
+    picked = table[mask]
+    if picked.empty:
+        raise QuantityError(f"no simulation matches {dict(conditions)}")
+    return picked
+
+
+@dataclass(frozen=True)
+class Channels:
+    """Which wheels and girders of the selected rows count (``wheel`` condition honoured)."""
+
+    wheels: tuple[str, ...] | None = None
+
+    def wheel_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
+        cols = [c for c in rows.columns if c.startswith(prefix + ".")]
+        names = [c.split(".", 1)[1] for c in cols]
+        keep = [
+            c
+            for c, n in zip(cols, names, strict=True)
+            if _is_wheel(n) and (self.wheels is None or n in self.wheels)
+        ]
+        return [c for c in keep if rows[c].notna().any()]
+
+    def girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
+        cols = [
+            c for c in rows.columns if c.startswith(prefix + ".") and _is_girder(c.split(".", 1)[1])
+        ]
+        return [c for c in cols if rows[c].notna().any()]
+
+
+def _is_wheel(name: str) -> bool:
+    return name in {w for pair in LR_PAIRS for w in pair}
+
+
+def _is_girder(name: str) -> bool:
+    return name.startswith("G") and name[1:].isdigit()
+
+
+def _row_mean(rows: pd.DataFrame, cols: Sequence[str], what: str) -> pd.Series:
+    if not cols:
+        raise QuantityError(f"no {what} channels in the selected runs")
+    return rows[list(cols)].mean(axis=1, skipna=True)
+
+
+def _pooled(rows: pd.DataFrame, cols: Sequence[str], what: str) -> np.ndarray:
+    if not cols:
+        raise QuantityError(f"no {what} channels in the selected runs")
+    values = rows[list(cols)].to_numpy(dtype=float).ravel()
+    return values[np.isfinite(values)]
+
+
+# ------------------------------------------------------------------- per-run quantities
+
+
+def _front(cols):
+    return [c for c in cols if c.split(".", 1)[1].startswith("F")]
+
+
+def _rear(cols):
+    return [c for c in cols if c.split(".", 1)[1].startswith("R")]
+
+
+def row_rms_all(rows, ch):
+    """Mean RMS of the dynamic wheel loads over the run's wheels [kN]."""
+    return _row_mean(rows, ch.wheel_cols(rows, "rms_kN"), "wheel")
+
+
+def row_rms_front(rows, ch):
+    """Mean RMS over the front axle's wheels [kN]."""
+    return _row_mean(rows, _front(ch.wheel_cols(rows, "rms_kN")), "front wheel")
+
+
+def row_rms_rear(rows, ch):
+    """Mean RMS over the rear axle's (axle group's) wheels [kN]."""
+    return _row_mean(rows, _rear(ch.wheel_cols(rows, "rms_kN")), "rear wheel")
+
+
+def row_dif_mean(rows, ch):
+    """Mean DIF over the run's girders [-]."""
+    return _row_mean(rows, ch.girder_cols(rows, "dif"), "girder DIF")
+
+
+def row_lr_diff(rows, ch):
+    """Mean over the run's axles of |RMS_left - RMS_right| / mean(RMS_left, RMS_right) [-]."""
+    parts = []
+    for left, right in LR_PAIRS:
+        a, b = f"rms_kN.{left}", f"rms_kN.{right}"
+        if a in rows and b in rows and rows[a].notna().any():
+            mean = 0.5 * (rows[a] + rows[b])
+            parts.append((rows[a] - rows[b]).abs() / mean)
+    if not parts:
+        raise QuantityError("no left/right wheel pairs in the selected runs")
+    return pd.concat(parts, axis=1).mean(axis=1)
+
+
+def row_ext_int_diff(rows, ch):
+    """|mean DIF of the external girders - mean DIF of the internal girders| [-]."""
+    if "dif_external.mean" not in rows:
+        raise QuantityError("no external/internal girder DIF in the selected runs")
+    return (rows["dif_external.mean"] - rows["dif_internal.mean"]).abs()
+
+
+def row_power_wheels(rows, ch):
+    """Mean over the wheels of the dynamic wheel load's mean square (PSD area) [kN^2]."""
+    return _row_mean(rows, ch.wheel_cols(rows, "ms_kN2"), "wheel power")
+
+
+def row_power_girders(rows, ch):
+    """Mean over the girders of the dynamic midspan deflection's mean square [m^2]."""
+    return _row_mean(rows, ch.girder_cols(rows, "ms_w_mm2"), "girder power") * 1e-6
+
+
+def row_hop_wheels(rows, ch):
+    """Mean share of the wheel-load PSD power in the 11-16 Hz hop band [-]."""
+    return _row_mean(rows, ch.wheel_cols(rows, "hop_frac"), "wheel hop-band")
+
+
+def row_hop_girders(rows, ch):
+    """Mean share of the girder PSD power in the 11-16 Hz hop band [-]."""
+    return _row_mean(rows, ch.girder_cols(rows, "hop_frac"), "girder hop-band")
+
+
+def row_domfreq_wheels(rows, ch):
+    """Median dominant frequency of the run's wheel loads [Hz]."""
+    cols = ch.wheel_cols(rows, "domfreq_hz")
+    if not cols:
+        raise QuantityError("no wheel dominant frequencies")
+    return rows[cols].median(axis=1)
+
+
+def row_domfreq_girders(rows, ch):
+    """Median dominant frequency of the run's girder responses [Hz]."""
+    cols = ch.girder_cols(rows, "domfreq_hz")
+    if not cols:
+        raise QuantityError("no girder dominant frequencies")
+    return rows[cols].median(axis=1)
+
+
+ROW: dict[str, Callable] = {
+    "rms_kN.mean_all_wheels": row_rms_all,
+    "rms_kN.front_axle_mean": row_rms_front,
+    "rms_kN.rear_axle_mean": row_rms_rear,
+    "dif.mean": row_dif_mean,
+    "rms_kN.left_right_mean_abs_rel_diff": row_lr_diff,
+    "dif.internal_external_mean_abs_diff": row_ext_int_diff,
+    "power.P_dyn_kN2": row_power_wheels,
+    "power.w_dyn_m2": row_power_girders,
+    "power_fraction_11_16hz.P": row_hop_wheels,
+    "power_fraction_11_16hz.w": row_hop_girders,
+    "domfreq_hz.median_all_wheels": row_domfreq_wheels,
+    "domfreq_hz.median_girders": row_domfreq_girders,
+}
+
+
+# ------------------------------------------------------------ quantities over the runs
+
+
+def _corr(rows, ch, axle_fn) -> float:
+    x = axle_fn(rows, ch).to_numpy(float)
+    y = row_dif_mean(rows, ch).to_numpy(float)
+    return pearson(x, y)
+
+
+def pairs(table: pd.DataFrame, rows: pd.DataFrame) -> pd.DataFrame:
+    """Bridge runs of ``rows`` joined with their rigid twins of ``table`` (suffixes _b, _r)."""
+    bridge = rows[rows["surface"] == "bridge"]
+    rigid = table[table["surface"] == "rigid"]
+    joined = bridge.merge(rigid, on=list(PAIR_KEYS), suffixes=("_b", "_r"))
+    if joined.empty:
+        raise QuantityError("no bridge runs with rigid-surface twins in the selection")
+    return joined
+
+
+def paired_values(table, rows, ch, prefix: str) -> tuple[np.ndarray, np.ndarray]:
+    """(rigid, bridge) values of ``prefix.<wheel>`` over every pair and wheel."""
+    joined = pairs(table, rows)
+    xs, ys = [], []
+    for col in ch.wheel_cols(rows, prefix):
+        r, b = joined[f"{col}_r"].to_numpy(float), joined[f"{col}_b"].to_numpy(float)
+        ok = np.isfinite(r) & np.isfinite(b)
+        xs.append(r[ok])
+        ys.append(b[ok])
+    if not xs:
+        raise QuantityError(f"no {prefix} wheel channels in the pairs")
+    return np.concatenate(xs), np.concatenate(ys)
+
+
+def _median_rel_wheel_vs_bounce(rows, ch):
+    cols = ch.wheel_cols(rows, "domfreq_hz")
+    fb = rows["domfreq_hz.bounce"].to_numpy(float)[:, None]
+    fw = rows[cols].to_numpy(float)
+    rel = np.abs(fw - fb) / fb
+    return float(np.nanmedian(rel))
+
+
+def _median_rel_girder_vs_wheel(rows, ch):
+    fg = row_domfreq_girders(rows, ch).to_numpy(float)
+    fw = row_domfreq_wheels(rows, ch).to_numpy(float)
+    return float(np.nanmedian(np.abs(fg - fw) / fw))
+
+
+def pooled_quantity(name: str, table, rows, ch):
+    """A quantity over the selected runs that is not a mean of per-run values, or None."""
+    if name == "corr_rms_dif.front_axle":
+        return _corr(rows, ch, row_rms_front)
+    if name == "corr_rms_dif.rear_axle":
+        return _corr(rows, ch, row_rms_rear)
+    if name == "corr_rms_dif.mean_of_axles":
+        return 0.5 * (_corr(rows, ch, row_rms_front) + _corr(rows, ch, row_rms_rear))
+    if name == "domfreq_hz.median_all_wheels":
+        return float(np.median(_pooled(rows, ch.wheel_cols(rows, "domfreq_hz"), "wheel")))
+    if name == "domfreq_hz.all_wheels":
+        return _pooled(rows, ch.wheel_cols(rows, "domfreq_hz"), "wheel")
+    if name == "domfreq_hz.median_girders":
+        return float(np.median(_pooled(rows, ch.girder_cols(rows, "domfreq_hz"), "girder")))
+    if name == "domfreq_hz.std_girders":
+        return float(np.std(_pooled(rows, ch.girder_cols(rows, "domfreq_hz"), "girder")))
+    if name == "domfreq_hz.median_abs_rel_diff_wheel_vs_bounce":
+        return _median_rel_wheel_vs_bounce(rows, ch)
+    if name == "domfreq_hz.median_abs_rel_diff_girder_vs_wheel":
+        return _median_rel_girder_vs_wheel(rows, ch)
+    if name == "domfreq_hz.mean_abs_rel_diff_bridge_vs_rigid":
+        fr, fb = paired_values(table, rows, ch, "domfreq_hz")
+        return float(np.mean(np.abs(fb - fr) / fr))
+    if name == "corr.rms_kN.rigid_vs_bridge":
+        return pearson(*paired_values(table, rows, ch, "rms_kN"))
+    if name.startswith("domfreq_hz.median."):  # a vehicle motion's response-PSD peak
+        col = "domfreq_hz." + name.split(".", 2)[2]
+        if col not in rows:
+            raise QuantityError(f"no {col} in the selected runs")
+        return float(np.nanmedian(rows[col].to_numpy(float)))
+    return None
+
+
+#: Splits of the runs that the ratio quantities compare (label column, numerator, denominator).
+SPLITS = {
+    "uer / scr": ("road", "uer", "scr"),
+    "7 DOF / 8 DOF": ("vehicle", "tno_7dof", "dump_8dof"),
+    "short / medium": ("bridge", "pc_18m", "umeda_steel_40m"),
+}
+
+
+def _base_quantity(text: str, table, rows, ch) -> float:
+    """``rms_kN.mean_all_wheels`` or ``(dif.mean - 1)`` (the dynamic increment)."""
+    text = text.strip()
+    if text.startswith("(") and text.endswith("- 1)"):
+        return quantity(text[1:-4].strip(), table, rows, ch) - 1.0
+    return quantity(text, table, rows, ch)
+
+
+def _ratio(base: str, split: str, table, rows, ch) -> float:
+    column, num, den = SPLITS[split]
+    a = _base_quantity(base, table, rows[rows[column] == num], ch)
+    b = _base_quantity(base, table, rows[rows[column] == den], ch)
+    return a / b
+
+
+def ratio_quantity(name: str, table, rows, ch):
+    """``ratio: <q> (uer / scr)`` and ``max of ratios: <q> (7 DOF / 8 DOF, short / medium),
+    each taken >= 1`` (the Section 5.2 claim that the road matters most), else None."""
+    import re
+
+    match = re.fullmatch(r"ratio: (.+) \(([^()]+)\)", name)
+    if match:
+        return _ratio(match.group(1), match.group(2).strip(), table, rows, ch)
+    match = re.fullmatch(r"max of ratios: (.+) \(([^()]+)\), each taken >= 1", name)
+    if match:
+        ratios = [
+            _ratio(match.group(1), sp.strip(), table, rows, ch) for sp in match.group(2).split(",")
+        ]
+        return max(max(r, 1.0 / r) for r in ratios)
+    return None
+
+
+#: Reference frequencies named in the distance quantities of Section 5.3's claims: the
+#: vehicle's bounce natural frequency (damped, eigen-analysis) and the bridge's first.
+NAMED_FREQUENCIES = {
+    "vehicle bounce frequency": "vehicle_damped_freq_hz.bounce",
+    "bounce frequency": "vehicle_damped_freq_hz.bounce",
+    "bridge_freq_hz.1": "bridge_freq_hz.1",
+}
+
+
+def distance_quantity(name: str, table, rows, ch):
+    """``|<q> - <reference frequency>| / <reference frequency>`` (relative distance of a
+    dominant frequency from a natural frequency), else None."""
+    import re
+
+    match = re.fullmatch(r"\|(.+) - (.+)\| / (.+)", name)
+    if not match:
+        return None
+    q, ref, den = (g.strip() for g in match.groups())
+    cols = [NAMED_FREQUENCIES.get(ref), NAMED_FREQUENCIES.get(den)]
+    if None in cols or any(c not in rows for c in cols):
+        raise QuantityError(f"no reference frequency for {name!r}")
+    f_ref = float(np.nanmean(rows[cols[0]].to_numpy(float)))
+    f_den = float(np.nanmean(rows[cols[1]].to_numpy(float)))
+    return abs(quantity(q, table, rows, ch) - f_ref) / f_den
+
+
+def quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
+    """The value of quantity ``name`` over ``rows`` (one seed's runs)."""
+    if rows.empty:
+        raise QuantityError(f"no runs for {name!r}")
+    ratio = ratio_quantity(name, table, rows, ch) if ":" in name else None
+    if ratio is not None:
+        return ratio
+    distance = distance_quantity(name, table, rows, ch) if name.startswith("|") else None
+    if distance is not None:
+        return distance
+    pooled = pooled_quantity(name, table, rows, ch)
+    if pooled is not None:
+        return pooled
+    if name in ROW:
+        return float(np.nanmean(ROW[name](rows, ch).to_numpy(float)))
+    raise QuantityError(f"unknown parametric quantity {name!r}")
+
+
+def trend_vs_speed(name: str, table, rows, ch) -> tuple[np.ndarray, np.ndarray]:
+    """(speeds [km/h], the quantity at each speed)."""
+    speeds = np.sort(rows["speed_kmh"].unique())
+    values = [quantity(name, table, rows[rows["speed_kmh"] == v], ch) for v in speeds]
+    return speeds.astype(float), np.asarray(values, dtype=float)
+
+
+def trend_xy(name: str, x_name: str, table, rows, ch) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) for a trend of ``name`` against ``x_name`` (per run, or per bridge/rigid pair)."""
+    if (name, x_name) == ("rms_kN.bridge", "rms_kN.rigid"):
+        return paired_values(table, rows, ch, "rms_kN")
+    if name in ROW and x_name in ROW:
+        return ROW[x_name](rows, ch).to_numpy(float), ROW[name](rows, ch).to_numpy(float)
+    raise QuantityError(f"no trend of {name!r} against {x_name!r}")
+
+
+# ------------------------------------------------------------------------- an item's value
+
+
+def _channels(conditions: Mapping) -> Channels:
+    wheels = conditions.get("wheel")
+    return Channels(tuple(_as_list(wheels)) if wheels else None)
+
+
+def _by_seed(rows: pd.DataFrame) -> list[pd.DataFrame]:
+    if "seed" not in rows or rows["seed"].isna().all():
+        return [rows]
+    return [group for _, group in sorted(rows.groupby("seed"), key=lambda kv: kv[0])]
+
+
+def _per_seed(values: list):
+    return Seeds(values) if len(values) > 1 else values[0]
+
+
+def _seed_rows(table: pd.DataFrame, seed) -> pd.DataFrame:
+    return table if seed is None else table[table["seed"] == seed]
+
+
+def item_value(item, table: pd.DataFrame, quantity_name: str | None = None, where=None):
+    """The simulated value of catalogue ``item`` from the sweep ``table``.
+
+    ``quantity_name`` overrides the item's quantity (a case's reading of it); ``where`` adds
+    conditions.
+    """
+    conditions = {**(item.conditions or {}), **(where or {})}
+    name = quantity_name or item.quantity
+    rule = item.scoring.rule
+    ch = _channels(conditions)
+    if item.is_figure_item:
+        return figure_value(item, table, conditions, ch)
+    if item.operands:
+        a_spec, b_spec = item.operands["a"], item.operands["b"]
+        a_rows = select(table, {**conditions, **(a_spec.get("conditions") or {})})
+        b_rows = select(table, {**conditions, **(b_spec.get("conditions") or {})})
+        seeds = sorted(set(a_rows["seed"].dropna()) & set(b_rows["seed"].dropna())) or [None]
+        values = []
+        for s in seeds:
+            ta, tb = _seed_rows(a_rows, s), _seed_rows(b_rows, s)
+            values.append(
+                (
+                    quantity(a_spec.get("quantity", name), table, ta, ch),
+                    quantity(b_spec.get("quantity", name), table, tb, ch),
+                )
+            )
+        return _per_seed(values)
+    pair_quantity = (
+        name in ("rms_kN.bridge",) or "bridge_vs_rigid" in name or "rigid_vs_bridge" in name
+    )
+    rows = select(
+        table, {k: v for k, v in conditions.items() if not (pair_quantity and k == "bridge")}
+    )
+    values = []
+    for group in _by_seed(rows):
+        full = _seed_rows(table, group["seed"].iloc[0] if "seed" in group else None)
+        if rule == "trend":
+            if item.x_quantity and item.x_quantity != "speed_kmh":
+                values.append(trend_xy(name, item.x_quantity, full, group, ch))
+            else:
+                values.append(trend_vs_speed(name, full, group, ch))
+        else:
+            values.append(quantity(name, full, group, ch))
+    return _per_seed(values)
+
+
+def figure_value(item, table, conditions, ch):
+    """Figure items (lost curves): ``{channel: Curve}`` vs speed where the figure plots one
+    (Figs. 15-21), else None (the scorecard then reports 'no reference data' until the figure
+    is digitised)."""
+    name = item.quantity
+    if item.scoring.rule != "pointwise":
+        return None
+    rows = select(table, conditions)
+    prefix = name.split(".", 1)[0]
+    axle = conditions.get("axle")
+    curves = {}
+    if prefix in ("rms_kN", "domfreq_hz"):
+        cols = ch.wheel_cols(rows, prefix)
+        if axle == "front":
+            cols = _front(cols)
+        elif axle == "rear":
+            cols = _rear(cols)
+        if prefix == "domfreq_hz" and not cols:
+            cols = ch.girder_cols(rows, prefix)
+        if prefix == "domfreq_hz" and "bridge_domfreq" in item.id:
+            cols = ch.girder_cols(rows, prefix)
+    elif prefix == "dif":
+        cols = [c for c in ("dif_external.mean", "dif_internal.mean") if c in rows]
+    else:
+        return None
+    for col in cols:
+        by_speed = rows.groupby("speed_kmh")[col].mean()
+        curves[col.split(".", 1)[1]] = Curve(
+            by_speed.index.to_numpy(float), by_speed.to_numpy(float)
+        )
+    return curves or None

@@ -1,0 +1,386 @@
+"""The paper's Section 5 tables recomputed from the parametric sweep: Table 3, Table 4 and the
+Section 5.1 rigid-vs-bridge means, ours beside the paper's with the per-cell scores.
+
+Every number here comes from the same quantity definitions the scorecard uses
+(:mod:`validate.cases.parametric.quantities`), one value per roughness seed; a cell shows the
+mean over seeds and the seeds' range.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from validate.cases.parametric.quantities import (
+    Channels,
+    QuantityError,
+    item_value,
+    quantity,
+    select,
+)
+from validate.scoring import Seeds
+from validate.text import markdown_table
+
+#: Table 3's columns and the item-id stem of each.
+TABLE3_COLUMNS = (
+    ("SCR", "scr"),
+    ("UER", "uer"),
+    ("7 DOF", "7dof"),
+    ("8 DOF", "8dof"),
+    ("short span", "short"),
+    ("medium span", "medium"),
+)
+TABLE3_ROWS = (
+    ("front axle: correlation r", "front.corr_rms_dif"),
+    ("front axle: mean RMS [kN]", "front.rms_mean_kN"),
+    ("rear axle: correlation r", "rear.corr_rms_dif"),
+    ("rear axle: mean RMS [kN]", "rear.rms_mean_kN"),
+    ("mean DIF", "dif_mean"),
+)
+#: The two readings of Table 3's scattered "mean of DIF" row (see the catalogue's
+#: 05_section5_2_rms_dif.yaml header): A is the catalogue's, B the printed order rotated by one.
+DIF_READINGS = {
+    "A": {
+        "scr": 1.060,
+        "uer": 1.202,
+        "7dof": 1.150,
+        "8dof": 1.108,
+        "short": 1.136,
+        "medium": 1.124,
+    },
+    "B": {
+        "scr": 1.060,
+        "uer": 1.202,
+        "7dof": 1.136,
+        "8dof": 1.124,
+        "short": 1.150,
+        "medium": 1.108,
+    },
+}
+#: Table 4: (motion label, DOF name) and the paper's values [Hz] per vehicle.
+TABLE4_MOTIONS = (
+    ("body bounce", "bounce"),
+    ("body pitching", "pitch"),
+    ("body rolling", "roll"),
+    ("front axle parallel hop", "front_hop"),
+    ("front axle tramp", "front_tramp"),
+    ("rear axle parallel hop", "rear_hop"),
+    ("rear axle wind-up", "rear_windup"),
+    ("rear axle tramp", "rear_tramp"),
+)
+TABLE4_PAPER = {
+    "tno_7dof": {
+        "bounce": 2.4,
+        "pitch": 2.4,
+        "roll": 1.5,
+        "front_hop": 11.8,
+        "front_tramp": 12.3,
+        "rear_hop": 13.9,
+        "rear_windup": None,
+        "rear_tramp": 14.5,
+    },
+    "dump_8dof": {
+        "bounce": 3.4,
+        "pitch": 3.6,
+        "roll": 3.5,
+        "front_hop": 17.3,
+        "front_tramp": 13.9,
+        "rear_hop": 18.8,
+        "rear_windup": 17.1,
+        "rear_tramp": 18.3,
+    },
+}
+VEHICLE_LABEL = {"tno_7dof": "7 DOF", "dump_8dof": "8 DOF"}
+
+
+def _stats(value) -> tuple[float, float, float, int]:
+    """(mean, min, max, n) over seeds of a scalar or Seeds value."""
+    values = value.values if isinstance(value, Seeds) else (value,)
+    arr = np.asarray([float(v) for v in values], dtype=float)
+    return float(np.mean(arr)), float(np.min(arr)), float(np.max(arr)), arr.size
+
+
+def _cell(value, digits: int = 3) -> str:
+    mean, lo, hi, n = _stats(value)
+    if n == 1:
+        return f"{mean:.{digits}f}"
+    return f"{mean:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
+
+
+def table3(catalogue: Mapping, table: pd.DataFrame, card) -> pd.DataFrame:
+    """Table 3 (one row per column x quantity): the paper's value, ours, the item's score."""
+    rows = []
+    for column, stem in TABLE3_COLUMNS:
+        for label, suffix in TABLE3_ROWS:
+            item_id = f"T3.{stem}.{suffix}"
+            item = catalogue[item_id]
+            value = item_value(item, table)
+            mean, lo, hi, n = _stats(value)
+            result = card[item_id] if item_id in {r.item_id for r in card.results} else None
+            row = {
+                "column": column,
+                "quantity": label,
+                "item": item_id,
+                "paper": item.value,
+                "ours_mean": mean,
+                "ours_min": lo,
+                "ours_max": hi,
+                "n_seeds": n,
+                "status": result.status if result is not None else "not scored",
+                "score": result.score if result is not None else None,
+                "role": item.role,
+            }
+            if suffix == "dif_mean":
+                for name, reading in DIF_READINGS.items():
+                    row[f"paper_reading_{name}"] = reading[stem]
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def dif_reading_scores(frame: pd.DataFrame, tolerance: float = 0.03) -> dict[str, float]:
+    """Mean score of each reading of the DIF row: the items' own rule (abs tolerance 0.03,
+    zero at three tolerances) applied to the seed mean, cell by cell."""
+    from validate.scoring.functions import decay
+
+    dif = frame[frame["quantity"] == "mean DIF"]
+    out = {}
+    for name in DIF_READINGS:
+        errors = np.abs(
+            dif["ours_mean"].to_numpy(float) - dif[f"paper_reading_{name}"].to_numpy(float)
+        )
+        out[name] = float(np.mean([decay(e / tolerance) for e in errors]))
+    return out
+
+
+def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
+    """Table 3 laid out as printed (quantities down, columns across), paper | ours | score."""
+    columns = [c for c, _ in TABLE3_COLUMNS]
+    header = ["", *columns]
+    body = []
+    for label, _ in TABLE3_ROWS:
+        cells = [label]
+        for column in columns:
+            r = frame[(frame["column"] == column) & (frame["quantity"] == label)].iloc[0]
+            score = (
+                "calibration"
+                if r["role"] == "calibration"
+                else ("-" if r["score"] is None or pd.isna(r["score"]) else f"{r['score']:.2f}")
+            )
+            ours = (
+                f"{r['ours_mean']:.3f}"
+                if r["n_seeds"] == 1
+                else f"{r['ours_mean']:.3f} [{r['ours_min']:.3f}, {r['ours_max']:.3f}]"
+            )
+            cells.append(f"{r['paper']:g} / {ours} / {score}")
+        body.append(cells)
+    dif = frame[frame["quantity"] == "mean DIF"]
+    reading_b = ["mean DIF, reading B (paper)"] + [
+        f"{v:g}" for v in dif["paper_reading_B"].to_numpy(float)
+    ]
+    body.append(reading_b)
+    best = max(readings, key=readings.get)
+    lines = [
+        "# Table 3 recomputed: correlation between RMS values and DIF",
+        "",
+        "Each cell: the paper's value / ours (mean over seeds [seed range]) / the item's score"
+        " (`calibration`: the roughness level of the road stand-in was fitted to that cell, so"
+        " it is not scored).",
+        "",
+        markdown_table(header, body),
+        "",
+        "## The two readings of the 'mean of DIF' row",
+        "",
+        "The text extraction scattered that row; reading A (the catalogue's) assigns 1.150 /"
+        " 1.108 / 1.136 / 1.124 to 7 DOF / 8 DOF / short / medium, reading B (the printed order"
+        " rotated by one column) 1.136 / 1.124 / 1.150 / 1.108. Both satisfy every inequality"
+        " the text states.",
+        "",
+        markdown_table(
+            ["reading", "mean score of the six DIF cells"],
+            [[name, f"{score:.3f}"] for name, score in readings.items()],
+        ),
+        "",
+        f"The simulation agrees better with reading {best}"
+        + (
+            " (the scores are equal: the simulation cannot tell them apart)."
+            if len(set(readings.values())) == 1
+            else "."
+        ),
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def table4(table: pd.DataFrame) -> pd.DataFrame:
+    """Table 4: each vehicle motion's dominant frequency from the response PSDs (median and
+    interquartile range over every run of that vehicle) beside the paper's and beside the
+    eigen-analysis (damped natural frequency of the mode of that name)."""
+    rows = []
+    for vehicle, paper in TABLE4_PAPER.items():
+        runs = table[table["vehicle"] == vehicle]
+        if runs.empty:
+            continue
+        for label, dof in TABLE4_MOTIONS:
+            col = f"domfreq_hz.{dof}"
+            eig = f"vehicle_damped_freq_hz.{dof}"
+            if col not in runs or runs[col].isna().all():
+                continue
+            values = runs[col].to_numpy(float)
+            values = values[np.isfinite(values)]
+            rows.append(
+                {
+                    "vehicle": VEHICLE_LABEL[vehicle],
+                    "motion": label,
+                    "dof": dof,
+                    "paper_hz": paper.get(dof),
+                    "psd_median_hz": float(np.median(values)),
+                    "psd_q25_hz": float(np.percentile(values, 25)),
+                    "psd_q75_hz": float(np.percentile(values, 75)),
+                    "eigen_hz": float(runs[eig].iloc[0]) if eig in runs else float("nan"),
+                    "n_runs": int(values.size),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def table4_markdown(frame: pd.DataFrame) -> str:
+    body = []
+    for _, r in frame.iterrows():
+        paper = "-" if r["paper_hz"] is None or pd.isna(r["paper_hz"]) else f"{r['paper_hz']:g}"
+        body.append(
+            [
+                r["vehicle"],
+                r["motion"],
+                paper,
+                f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
+                f"{r['eigen_hz']:.2f}",
+            ]
+        )
+    return "\n".join(
+        [
+            "# Table 4 recomputed: typical dominant frequencies of vehicle motion [Hz]",
+            "",
+            "The caption says *typical dominant frequencies*: peaks of the response PSDs. Ours:"
+            " the PSD peak of each motion's acceleration over the evaluation window, median"
+            " [interquartile range] over every run of the parametric study on that truck, beside"
+            " the damped natural frequency of the mode of that name (eigen-analysis of Table 2).",
+            "",
+            markdown_table(
+                ["vehicle", "motion", "paper", "ours: response PSD peak", "ours: eigen-analysis"],
+                body,
+            ),
+            "",
+        ]
+    )
+
+
+S51_CELLS = (
+    ("7 DOF", "rigid surface", "S5.1.rms_mean_7dof_rigid_kN"),
+    ("7 DOF", "bridge", "S5.1.rms_mean_7dof_bridge_kN"),
+    ("8 DOF", "rigid surface", "S5.1.rms_mean_8dof_rigid_kN"),
+    ("8 DOF", "bridge", "S5.1.rms_mean_8dof_bridge_kN"),
+)
+
+
+def section51(catalogue: Mapping, table: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    for vehicle, surface, item_id in S51_CELLS:
+        item = catalogue[item_id]
+        mean, lo, hi, n = _stats(item_value(item, table))
+        rows.append(
+            {
+                "vehicle": vehicle,
+                "surface": surface,
+                "item": item_id,
+                "paper_kN": item.value,
+                "ours_mean_kN": mean,
+                "ours_min_kN": lo,
+                "ours_max_kN": hi,
+                "n_seeds": n,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def section51_markdown(frame: pd.DataFrame) -> str:
+    body = [
+        [
+            r["vehicle"],
+            r["surface"],
+            f"{r['paper_kN']:g}",
+            f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]",
+        ]
+        for _, r in frame.iterrows()
+    ]
+    return "\n".join(
+        [
+            "# Section 5.1: mean RMS of the dynamic wheel loads, rigid surface vs bridge [kN]",
+            "",
+            "The paper prints 0.6 / 0.62 (7 DOF) and 0.62 / 0.64 kN (8 DOF), rigid / bridge, and"
+            " concludes that the rigid-surface RMS is the larger: its numbers contradict its"
+            " conclusion. Both are scored, separately.",
+            "",
+            markdown_table(["vehicle", "surface", "paper", "ours (mean [seed range])"], body),
+            "",
+        ]
+    )
+
+
+def correlations(catalogue: Mapping, table: pd.DataFrame, frame3: pd.DataFrame) -> dict[str, float]:
+    """Every correlation coefficient of the study as ``corr.*`` metrics (seed means)."""
+    out = {}
+    for _, r in frame3[frame3["quantity"].str.contains("correlation")].iterrows():
+        stem, axle = r["item"].split(".")[1:3]
+        out[f"corr.table3.{stem}.{axle}_axle"] = float(r["ours_mean"])
+    for vehicle in ("tno_7dof", "dump_8dof"):
+        key = {"tno_7dof": "7dof", "dump_8dof": "8dof"}[vehicle]
+        try:
+            value = quantity(
+                "corr.rms_kN.rigid_vs_bridge",
+                table,
+                select(table, {"vehicle": vehicle}),
+                Channels(),
+            )
+            out[f"corr.rms_rigid_vs_bridge.{key}"] = float(value)
+        except QuantityError:
+            pass
+    bridge = table[table["surface"] == "bridge"]
+    if not bridge.empty:
+        from validate.cases.parametric.quantities import row_dif_mean, row_rms_all
+        from vbisim.signals import pearson
+
+        out["corr.dif_vs_rms.all_bridge_runs"] = pearson(
+            row_rms_all(bridge, Channels()).to_numpy(float),
+            row_dif_mean(bridge, Channels()).to_numpy(float),
+        )
+    return out
+
+
+def write_tables(catalogue, table, card, out_dir: Path) -> tuple[list[Path], dict[str, float]]:
+    """Write table3.{csv,md}, table4.{csv,md}, section5_1.{csv,md}; return files and metrics."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    files: list[Path] = []
+    metrics: dict[str, float] = {}
+    f3 = table3(catalogue, table, card)
+    readings = dif_reading_scores(f3)
+    f3.to_csv(out_dir / "table3.csv", index=False)
+    (out_dir / "table3.md").write_text(table3_markdown(f3, readings))
+    files += [out_dir / "table3.csv", out_dir / "table3.md"]
+    for name, score in readings.items():
+        metrics[f"reading.table3_dif.{name}"] = score
+    f4 = table4(table)
+    f4.to_csv(out_dir / "table4.csv", index=False)
+    (out_dir / "table4.md").write_text(table4_markdown(f4))
+    files += [out_dir / "table4.csv", out_dir / "table4.md"]
+    s51 = section51(catalogue, table)
+    s51.to_csv(out_dir / "section5_1.csv", index=False)
+    (out_dir / "section5_1.md").write_text(section51_markdown(s51))
+    files += [out_dir / "section5_1.csv", out_dir / "section5_1.md"]
+    for _, r in s51.iterrows():
+        key = f"s5_1.rms_mean_kN.{r['vehicle'].replace(' ', '').lower()}.{r['surface'].split()[0]}"
+        metrics[key] = float(r["ours_mean_kN"])
+    metrics.update(correlations(catalogue, table, f3))
+    return files, metrics

@@ -1,0 +1,437 @@
+"""Parallel, resumable execution of a case's simulations.
+
+Every simulation of a case is keyed by a hash of its resolved config (without the ``case``,
+``tracking`` and ``hydra`` nodes, which do not change what is simulated) and of the code
+version (:func:`code_version`: the package version and the source of ``vbisim`` and
+``validate``). Its files are written into ``<cache>/<key>/`` through a temporary directory
+that is renamed into place only when the simulation is complete, so an entry either exists
+whole or not at all. A case started again after an interrupt (Ctrl-C, a kill, a power loss)
+with the same config finds the entries that finished and runs only the rest; the reused
+entries give bit-identical summaries, so the scorecard is the same as from an uninterrupted
+run. The case's own ``sims/<key>`` folders link to the entries.
+
+Executors (``case.executor``):
+
+- ``local`` (default): ``case.n_jobs`` worker processes on this machine (default: every core
+  the process may use); ``n_jobs: 1`` runs in this process. Workers come from a fork server
+  that has imported the simulation code once, ignore SIGINT (the parent handles Ctrl-C and
+  ends them) and use one BLAS thread each.
+- ``dask``: the tasks go to a Dask distributed scheduler at ``case.dask_address``
+  (``tcp://host:8786``); the cache directory must be reachable by the workers under the same
+  path (a shared file system).
+
+Cache: ``case.cache_dir`` or ``<project root>/.vbisim_cache/sims``; ``case.resume: false``
+recomputes everything (and overwrites the entries).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import math
+import os
+import pickle
+import shutil
+import signal
+import sys
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+RECORD_FILE = "record.json"
+RESULT_FILE = "result.pkl"
+#: Config nodes that do not change what a simulation computes.
+NOT_HASHED = ("case", "tracking", "hydra")
+
+
+# ----------------------------------------------------------------------------- keys
+
+
+@lru_cache(maxsize=1)
+def code_version() -> str:
+    """A hash of the package version and of every ``.py`` file of vbisim and validate."""
+    import validate
+    import vbisim
+
+    digest = hashlib.sha256()
+    try:
+        from importlib.metadata import version
+
+        digest.update(version("vbisim").encode())
+    except Exception:  # noqa: BLE001 - an uninstalled source tree has no metadata
+        digest.update(b"unversioned")
+    for package in (vbisim, validate):
+        root = Path(package.__file__).resolve().parent
+        for path in sorted(root.rglob("*.py")):
+            digest.update(path.relative_to(root).as_posix().encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def _canonical(value: Any) -> Any:
+    if isinstance(value, Mapping):
+        return {str(k): _canonical(v) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))}
+    if isinstance(value, list | tuple):
+        return [_canonical(v) for v in value]
+    if isinstance(value, float):
+        return repr(value)  # exact, and NaN/inf survive
+    return value
+
+
+def simulation_hash(cfg: Mapping) -> str:
+    """The content key of one simulation: its resolved config and the code version."""
+    payload = {k: v for k, v in cfg.items() if k not in NOT_HASHED}
+    text = json.dumps(_canonical(payload), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(f"{code_version()}\n{text}".encode()).hexdigest()[:24]
+
+
+def default_cache_dir() -> Path:
+    """``<project root>/.vbisim_cache/sims`` (the project root as for the tracking store)."""
+    from validate.tracking import project_root
+
+    return project_root() / ".vbisim_cache" / "sims"
+
+
+# --------------------------------------------------------------------------- records
+
+
+@dataclass
+class RunRecord:
+    """What one simulation produced, as a case uses it.
+
+    The summary metrics are in memory; the full :class:`~vbisim.result.SimulationResult` is
+    loaded on first use of :attr:`result` (kept only for cases with ``case.keep_results``).
+    """
+
+    run_dir: Path
+    summary: dict
+    seconds: float
+    artifacts: list[Path]
+    reused: bool = False
+    models: Any = None
+    _result: Any = field(default=None, repr=False)
+
+    @property
+    def result(self):
+        if self._result is None:
+            path = self.run_dir / RESULT_FILE
+            if not path.is_file():
+                raise RuntimeError(
+                    f"{self.run_dir}: the full result was not kept (case.keep_results: false); "
+                    "this case's items and plots must use summary metrics"
+                )
+            with open(path, "rb") as handle:
+                self._result = pickle.load(handle)
+        return self._result
+
+
+def _summary_from_json(path: Path) -> dict:
+    raw = json.loads(path.read_text())
+    return {k: (float("nan") if v is None else v) for k, v in raw.items()}
+
+
+def load_record(entry: Path) -> RunRecord | None:
+    """The finished entry ``entry`` as a record, or None if it is absent or incomplete."""
+    meta_path = entry / RECORD_FILE
+    if not meta_path.is_file():
+        return None
+    try:
+        meta = json.loads(meta_path.read_text())
+        summary = _summary_from_json(entry / "summary.json")
+    except (OSError, ValueError):
+        return None
+    artifacts = [entry / name for name in meta.get("artifacts", []) if (entry / name).exists()]
+    return RunRecord(entry, summary, float(meta.get("seconds", 0.0)), artifacts, reused=True)
+
+
+# --------------------------------------------------------------------------- the work
+
+
+def simulate_entry(cfg: Mapping, entry: str, keep_result: bool) -> dict:
+    """Run one simulation into the cache entry ``entry`` (atomically); return its record.
+
+    Runs in a worker process (or in the parent for ``n_jobs: 1``). The files are written into
+    ``<entry>.tmp-<pid>`` and that folder is renamed to ``entry`` when complete.
+    """
+    from validate.run import simulate_config
+
+    target = Path(entry)
+    tmp = target.with_name(f"{target.name}.tmp-{os.getpid()}")
+    shutil.rmtree(tmp, ignore_errors=True)
+    out = simulate_config(cfg, tmp, make_plots=False)
+    if keep_result:
+        with open(tmp / RESULT_FILE, "wb") as handle:
+            pickle.dump(out.result, handle, protocol=pickle.HIGHEST_PROTOCOL)
+    names = [p.relative_to(tmp).as_posix() for p in out.artifacts]
+    meta = {"seconds": out.seconds, "artifacts": names, "code_version": code_version()}
+    (tmp / RECORD_FILE).write_text(json.dumps(meta))
+    if target.exists():  # an older entry (resume off) or a twin finished first
+        shutil.rmtree(target, ignore_errors=True)
+    try:
+        tmp.replace(target)
+    except OSError:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return meta
+
+
+def _worker_init() -> None:
+    """Workers leave Ctrl-C to the parent (which ends them) and use one BLAS thread."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    with contextlib.suppress(Exception):
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(1)
+
+
+def available_cores() -> int:
+    """Cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def resolve_n_jobs(n_jobs) -> int:
+    """``case.n_jobs``: None / 0 / "all" = every available core; a negative n = all but |n|-1."""
+    cores = available_cores()
+    if n_jobs in (None, 0, "all"):
+        return cores
+    n = int(n_jobs)
+    return max(1, cores + 1 + n) if n < 0 else n
+
+
+def _fmt_seconds(s: float) -> str:
+    if not math.isfinite(s):
+        return "?"
+    s = int(round(s))
+    return f"{s // 60}m{s % 60:02d}s" if s >= 60 else f"{s}s"
+
+
+class Progress:
+    """One line per finished simulation, with elapsed time and an ETA from the fresh runs."""
+
+    def __init__(self, total: int, reused: int, stream=sys.stderr):
+        self.total, self.reused, self.stream = total, reused, stream
+        self.done = reused
+        self.fresh = 0
+        self.t0 = time.perf_counter()
+
+    def line(self, key: str, seconds: float) -> str:
+        self.done += 1
+        self.fresh += 1
+        elapsed = time.perf_counter() - self.t0
+        remaining = self.total - self.done
+        eta = elapsed / self.fresh * remaining if self.fresh else math.inf
+        reused = f", {self.reused} reused" if self.reused else ""
+        return (
+            f"[{self.done}/{self.total}] {key} done in {seconds:.2f} s "
+            f"(elapsed {_fmt_seconds(elapsed)}, ETA {_fmt_seconds(eta)}{reused})"
+        )
+
+    def report(self, key: str, seconds: float) -> None:
+        print(self.line(key, seconds), file=self.stream, flush=True)
+
+
+@dataclass
+class Plan:
+    """Where each simulation's entry lives and which are already done."""
+
+    entries: list[Path]
+    records: list[RunRecord | None]
+
+    @property
+    def n_reused(self) -> int:
+        return sum(r is not None for r in self.records)
+
+
+def plan_entries(sims: Sequence, cache_dir: Path, resume: bool = True) -> Plan:
+    entries, records = [], []
+    for sim in sims:
+        entry = cache_dir / simulation_hash(sim.cfg)
+        entries.append(entry)
+        records.append(load_record(entry) if resume else None)
+    return Plan(entries, records)
+
+
+def _link(run_dir: Path, entry: Path) -> Path:
+    """``run_dir`` -> ``entry`` as a symbolic link (a copy where links are not possible)."""
+    run_dir.parent.mkdir(parents=True, exist_ok=True)
+    if run_dir.is_symlink() or run_dir.is_file():
+        run_dir.unlink()
+    elif run_dir.is_dir():
+        shutil.rmtree(run_dir)
+    try:
+        run_dir.symlink_to(entry.resolve(), target_is_directory=True)
+    except OSError:
+        shutil.copytree(entry, run_dir)
+    return run_dir
+
+
+def run_simulations(
+    sims: Sequence,
+    sims_dir: Path,
+    on_done: Callable | None = None,
+    n_jobs=None,
+    resume: bool = True,
+    cache_dir: Path | None = None,
+    keep_results: bool = True,
+    executor: str = "local",
+    dask_address: str | None = None,
+    stream=sys.stderr,
+) -> list[RunRecord]:
+    """Run (or reuse) every simulation of ``sims``; return their records in plan order.
+
+    ``on_done(sim, record)`` is called in the parent for each simulation as it finishes
+    (reused ones first). Progress goes to ``stream``, one line per finished simulation.
+    """
+    cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    cache.mkdir(parents=True, exist_ok=True)
+    plan = plan_entries(sims, cache, resume)
+    records: list[RunRecord | None] = list(plan.records)
+    todo = [i for i, r in enumerate(records) if r is None]
+    jobs = resolve_n_jobs(n_jobs)
+    where = f"{min(jobs, len(todo))} worker(s)" if executor == "local" else f"dask {dask_address}"
+    print(
+        f"{len(sims)} simulations: {plan.n_reused} reused from {cache}, {len(todo)} to run "
+        f"on {where}",
+        file=stream,
+        flush=True,
+    )
+
+    def finish(i: int, record: RunRecord) -> None:
+        record.models = getattr(sims[i], "models", None)
+        records[i] = record
+        _link(Path(sims_dir) / sims[i].key, plan.entries[i])
+        record.run_dir = Path(sims_dir) / sims[i].key
+        record.artifacts = [
+            record.run_dir / p.relative_to(plan.entries[i]) for p in record.artifacts
+        ]
+        if on_done is not None:
+            on_done(sims[i], record)
+
+    for i, record in enumerate(records):
+        if record is not None:
+            finish(i, record)
+
+    progress = Progress(len(sims), plan.n_reused, stream)
+
+    def collect(i: int) -> None:
+        record = load_record(plan.entries[i])
+        if record is None:
+            raise RuntimeError(
+                f"simulation {sims[i].key}: its entry {plan.entries[i]} is incomplete"
+            )
+        record.reused = False
+        finish(i, record)
+        progress.report(sims[i].key, record.seconds)
+
+    if not todo:
+        return records
+    # Identical simulations (the same content key) run once; the others reuse the entry.
+    first: dict[Path, int] = {}
+    twins: dict[int, list[int]] = {}
+    for i in todo:
+        if plan.entries[i] in first:
+            twins.setdefault(first[plan.entries[i]], []).append(i)
+        else:
+            first[plan.entries[i]] = i
+    todo = list(first.values())
+    if twins:
+        done_one = collect
+
+        def collect(i: int) -> None:  # noqa: F811 - the same, plus the duplicates
+            done_one(i)
+            for j in twins.get(i, ()):
+                done_one(j)
+
+    if executor == "dask":
+        _run_dask(sims, plan, todo, keep_results, dask_address, collect)
+    elif executor != "local":
+        raise ValueError(f"case.executor must be local or dask, got {executor!r}")
+    elif jobs == 1 or len(todo) == 1:
+        for i in todo:
+            simulate_entry(sims[i].cfg, str(plan.entries[i]), keep_results)
+            collect(i)
+    else:
+        _run_pool(sims, plan, todo, keep_results, min(jobs, len(todo)), collect)
+    return records
+
+
+def _pool(n_workers: int):
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    ctx = mp.get_context("forkserver")
+    # The fork server imports the simulation code once; every worker forks from it warm.
+    ctx.set_forkserver_preload(["validate.run", "validate.cases.runner"])
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    return ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_worker_init)
+
+
+def _terminate(executor) -> None:
+    """End a pool's workers now. ``ProcessPoolExecutor`` has no public way to stop running
+    tasks before Python 3.14's ``terminate_workers``, so its process table is used."""
+    processes = list((getattr(executor, "_processes", None) or {}).values())
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.terminate()
+    executor.shutdown(wait=False, cancel_futures=True)
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.join(timeout=5)
+
+
+def _run_pool(sims, plan, todo, keep_results, n_workers, collect) -> None:
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    executor = _pool(n_workers)
+    try:
+        pending = {
+            executor.submit(simulate_entry, sims[i].cfg, str(plan.entries[i]), keep_results): i
+            for i in todo
+        }
+        while pending:
+            done, _ = wait(pending, timeout=1.0, return_when=FIRST_COMPLETED)
+            for future in done:
+                i = pending.pop(future)
+                future.result()  # a worker's exception surfaces here
+                collect(i)
+    except BaseException:
+        _terminate(executor)
+        raise
+    executor.shutdown(wait=True)
+
+
+def _run_dask(sims, plan, todo, keep_results, address, collect) -> None:
+    try:
+        from distributed import Client, as_completed
+    except ImportError as exc:  # pragma: no cover - depends on the install
+        raise RuntimeError(
+            "case.executor=dask needs the distributed package: pip install 'vbisim[cluster]'"
+        ) from exc
+    if not address:
+        raise ValueError("case.executor=dask needs case.dask_address (tcp://host:port)")
+    with Client(address, timeout=10) as client:
+        futures = {}
+        for i in todo:
+            fut = client.submit(
+                simulate_entry,
+                sims[i].cfg,
+                str(plan.entries[i]),
+                keep_results,
+                pure=False,
+                key=f"vbisim-{plan.entries[i].name}",
+            )
+            futures[fut] = i
+        try:
+            for fut in as_completed(list(futures)):
+                fut.result()
+                collect(futures[fut])
+        except BaseException:
+            client.cancel(list(futures))
+            raise

@@ -1,0 +1,100 @@
+"""Spectra of one crossing: the PSDs behind the paper's Figs. 24-29 and the band metrics of
+Section 5.4.
+
+Channels and windows are those of :func:`vbisim.result.summary_metrics`: the dynamic wheel
+load ``P - P_static`` of each wheel over the time its contact point is in the evaluation
+window [kN], and the dynamic midspan deflection of each girder (total minus the static
+response under the same loads at the same positions) over the vehicle window [mm]. PSDs are
+one-sided Welch estimates (:func:`vbisim.signals.psd`), in kN^2/Hz and mm^2/Hz.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from vbisim import signals
+
+#: Section 5.4's parallel-hop band ("peaks ... near 14 Hz"): 11-16 Hz covers both trucks'
+#: front and rear hop and tramp modes of Table 4's 7-DOF column (11.8-14.5 Hz).
+HOP_BAND_HZ = (11.0, 16.0)
+
+
+def channels(result) -> dict[str, np.ndarray]:
+    """``{"P_<wheel>": kN, "w_<girder>": mm}`` dynamic signals over their windows."""
+    out: dict[str, np.ndarray] = {}
+    for wid in result.wheel_ids:
+        mask = result.wheel_window(wid)
+        out[f"P_{wid}"] = result.dynamic_load_N(wid)[mask] / 1e3
+    if result.response_w_m is not None and result.static_response_w_m is not None:
+        vmask = result.vehicle_window()
+        for r, rid in enumerate(result.response_ids):
+            dyn = result.response_w_m[vmask, r] - result.static_response_w_m[vmask, r]
+            out[f"w_{rid}"] = dyn * 1e3
+    return out
+
+
+def channel_psds(result) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """``({channel: f [Hz]}, {channel: PSD})`` of every channel of :func:`channels` (channels
+    that are constant or too short are left out)."""
+    freqs, psds = {}, {}
+    for name, x in channels(result).items():
+        if x.size < 8 or np.ptp(x) == 0:
+            continue
+        spectrum = signals.psd(x, result.fs_hz)
+        freqs[name], psds[name] = np.asarray(spectrum.freq_hz), np.asarray(spectrum.psd)
+    return freqs, psds
+
+
+def band_fraction(f: np.ndarray, p: np.ndarray, lo_hz: float, hi_hz: float) -> float:
+    """Share of a PSD's power between ``lo_hz`` and ``hi_hz`` [-] (rectangle rule on its bins)."""
+    total = float(np.sum(p))
+    if total <= 0:
+        return float("nan")
+    band = (f >= lo_hz) & (f <= hi_hz)
+    return float(np.sum(p[band]) / total)
+
+
+def spectral_metrics(result) -> dict[str, float]:
+    """Band metrics of Section 5.4 per channel.
+
+    ``ms_kN2.<wheel>`` mean square of the dynamic wheel load (its PSD's area) [kN^2];
+    ``ms_w_mm2.<girder>`` mean square of the dynamic midspan deflection [mm^2];
+    ``hop_frac.<wheel|girder>`` share of the PSD's power in :data:`HOP_BAND_HZ` [-].
+    """
+    out: dict[str, float] = {}
+    data = channels(result)
+    freqs, psds = channel_psds(result)
+    for name, x in data.items():
+        kind, cid = name.split("_", 1)
+        key = f"ms_kN2.{cid}" if kind == "P" else f"ms_w_mm2.{cid}"
+        out[key] = float(np.mean(x**2)) if x.size else float("nan")
+        if name in psds:
+            out[f"hop_frac.{cid}"] = band_fraction(freqs[name], psds[name], *HOP_BAND_HZ)
+        else:
+            out[f"hop_frac.{cid}"] = float("nan")
+    return out
+
+
+def write_psds(result, path: Path, f_max_hz: float = 30.0) -> Path:
+    """``psd.npz`` of every channel up to ``f_max_hz`` [Hz] (float32): arrays ``f_<ch>`` and
+    ``psd_<ch>`` (kN^2/Hz for ``P_<wheel>``, mm^2/Hz for ``w_<girder>``)."""
+    freqs, psds = channel_psds(result)
+    arrays = {}
+    for name in psds:
+        keep = freqs[name] <= f_max_hz
+        arrays[f"f_{name}"] = freqs[name][keep].astype(np.float32)
+        arrays[f"psd_{name}"] = psds[name][keep].astype(np.float32)
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp.npz")
+    np.savez_compressed(tmp, **arrays)
+    tmp.replace(path)
+    return path
+
+
+def read_psds(path: Path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """``{channel: (f, psd)}`` from a file of :func:`write_psds`."""
+    with np.load(path) as data:
+        names = [k[2:] for k in data.files if k.startswith("f_")]
+        return {n: (data[f"f_{n}"].astype(float), data[f"psd_{n}"].astype(float)) for n in names}

@@ -1,0 +1,214 @@
+"""The parallel, resumable case runner (validate.cases.runner; issue 8 "Parallel, resumable
+case runner", issue 10 "Cases resume")."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_module
+from omegaconf import OmegaConf
+
+from validate import schema
+from validate.cases import runner
+from validate.cases.sweep import build_all, plan_sweep, run_sweep
+
+
+def composed(*overrides: str) -> dict:
+    schema.register()
+    with initialize_config_module("validate.conf", version_base="1.3"):
+        cfg = compose("config", overrides=list(overrides))
+    plain = OmegaConf.to_container(cfg, resolve=True)
+    plain.pop("hydra", None)
+    return plain
+
+
+#: A small case: a quarter car on a sine road, three speeds x two seeds of an ISO road.
+SMALL = (
+    "vehicle=quarter_car",
+    "road=iso8608",
+    "road.iso_class=B",
+    "scenario.approach_m=5",
+    "scenario.run_m=20",
+    "tracking=off",
+    "+case.name=small",
+    "+case.speeds_kmh=[40,60,80]",
+    "+case.seeds=[1,2]",
+)
+
+
+@pytest.fixture
+def small_sims():
+    sims = plan_sweep(composed(*SMALL))
+    build_all(sims)
+    return sims
+
+
+def test_hash_depends_on_what_is_simulated_only():
+    base = composed(*SMALL)
+    key = runner.simulation_hash(base)
+    assert key == runner.simulation_hash(composed(*SMALL))  # deterministic
+    other = composed(*SMALL[:-1], "+case.seeds=[7]", "tracking.uri=sqlite:////tmp/x.db")
+    other_case = {k: v for k, v in other.items()}
+    assert runner.simulation_hash(other_case) == key  # case and tracking do not count
+    faster = composed(*SMALL, "speed_kmh=61")
+    assert runner.simulation_hash(faster) != key
+    seeded = composed(*SMALL, "road.seed=3")
+    assert runner.simulation_hash(seeded) != key
+
+
+def test_seeds_survive_run_presets():
+    """A run's presets replace whole groups: the case's seed is applied after them."""
+    cfg = composed(
+        *SMALL,
+        "+case.runs=[{name: a, presets: {road: scr}}]",
+    )
+    sims = plan_sweep(cfg)
+    assert sorted({s.cfg["road"]["seed"] for s in sims}) == [1, 2]
+    assert len({runner.simulation_hash(s.cfg) for s in sims}) == len(sims)
+
+
+def test_rigid_twins_pair_each_bridge_run(tmp_path):
+    cfg = composed(
+        "vehicle=quarter_car",
+        "bridge=simple_beam",
+        "road=iso8608",
+        "tracking=off",
+        "+case.name=pairs",
+        "+case.speeds_kmh=[40]",
+        "+case.seeds=[1]",
+        "+case.rigid_twins=true",
+    )
+    sims = plan_sweep(cfg)
+    assert [s.key for s in sims] == ["v40_s1-B", "v40_s1-R"]
+    bridge_run, rigid_run = sims
+    assert rigid_run.cfg["bridge"]["model"] == "rigid"
+    assert rigid_run.cfg["scenario"]["run_m"] == bridge_run.cfg["bridge"]["span_m"]
+    assert rigid_run.cfg["road"] == bridge_run.cfg["road"]
+    assert rigid_run.labels["span"] == bridge_run.labels["span"] == "simple_beam"
+    assert (bridge_run.labels["surface"], rigid_run.labels["surface"]) == ("bridge", "rigid")
+
+
+@pytest.mark.parametrize("n_jobs", [1, 2])
+def test_second_run_reuses_everything_and_gives_the_same_summaries(tmp_path, small_sims, n_jobs):
+    cache = tmp_path / "cache"
+    case = {"n_jobs": n_jobs, "cache_dir": str(cache), "keep_results": True}
+    seen = []
+    first = run_sweep(small_sims, tmp_path / "a", case=case, on_done=lambda s, o: seen.append(s.key))
+    assert sorted(seen) == sorted(s.key for s in small_sims)
+    assert not any(o.reused for o in first.outputs)
+    second = run_sweep(small_sims, tmp_path / "b", case=case)
+    assert all(o.reused for o in second.outputs)
+    for a, b in zip(first.outputs, second.outputs, strict=True):
+        assert json.dumps(a.summary, sort_keys=True) == json.dumps(b.summary, sort_keys=True)
+        assert (a.result.wheel_load_N == b.result.wheel_load_N).all()
+    # the case's own folders link to the entries and hold the contract files
+    run_dir = tmp_path / "b" / small_sims[0].key
+    assert (run_dir / "summary.json").is_file() and (run_dir / "timeseries.parquet").is_file()
+    # in plan order, whatever the completion order
+    assert [o.run_dir.name for o in second.outputs] == [s.key for s in small_sims]
+
+
+def test_incomplete_entries_are_recomputed(tmp_path, small_sims):
+    cache = tmp_path / "cache"
+    case = {"n_jobs": 1, "cache_dir": str(cache)}
+    run_sweep(small_sims[:2], tmp_path / "a", case=case)
+    entries = sorted(p for p in cache.iterdir())
+    # a power loss mid-write: an entry without its record, and a stray temporary folder
+    (entries[0] / runner.RECORD_FILE).unlink()
+    (cache / f"{entries[1].name}.tmp-999").mkdir()
+    again = run_sweep(small_sims[:2], tmp_path / "b", case=case)
+    reused = {o.run_dir.name: o.reused for o in again.outputs}
+    assert sorted(reused.values()) == [False, True]
+
+
+def test_resume_off_recomputes(tmp_path, small_sims):
+    case = {"n_jobs": 1, "cache_dir": str(tmp_path / "cache")}
+    run_sweep(small_sims[:1], tmp_path / "a", case=case)
+    again = run_sweep(small_sims[:1], tmp_path / "b", case={**case, "resume": False})
+    assert not again.outputs[0].reused
+
+
+def test_summary_only_records_say_why_there_is_no_result(tmp_path, small_sims):
+    case = {"n_jobs": 1, "cache_dir": str(tmp_path / "cache"), "keep_results": False}
+    out = run_sweep(small_sims[:1], tmp_path / "a", case=case).outputs[0]
+    with pytest.raises(RuntimeError, match="keep_results"):
+        out.result  # noqa: B018
+
+
+def test_n_jobs_resolution():
+    cores = runner.available_cores()
+    assert runner.resolve_n_jobs(None) == cores == runner.resolve_n_jobs(0)
+    assert runner.resolve_n_jobs(1) == 1
+    assert runner.resolve_n_jobs(-1) == cores
+
+
+def test_progress_lines_count_and_estimate():
+    lines = []
+
+    class Sink:
+        def write(self, text):
+            lines.append(text)
+
+        def flush(self):
+            pass
+
+    progress = runner.Progress(total=4, reused=2, stream=Sink())
+    progress.report("a", 0.5)
+    text = "".join(lines)
+    assert text.startswith("[3/4] a done in 0.50 s") and "ETA" in text and "2 reused" in text
+
+
+@pytest.mark.slow
+def test_interrupted_case_resumes_with_the_same_scorecard(tmp_path):
+    """Ctrl-C half way through +case=tno, then the same command again: the finished
+    simulations are reused and the scorecard equals an uninterrupted run's."""
+    env = {**os.environ, "VBISIM_ROOT": str(tmp_path)}
+    env.pop("HYDRA_FULL_ERROR", None)
+
+    def cmd(out):
+        return [sys.executable, "-m", "validate", "+case=tno", "tracking=off", "case.n_jobs=2",
+                f"hydra.run.dir={out}"]
+
+    proc = subprocess.Popen(
+        cmd(tmp_path / "first"), cwd=tmp_path, env=env, stderr=subprocess.PIPE, text=True
+    )
+    done = 0
+    deadline = time.monotonic() + 600
+    while done < 6 and time.monotonic() < deadline:
+        line = proc.stderr.readline()
+        if not line:
+            break
+        done += " done in " in line
+    proc.send_signal(signal.SIGINT)
+    proc.communicate(timeout=120)
+    assert proc.returncode != 0
+    again = subprocess.run(
+        cmd(tmp_path / "second"), cwd=tmp_path, env=env, capture_output=True, text=True, timeout=900
+    )
+    assert again.returncode == 0, again.stderr[-3000:]
+    reused = int(again.stderr.split(" reused from ")[0].rsplit(":", 1)[1])
+    assert reused >= 6
+    fresh = subprocess.run(
+        [*cmd(tmp_path / "third")[:-1], "case.resume=false", f"hydra.run.dir={tmp_path / 'third'}"],
+        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=900,
+    )
+    assert fresh.returncode == 0
+    for name in ("scorecard.csv", "sweep_summary.csv"):
+        a = (tmp_path / "second" / name).read_text()
+        b = (tmp_path / "third" / name).read_text()
+        if name == "sweep_summary.csv":  # wall-clock seconds differ; everything else may not
+            import pandas as pd
+
+            fa = pd.read_csv(tmp_path / "second" / name).drop(columns="seconds")
+            fb = pd.read_csv(tmp_path / "third" / name).drop(columns="seconds")
+            pd.testing.assert_frame_equal(fa, fb)
+        else:
+            assert a == b
+    assert Path(tmp_path / "second" / "scorecard.txt").is_file()
