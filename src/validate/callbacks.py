@@ -1,4 +1,4 @@
-"""Hydra callback that gives a multirun sweep one MLflow parent run (DESIGN section 5).
+"""Hydra callback that gives a multirun sweep one MLflow parent run (docs/architecture.md).
 
 Registered under ``hydra.callbacks`` in ``conf/config.yaml``::
 
@@ -48,7 +48,7 @@ from validate import tracking
 SWEEP_FILE = ".mlflow_sweep.json"
 JOBS_DIR = ".sweep_jobs"
 SUMMARY_FILE = "sweep_summary.csv"
-#: Metric families summarised over a sweep (DESIGN section 5 metric keys).
+#: Metric families summarised over a sweep (metric keys of docs/architecture.md, File contract).
 DEFAULT_SUMMARY_PREFIXES = ("rms_kN.", "static_kN.", "dif.", "domfreq_hz.", "score.")
 BASIC_SWEEPER = "hydra._internal.core_plugins.basic_sweeper.BasicSweeper"
 

@@ -2,7 +2,8 @@
 
 The catalogue (``validation/items/*.yaml``) holds one :class:`ReferenceItem` per numeric
 statement of Kawatani & Kim (2001): Tables 2-4, the numbers and stated trends of the text, and
-one item per figure panel whose curves were lost with the figures (DESIGN section 6). Figure
+one item per figure panel whose curves were lost with the figures (docs/architecture.md,
+Validation). Figure
 items carry no value; they point at a WebPlotDigitizer CSV export expected under
 ``validation/reference/digitised/`` (see the README there).
 
@@ -804,7 +805,8 @@ def parse_case_label(label: str) -> dict[str, Any]:
     Returns ``vehicle``, ``road``, ``bridge`` (``rigid`` for ``-R``), ``run_m`` [m] (the span
     length used as running distance), and ``wheel`` or ``girder_class``.
     The paper expands ``RRL`` as "Rear axle's Rear Right wheel"; the letters (and the FL/FR/RL/
-    RR pattern) say rear-rear-left, which is what this returns (DESIGN section 3 wheel ids).
+    RR pattern) say rear-rear-left, which is what this returns (docs/architecture.md,
+    Conventions: wheel ids).
     """
     match = _LABEL.match(label.strip().upper())
     if match is None:

@@ -32,7 +32,8 @@ class RunOutput:
 
 
 def run_summary(models: Models, result: SimulationResult) -> dict:
-    """summary.json: DESIGN section 5 metrics plus the vehicle's and bridge's frequencies."""
+    """summary.json: the run's metrics plus the vehicle's and bridge's frequencies (metric keys in
+    docs/architecture.md, File contract)."""
     summary = summary_metrics(result)
     summary.update(models.modes.metrics())
     if models.bridge is not None:

@@ -1,4 +1,6 @@
-"""Simulation results, their summary metrics and the run-directory files (DESIGN section 5).
+"""Simulation results, their summary metrics and the run-directory files.
+
+File names, columns and metric keys: docs/architecture.md, File contract.
 
 A :class:`SimulationResult` holds named SI histories. :meth:`SimulationResult.to_frame`
 gives the ``timeseries.parquet`` table; :func:`summary_metrics` the scalar metrics of
@@ -131,7 +133,7 @@ class SimulationResult:
 
     # -- export ----------------------------------------------------------------------------
     def to_frame(self) -> pd.DataFrame:
-        """The DESIGN section 5 time-series table."""
+        """The ``timeseries.parquet`` table (docs/architecture.md, File contract)."""
         cols: dict[str, np.ndarray] = {"t_s": self.t_s, "x_m": self.x_m}
         for w, wid in enumerate(self.wheel_ids):
             cols[f"P_{wid}_N"] = self.wheel_load_N[:, w]
@@ -157,7 +159,7 @@ class SimulationResult:
 def summary_metrics(
     result: SimulationResult, fmin_hz: float = 0.0, fmax_hz: float | None = None
 ) -> dict[str, float]:
-    """Scalar metrics of one run (DESIGN section 5 keys).
+    """Scalar metrics of one run (keys of docs/architecture.md, File contract).
 
     ``static_kN.<wheel>`` and ``static_kN.total``; per wheel over its window
     ``rms_kN.<wheel>`` (RMS of P - P_static), ``dlc.<wheel>`` (dynamic load coefficient

@@ -1,4 +1,4 @@
-"""Signal metrics of response histories (DESIGN section 4, "Metrics").
+"""Signal metrics of response histories (docs/architecture.md, Metrics).
 
 - :func:`rms` and :func:`dynamic_rms`: RMS of the dynamic wheel load ``P(t) - P_static``.
 - :func:`psd`: Welch power spectral density. Units flow as in ``scipy.signal.welch``: the

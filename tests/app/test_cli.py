@@ -22,7 +22,7 @@ BAD_INPUT = [
 
 
 def test_single_run_writes_the_design_files(project):
-    """DESIGN section 5: the single-run command and its output directory."""
+    """docs/architecture.md, File contract: the single-run command and its output directory."""
     run_dir = project / "run"
     proc = run_validate(
         project,

@@ -1,4 +1,4 @@
-"""make_profile: every road type from a parameter mapping, with DESIGN section 5's keys."""
+"""make_profile: every road type from a parameter mapping, with the documented config keys."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Coupled bridge-vehicle solver: closed-form and peer benchmarks (DESIGN section 7)."""
+"""Coupled bridge-vehicle solver: closed-form and peer benchmarks (docs/architecture.md)."""
 
 import warnings
 from pathlib import Path
@@ -24,7 +24,7 @@ PEERS = (
     / "vbi2d"
 )
 
-# VBI-2D verification beam (DESIGN section 7).
+# VBI-2D verification beam (docs/architecture.md, Verification benchmarks).
 L, E, I, MBAR = 25.0, 3.5e10, 1.3901, 18358.0
 
 

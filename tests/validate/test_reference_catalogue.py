@@ -1,5 +1,6 @@
-"""The reference catalogue: it loads, every item is well formed, it agrees with DESIGN's
-independent transcription of the paper's tables, and validation/README.md agrees with it."""
+"""The reference catalogue: it loads, every item is well formed, it agrees with the
+independent transcription of the paper's tables in docs/architecture.md, and validation/README.md
+agrees with it."""
 
 from __future__ import annotations
 
@@ -83,8 +84,8 @@ def test_calibration_items_are_exactly_the_declared_ones(catalogue):
         assert len(fitted) == 1, road
 
 
-# DESIGN section 4 transcribes Table 2 independently of this catalogue (SI units there).
-DESIGN_TABLE2 = {
+# docs/architecture.md (Models) transcribes Table 2 independently of this catalogue (in SI).
+TABLE2_SI = {
     "tno_7dof": {
         "m_v11": 14790, "m_v12": 650, "m_v22": 1070,
         "K_v111": 4760, "K_v211": 1820, "K_v121": 1390, "K_v221": 1170,
@@ -103,10 +104,10 @@ DESIGN_TABLE2 = {
 }  # fmt: skip
 
 
-@pytest.mark.parametrize("vehicle", sorted(DESIGN_TABLE2))
+@pytest.mark.parametrize("vehicle", sorted(TABLE2_SI))
 def test_table2_items_agree_with_design_transcription(catalogue, vehicle):
     tag = "7dof" if vehicle == "tno_7dof" else "8dof"
-    for symbol, value in DESIGN_TABLE2[vehicle].items():
+    for symbol, value in TABLE2_SI[vehicle].items():
         item = catalogue[f"T2.{tag}.{symbol}"]
         assert item.matches(vehicle=vehicle)
         # exact: both are transcriptions of the same printed digits
@@ -116,8 +117,9 @@ def test_table2_items_agree_with_design_transcription(catalogue, vehicle):
         assert catalogue[f"T2.{tag}.{left}"].value == catalogue[f"T2.{tag}.{right}"].value
 
 
-# DESIGN section 6's reading of Table 3: (corr front, rms front, corr rear, rms rear, mean DIF).
-DESIGN_TABLE3 = {
+# The reading of Table 3 in docs/architecture.md (Validation):
+# (corr front, rms front, corr rear, rms rear, mean DIF).
+TABLE3_READING = {
     "scr": (0.418, 0.135, 0.587, 0.180, 1.060),
     "uer": (0.651, 0.775, 0.692, 1.330, 1.202),
     "7dof": (0.832, 0.370, 0.870, 0.831, 1.150),
@@ -128,7 +130,7 @@ DESIGN_TABLE3 = {
 
 
 def test_table3_items_agree_with_design_reading(catalogue):
-    for column, (r_front, rms_front, r_rear, rms_rear, dif) in DESIGN_TABLE3.items():
+    for column, (r_front, rms_front, r_rear, rms_rear, dif) in TABLE3_READING.items():
         assert catalogue[f"T3.{column}.front.corr_rms_dif"].value == r_front
         assert catalogue[f"T3.{column}.front.rms_mean_kN"].value == rms_front
         assert catalogue[f"T3.{column}.rear.corr_rms_dif"].value == r_rear
@@ -200,7 +202,7 @@ def test_select_by_conditions(catalogue):
 
 
 def test_quantities_use_known_families(catalogue):
-    # DESIGN section 5 metric families; every other family must be defined in the README.
+    # metric families of docs/architecture.md (File contract); any other must be in the README.
     design = {"rms_kN", "static_kN", "dif", "domfreq_hz", "vehicle_freq_hz", "bridge_freq_hz"}
     readme = (catalogue_dir() / "README.md").read_text()
     derived = readme[readme.index("### Derived quantities") : readme.index("## How the paper")]

@@ -52,7 +52,7 @@ def test_truck_modes_are_labelled_once_each(preset, request):
 
 
 def test_tno_body_damping_is_light(tno_params):
-    """DESIGN section 4: the 7-DOF body modes as printed have about 0.3 % damping."""
+    """docs/architecture.md, Models: the 7-DOF body modes as printed have about 0.3 % damping."""
     modes = vehicle_modes(build_vehicle(tno_params)).by_label()
     for lab in ("bounce", "roll", "pitch"):
         assert 0.002 < modes[lab]["damping_ratio"] < 0.004, lab

@@ -4,7 +4,7 @@ A case runs its simulations (:mod:`validate.cases.sweep`), forms the simulated v
 reference item it scores (:mod:`validate.cases.extract`), builds the scorecard
 (:mod:`validate.scoring`), checks the acceptance gates and writes/logs everything:
 
-``<run dir>/sims/<key>/``  one run directory per simulation (DESIGN section 5 files)
+``<run dir>/sims/<key>/``  one run directory per simulation (docs/architecture.md, File contract)
 ``<run dir>/scorecard.{txt,md,csv}``, ``junit.xml``, ``sweep_summary.csv``, ``plots/*.png``
 
 Tracking: one parent run per case invocation in the experiment named after the case, a child

@@ -1,5 +1,5 @@
 # python -m validate: one simulation by default; +case=NAME runs a validation case.
-# Config keys are SI unless the name says otherwise (DESIGN section 5).
+# Config keys are SI unless the name says otherwise (docs/architecture.md, File contract).
 defaults:
   - config_schema
   - vehicle: tno_7dof

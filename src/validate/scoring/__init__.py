@@ -1,4 +1,4 @@
-"""Scoring engine of the validation suite (DESIGN section 6; formulas in docs/validation.md).
+"""Scoring engine of the validation suite (docs/architecture.md; formulas in docs/validation.md).
 
 - :mod:`validate.scoring.functions`: scalar (relative error), seed-spread, range, range-set,
   trend and comparison scores, each in [0, 1].

@@ -5,7 +5,7 @@ damping, and the mode-shape field on the deck from which the deflection under a 
 (Eq. 17, ``w = Psi^T Phi a``) and the modal force of a wheel load (Eqs. 1, 3,
 ``f_bar = Phi^T Psi P``) follow — plus modal responses for output (girder midspan
 deflection and strain, bearing reactions). Every vertical quantity is **downward
-positive** (DESIGN section 3) except the reactions, which are upward positive.
+positive** (docs/architecture.md, Conventions) except the reactions, which are upward positive.
 
 The modal coordinates ``a`` are those of mass-normalised modes (``Phi^T M Phi = I``), so the
 modal equations read ``a_i'' + 2 zeta_i omega_i a_i' + omega_i^2 a_i = f_bar_i``.
@@ -190,7 +190,7 @@ class ModalBridge:
 
     # ---- reporting ------------------------------------------------------------------------
     def metrics(self) -> dict[str, float]:
-        """``{"bridge_freq_hz.<k>": f_k}`` with k from 1 (DESIGN section 5 metric keys)."""
+        """``{"bridge_freq_hz.<k>": f_k}`` with k from 1 [Hz] (docs/architecture.md metric keys)."""
         return {f"bridge_freq_hz.{k + 1}": float(f) for k, f in enumerate(self.freq_hz)}
 
     def mode_type_tags(self) -> dict[str, str]:

@@ -1,7 +1,7 @@
 """Simply supported Euler-Bernoulli beam: the verification bridge (``model: simple_beam``).
 
-Parameters (DESIGN section 5): ``span_m`` [m], ``EI_Nm2`` [N m^2], ``mass_per_m_kg``
-[kg/m], ``damping_ratio`` [-] (the same for every mode), ``n_modes``, and
+Parameters (docs/architecture.md, File contract): ``span_m`` [m], ``EI_Nm2`` [N m^2],
+``mass_per_m_kg`` [kg/m], ``damping_ratio`` [-] (the same for every mode), ``n_modes``, and
 ``method: sine | fe``:
 
 * ``sine`` — the closed-form modes ``phi_n = sqrt(2/(m L)) sin(n pi x / L)``,

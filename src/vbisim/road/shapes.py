@@ -7,8 +7,9 @@ step or a bump) are inserted into the grid exactly, so that the linear interpola
 positive upward [m]; ``sides`` selects the track(s) that carry a ramp, step or bump
 (``"both"``, ``"left"`` or ``"right"``), so that a one-sided obstacle excites roll.
 
-These shapes are the verification inputs of DESIGN section 7 (sine road for the quarter car,
-ramp for VBI-2D's sprung mass); the paper itself uses only measured profiles.
+These shapes are the verification inputs of docs/architecture.md, Verification benchmarks
+(sine road for the quarter car and the trucks, ramp for VBI-2D's sprung mass); the paper
+itself uses only measured profiles.
 """
 
 from __future__ import annotations

@@ -5,7 +5,8 @@ evaluation window). The first axle starts at ``x = -approach_m``; the run ends w
 axle reaches ``run_m + exit_m`` (on a bridge ``run_m`` is the span). Every wheel therefore
 crosses the whole window ``[0, run_m]``.
 
-Initial state (DESIGN section 4: the vehicle "starts in static equilibrium on an approach"):
+Initial state (docs/architecture.md, Solver: the vehicle "starts in static equilibrium on an
+approach road"):
 
 - ``"road"`` (default): static equilibrium on the road elevations under the wheels at the
   start, at rest. No initial spring force is out of balance, so the only start transient is

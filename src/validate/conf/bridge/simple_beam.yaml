@@ -1,4 +1,4 @@
-# Single simply supported Euler-Bernoulli span for verification (DESIGN section 7): the data
+# Single simply supported Euler-Bernoulli span for verification (docs/architecture.md, Verification benchmarks): the data
 # of VBI-2D's analytical sprung-mass check, L = 25 m, E = 3.5e10 Pa, I = 1.3901 m^4
 # (EI = E * I), 18358 kg/m, no damping, 100 modes.
 defaults:

@@ -1,5 +1,5 @@
 # @package _global_
-# Verification benchmarks of DESIGN section 7 as a case: closed form and peers, not the paper.
+# Verification benchmarks of docs/architecture.md as a case: closed form and peers, not the paper.
 # python -m validate +case=verify
 defaults:
   - override /vehicle: moving_force

@@ -1,4 +1,4 @@
-# A constant force moving at the vehicle speed (Fryba's problem, DESIGN section 7).
+# A constant force moving at the vehicle speed (Fryba's problem, docs/architecture.md, Verification benchmarks).
 defaults:
   - moving_force_schema
   - _self_

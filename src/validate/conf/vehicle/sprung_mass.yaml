@@ -1,4 +1,4 @@
-# Single sprung mass: VBI-2D's verification vehicle (DESIGN section 7).
+# Single sprung mass: VBI-2D's verification vehicle (docs/architecture.md, Verification benchmarks).
 defaults:
   - sprung_mass_schema
   - _self_

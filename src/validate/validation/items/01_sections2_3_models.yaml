@@ -14,7 +14,7 @@ items:
     value: 8
     unit: "1"
     scoring: {rule: scalar, tolerance: {abs: 0.0, reason: "a count: exact"}}
-    notes: "DOFs Z11, Z12, Z22, theta_x11, theta_x12, theta_x22, theta_y11, theta_y22 (DESIGN names: bounce, front_hop, rear_hop, roll, front_tramp, rear_tramp, pitch, rear_windup)."
+    notes: "DOFs Z11, Z12, Z22, theta_x11, theta_x12, theta_x22, theta_y11, theta_y22 (docs/architecture.md, Conventions: bounce, front_hop, rear_hop, roll, front_tramp, rear_tramp, pitch, rear_windup)."
   - id: S2.8dof.n_axles
     source: {ref: Section 2, quote: "heavy dump truck with one front and two rear axles"}
     kind: MODEL
@@ -53,7 +53,7 @@ items:
           moves Table 2's 16510 kg between 161.80 and 161.96 kN (0.1 %); 0.2 % covers both
     notes: >-
       Table 2's masses sum to 14790 + 650 + 1070 = 16510 kg: 161.80 kN with g = 9.80 m/s^2,
-      161.91 kN with 9.80665, 161.96 kN with 9.81 (DESIGN section 4 quotes 161.96 vs 161.8).
+      161.91 kN with 9.80665, 161.96 kN with 9.81 (docs/architecture.md, Models, quotes 161.96 vs 161.8).
       The printed value is exactly the g = 9.80 figure, so this difference is the paper's g,
       not a mass discrepancy.
   - id: S3.8dof.gross_weight_kN
@@ -71,7 +71,7 @@ items:
         rel: 0.002
         reason: "as for the 7-DOF gross weight: print resolution plus the g ambiguity (9.80-9.81 m/s^2)"
     notes: >-
-      KNOWN INCONSISTENCY (DESIGN section 4), kept as printed and expected to score 0 with the
+      KNOWN INCONSISTENCY (docs/architecture.md, Models), kept as printed and expected to score 0 with the
       Table 2 masses: 18500 + 500 + 1450 = 20450 kg gives 200.4 kN (g 9.80) to 200.6 kN (g 9.81),
       5 % above 190.8 kN. Arithmetic only, not a resolution: 190.8 kN = 19450 kg x 9.81 m/s^2,
       i.e. Table 2's total less exactly 1000 kg (as if m_v22 were 450 kg), while the 7-DOF
@@ -132,10 +132,10 @@ items:
     unit: Hz
     resolution: 0.01
     role: calibration
-    calibrates: "bridge.umeda_steel_40m geometry (girder sections, deck): DESIGN section 4 calibrates the first two frequencies to 0.5 %"
+    calibrates: "bridge.umeda_steel_40m geometry (girder sections, deck): docs/architecture.md, Models calibrates the first two frequencies to 0.5 %"
     scoring:
       rule: scalar
-      tolerance: {rel: 0.005, reason: "the calibration target of DESIGN section 4 (0.5 %); the print resolution is 0.005 Hz (0.2 %)"}
+      tolerance: {rel: 0.005, reason: "the calibration target of docs/architecture.md, Models (0.5 %); the print resolution is 0.005 Hz (0.2 %)"}
     notes: "the bridge geometry is not in the paper; these frequencies are what the generator is fitted to, so they cannot validate it. Restated in Section 5.3 (Fig. 21)."
   - id: S3.umeda_steel_40m.f2_hz
     source: {ref: "Section 3; Section 5.3", quote: "The first and second fundamental natural frequencies of the medium span bridge are 2.34 Hz and 3.89 Hz respectively."}
@@ -146,10 +146,10 @@ items:
     unit: Hz
     resolution: 0.01
     role: calibration
-    calibrates: "bridge.umeda_steel_40m geometry (DESIGN section 4, first two frequencies to 0.5 %)"
+    calibrates: "bridge.umeda_steel_40m geometry (docs/architecture.md, Models, first two frequencies to 0.5 %)"
     scoring:
       rule: scalar
-      tolerance: {rel: 0.005, reason: "the calibration target of DESIGN section 4 (0.5 %); print resolution 0.005 Hz (0.13 %)"}
+      tolerance: {rel: 0.005, reason: "the calibration target of docs/architecture.md, Models (0.5 %); print resolution 0.005 Hz (0.13 %)"}
     notes: "which mode shape (torsion or second bending) is not said; 3.89/2.34 = 1.66, far from the 4 of a simple beam's second bending mode, so probably the first torsional mode."
   - id: S3.pc_18m.f1_hz
     source: {ref: "Section 3; Section 5.3", quote: "Those natural frequencies of the short span bridge are 4.69 Hz and 6.65 Hz, respectively."}
@@ -160,10 +160,10 @@ items:
     unit: Hz
     resolution: 0.01
     role: calibration
-    calibrates: "bridge.pc_18m geometry (DESIGN section 4, first two frequencies to 0.5 %)"
+    calibrates: "bridge.pc_18m geometry (docs/architecture.md, Models, first two frequencies to 0.5 %)"
     scoring:
       rule: scalar
-      tolerance: {rel: 0.005, reason: "the calibration target of DESIGN section 4 (0.5 %); print resolution 0.005 Hz (0.1 %)"}
+      tolerance: {rel: 0.005, reason: "the calibration target of docs/architecture.md, Models (0.5 %); print resolution 0.005 Hz (0.1 %)"}
     notes: "restated in Section 5.3 (Fig. 21)."
   - id: S3.pc_18m.f2_hz
     source: {ref: "Section 3; Section 5.3", quote: "Those natural frequencies of the short span bridge are 4.69 Hz and 6.65 Hz, respectively."}
@@ -174,10 +174,10 @@ items:
     unit: Hz
     resolution: 0.01
     role: calibration
-    calibrates: "bridge.pc_18m geometry (DESIGN section 4, first two frequencies to 0.5 %)"
+    calibrates: "bridge.pc_18m geometry (docs/architecture.md, Models, first two frequencies to 0.5 %)"
     scoring:
       rule: scalar
-      tolerance: {rel: 0.005, reason: "the calibration target of DESIGN section 4 (0.5 %); print resolution 0.005 Hz (0.08 %)"}
+      tolerance: {rel: 0.005, reason: "the calibration target of docs/architecture.md, Models (0.5 %); print resolution 0.005 Hz (0.08 %)"}
     notes: "6.65/4.69 = 1.42: not a second bending mode of a simple span either."
   # ------------------------------------------------------------------ roads
   - id: S3.scr.roughness_class
@@ -199,7 +199,7 @@ items:
         0.6 decades, so the score falls to 0 one decade outside the class.
     notes: >-
       quantity: the Gd(n0) [m^3, n0 = 0.1 cycle/m, w = 2] of the calibrated `scr` stand-in.
-      DESIGN section 4 estimates that a class-A road gives wheel-load RMS one to two orders above
+      docs/architecture.md, Models estimates that a class-A road gives wheel-load RMS one to two orders above
       Table 3's means, so a stand-in calibrated to Table 3 lies far below class A: inside this
       one-sided range, but a hint that the measured profile's spectrum is not an ISO w = 2 line.
   - id: S3.uer.roughness_class
@@ -220,7 +220,7 @@ items:
     notes: >-
       A reading of an unprinted classification: the 1971 ISO draft's class bounds may differ from
       ISO 8608's. If the Table-3-calibrated stand-in falls orders of magnitude below class B
-      (as DESIGN section 4's estimate suggests), this item scores 0 and says so; it must not be
+      (as the estimate in docs/architecture.md, Models, suggests), this item scores 0 and says so; it must not be
       fixed by changing the calibration.
   - id: S3.uer_rougher_than_scr
     source: {ref: "Section 3; Section 5.3", quote: "UER profile has relatively worse surface condition than that of SCR profile"}

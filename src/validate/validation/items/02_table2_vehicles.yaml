@@ -161,7 +161,7 @@ items:
       rule: scalar
       tolerance: {abs: 0.0, reason: "printed '-' (no tyre damping): the model must have none"}
     maps_to: [vehicle.tyre_damping_Ns_m.FL]
-    notes: "front tyre damping, left; Table 2 prints '-' (read as zero tyre damping, DESIGN section 4)"
+    notes: "front tyre damping, left; Table 2 prints '-' (read as zero tyre damping, docs/architecture.md, Models)"
   - id: T2.7dof.C_v122
     source: {ref: Table 2, quote: '7 DOF column, C_v121 = C_v122: - kN s/m'}
     conditions: {study: model, vehicle: tno_7dof}
@@ -172,7 +172,7 @@ items:
       rule: scalar
       tolerance: {abs: 0.0, reason: "printed '-' (no tyre damping): the model must have none"}
     maps_to: [vehicle.tyre_damping_Ns_m.FR]
-    notes: "front tyre damping, right; Table 2 prints '-' (read as zero tyre damping, DESIGN section 4)"
+    notes: "front tyre damping, right; Table 2 prints '-' (read as zero tyre damping, docs/architecture.md, Models)"
   - id: T2.7dof.C_v221
     source: {ref: Table 2, quote: '7 DOF column, C_v221 = C_v222 = C_v321 = C_v322: - kN s/m'}
     conditions: {study: model, vehicle: tno_7dof}
@@ -183,7 +183,7 @@ items:
       rule: scalar
       tolerance: {abs: 0.0, reason: "printed '-' (no tyre damping): the model must have none"}
     maps_to: [vehicle.tyre_damping_Ns_m.RL]
-    notes: "rear tyre damping, left; Table 2 prints '-' (read as zero tyre damping, DESIGN section 4)"
+    notes: "rear tyre damping, left; Table 2 prints '-' (read as zero tyre damping, docs/architecture.md, Models)"
   - id: T2.7dof.C_v222
     source: {ref: Table 2, quote: '7 DOF column, C_v221 = C_v222 = C_v321 = C_v322: - kN s/m'}
     conditions: {study: model, vehicle: tno_7dof}
@@ -194,7 +194,7 @@ items:
       rule: scalar
       tolerance: {abs: 0.0, reason: "printed '-' (no tyre damping): the model must have none"}
     maps_to: [vehicle.tyre_damping_Ns_m.RR]
-    notes: "rear tyre damping, right; Table 2 prints '-' (read as zero tyre damping, DESIGN section 4)"
+    notes: "rear tyre damping, right; Table 2 prints '-' (read as zero tyre damping, docs/architecture.md, Models)"
   - id: T2.7dof.lambda_x
     source: {ref: Table 2, quote: '7 DOF column, lambda_x: 6.20 m'}
     conditions: {study: model, vehicle: tno_7dof}

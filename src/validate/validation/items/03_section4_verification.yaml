@@ -287,7 +287,7 @@ items:
       normalise: peak
       reason: >-
         ISO/TS 18571 rating of shape: both curves are divided by their own peak |y| first,
-        because the simulation outputs midspan deflection, not strain (DESIGN section 5), and the
+        because the simulation outputs midspan deflection, not strain (docs/architecture.md, File contract), and the
         section modulus that converts one into the other is not in the paper
     notes: >-
       datasets per external girder: G1 (left) and Gn (the last girder of the preset). The speed

@@ -1,7 +1,7 @@
 # Section 5.1 "RMS values and dominant frequencies of the dynamic wheel loads of the vehicles
 # running on rigid surface and bridge" (parametric study, the paper's simulation: ANAL).
 #
-# THE 0.6 / 0.62 kN CONFLICT (DESIGN section 6). The text prints, for the 7-DOF truck, mean RMS
+# THE 0.6 / 0.62 kN CONFLICT (docs/architecture.md, Validation). The text prints, for the 7-DOF truck, mean RMS
 # 0.6 kN on the rigid surface and 0.62 kN on the bridge (8-DOF: 0.62 and 0.64 kN), and then
 # concludes "RMS values of vehicle passing over the rigid surface are a little greater than RMS
 # values of vehicle running on the bridge" (also Conclusion (2)). The numbers as printed say the

@@ -1,7 +1,7 @@
 # Section 5.2 "Vehicle speed effects to RMS values of dynamic wheel loads and DIF of bridges":
 # Table 3, the stated trends, and Figs. 15-18 (RMS and DIF against speed; lost).
 #
-# READING TABLE 3 (DESIGN section 6). The text extraction kept the table's two data rows but
+# READING TABLE 3 (docs/architecture.md, Validation). The text extraction kept the table's two data rows but
 # scattered its third row, "mean of DIF", as loose numbers around the table: 1.108 before it,
 # 1.060 after it, and 1.202 1.136 1.124 1.150 in the following paragraphs. Columns: SCR, UER
 # (roadway profile), 7 DOF, 8 DOF (vehicle system), short span, medium span (bridge type). The
@@ -107,7 +107,7 @@ items:
     scoring:
       rule: scalar
       tolerance: {abs: 0.03, reason: "DIF is scored on its increment: 0.03 is about 25 % of the mean dynamic increment (0.13); a relative error on DIF itself would hide a 100 % error in the increment"}
-    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); DESIGN section 6 records the same reading."
+    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); docs/architecture.md, Validation records the same reading."
   # ---- column 'UER'
   - id: T3.uer.front.corr_rms_dif
     source: {ref: Table 3, quote: 'Front axle, UER: co-relation coefficient (mean of RMS (kN)) 0.651 (0.775)'}
@@ -181,7 +181,7 @@ items:
     scoring:
       rule: scalar
       tolerance: {abs: 0.03, reason: "DIF is scored on its increment: 0.03 is about 25 % of the mean dynamic increment (0.13); a relative error on DIF itself would hide a 100 % error in the increment"}
-    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); DESIGN section 6 records the same reading."
+    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); docs/architecture.md, Validation records the same reading."
   # ---- column '7 DOF'
   - id: T3.7dof.front.corr_rms_dif
     source: {ref: Table 3, quote: 'Front axle, 7 DOF: co-relation coefficient (mean of RMS (kN)) 0.832 (0.370)'}
@@ -253,7 +253,7 @@ items:
     scoring:
       rule: scalar
       tolerance: {abs: 0.03, reason: "DIF is scored on its increment: 0.03 is about 25 % of the mean dynamic increment (0.13); a relative error on DIF itself would hide a 100 % error in the increment"}
-    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); DESIGN section 6 records the same reading."
+    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); docs/architecture.md, Validation records the same reading."
   # ---- column '8 DOF'
   - id: T3.8dof.front.corr_rms_dif
     source: {ref: Table 3, quote: 'Front axle, 8 DOF: co-relation coefficient (mean of RMS (kN)) 0.891 (0.542)'}
@@ -325,7 +325,7 @@ items:
     scoring:
       rule: scalar
       tolerance: {abs: 0.03, reason: "DIF is scored on its increment: 0.03 is about 25 % of the mean dynamic increment (0.13); a relative error on DIF itself would hide a 100 % error in the increment"}
-    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); DESIGN section 6 records the same reading."
+    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); docs/architecture.md, Validation records the same reading."
   # ---- column 'Short span'
   - id: T3.short.front.corr_rms_dif
     source: {ref: Table 3, quote: 'Front axle, Short span: co-relation coefficient (mean of RMS (kN)) 0.940 (0.483)'}
@@ -397,7 +397,7 @@ items:
     scoring:
       rule: scalar
       tolerance: {abs: 0.03, reason: "DIF is scored on its increment: 0.03 is about 25 % of the mean dynamic increment (0.13); a relative error on DIF itself would hide a 100 % error in the increment"}
-    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); DESIGN section 6 records the same reading."
+    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); docs/architecture.md, Validation records the same reading."
   # ---- column 'Medium span'
   - id: T3.medium.front.corr_rms_dif
     source: {ref: Table 3, quote: 'Front axle, Medium span: co-relation coefficient (mean of RMS (kN)) 0.627 (0.428)'}
@@ -469,7 +469,7 @@ items:
     scoring:
       rule: scalar
       tolerance: {abs: 0.03, reason: "DIF is scored on its increment: 0.03 is about 25 % of the mean dynamic increment (0.13); a relative error on DIF itself would hide a 100 % error in the increment"}
-    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); DESIGN section 6 records the same reading."
+    notes: "mean over the column's runs and the girders. The value's column was recovered from the garbled extraction (file header); docs/architecture.md, Validation records the same reading."
   # ------------------------------------------------------------------ stated trends
   - id: S5.2.claim.rms_increases_with_speed.7dof_scr
     source: {ref: "Section 5.2; Fig. 15; Conclusion (2)", quote: "The RMS values of dynamic wheel loads fluctuate with variable vehicle speeds, however they have a tendency to increase with speed as shown in Figs. 15a and b to Figs. 18a and b."}
@@ -543,7 +543,7 @@ items:
       rule: range
       decay_width: 0.01
       reason: "'some differences': a mean |DIF_external - DIF_internal| of at least 0.01, the smallest DIF difference the paper discusses (short vs medium span, 1.136 vs 1.124); 0 at no difference"
-    notes: "external = the two outer girders, internal = the others (DESIGN section 3)."
+    notes: "external = the two outer girders, internal = the others (docs/architecture.md, Conventions)."
   - id: S5.2.claim.dif_tracks_rms
     source: {ref: Section 5.2, quote: "The tendency of DIF variation with respect to vehicle speeds (Figs. 15c-18c) is similar to that of RMS values of wheel load ... it is possible to read a little strong co-relation between RMS values of wheel load and DIF of bridge responses"}
     kind: CLAIM

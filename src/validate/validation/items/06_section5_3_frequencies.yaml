@@ -1,7 +1,7 @@
 # Section 5.3 "Vehicle speed effects to dominant frequencies of dynamic wheel loads and bridge
 # responses": Table 4, the frequencies stated in the text, and Figs. 19-21 (lost).
 #
-# TABLE 4 vs AN EIGEN-ANALYSIS OF TABLE 2 (DESIGN section 4: "Table 4's axle frequencies do not
+# TABLE 4 vs AN EIGEN-ANALYSIS OF TABLE 2 (docs/architecture.md, Models: "Table 4's axle frequencies do not
 # all match an eigen-analysis of Table 2"). For reference while reading scores, a standalone
 # undamped eigen-analysis of Eqs. (5)-(15) with Table 2 read per side (made for this catalogue;
 # the project's own figure is `vehicle_freq_hz.*` from vbisim) gives:

@@ -1,4 +1,4 @@
-# Verification benchmarks (DESIGN section 7): closed-form and peer results, NOT statements of
+# Verification benchmarks (docs/architecture.md): closed-form and peer results, NOT statements of
 # the paper. Kept apart from the paper catalogue (validation/items/) so that its counts stay the
 # paper's; scored by the `verify` case (conf/case/verify.yaml) with the same engine.
 part: Verification benchmarks (closed form and peers)
@@ -7,31 +7,31 @@ defaults:
   kind: ANAL
 items:
   # ---- Fryba: constant force P crossing an undamped simple beam, midspan DAF
-  - {id: V.fryba.daf_a0.05, source: {ref: "Fryba (1972); DESIGN section 7", quote: "alpha = 0.05 -> 1.0482"}, conditions: {study: verify, alpha: 0.05}, quantity: dif.mid, value: 1.0482, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "issue 5 must-show 1: within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.10, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.10 -> 1.0965"}, conditions: {study: verify, alpha: 0.10}, quantity: dif.mid, value: 1.0965, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.20, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.20 -> 1.0653"}, conditions: {study: verify, alpha: 0.20}, quantity: dif.mid, value: 1.0653, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.30, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.30 -> 1.4105"}, conditions: {study: verify, alpha: 0.30}, quantity: dif.mid, value: 1.4105, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.40, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.40 -> 1.6129"}, conditions: {study: verify, alpha: 0.40}, quantity: dif.mid, value: 1.6129, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.50, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.50 -> 1.7054"}, conditions: {study: verify, alpha: 0.50}, quantity: dif.mid, value: 1.7054, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.618, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.618 -> 1.7317"}, conditions: {study: verify, alpha: 0.618}, quantity: dif.mid, value: 1.7317, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
-  - {id: V.fryba.daf_a0.80, source: {ref: "Fryba (1972); DESIGN section 7", quote: "0.80 -> 1.6762"}, conditions: {study: verify, alpha: 0.80}, quantity: dif.mid, value: 1.6762, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.05, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "alpha = 0.05 -> 1.0482"}, conditions: {study: verify, alpha: 0.05}, quantity: dif.mid, value: 1.0482, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "issue 5 must-show 1: within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.10, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.10 -> 1.0965"}, conditions: {study: verify, alpha: 0.10}, quantity: dif.mid, value: 1.0965, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.20, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.20 -> 1.0653"}, conditions: {study: verify, alpha: 0.20}, quantity: dif.mid, value: 1.0653, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.30, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.30 -> 1.4105"}, conditions: {study: verify, alpha: 0.30}, quantity: dif.mid, value: 1.4105, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.40, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.40 -> 1.6129"}, conditions: {study: verify, alpha: 0.40}, quantity: dif.mid, value: 1.6129, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.50, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.50 -> 1.7054"}, conditions: {study: verify, alpha: 0.50}, quantity: dif.mid, value: 1.7054, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.618, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.618 -> 1.7317"}, conditions: {study: verify, alpha: 0.618}, quantity: dif.mid, value: 1.7317, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
+  - {id: V.fryba.daf_a0.80, source: {ref: "Fryba (1972); docs/architecture.md, Verification benchmarks", quote: "0.80 -> 1.6762"}, conditions: {study: verify, alpha: 0.80}, quantity: dif.mid, value: 1.6762, unit: "-", scoring: {rule: scalar, tolerance: {rel: 0.003, reason: "within 0.3 % of the table"}}}
   # ---- VBI-2D sprung mass on a simple beam (shared/peers/vbi2d, copied to reference/peers/vbi2d)
   - id: V.vbi2d.smooth.history_err
-    source: {ref: "VBI-2D verification VA_SprungVeh; DESIGN section 7", quote: "peak -0.41855 mm"}
+    source: {ref: "VBI-2D verification VA_SprungVeh; docs/architecture.md, Verification benchmarks", quote: "peak -0.41855 mm"}
     conditions: {study: verify, peer: sprung_mass_sprungveh.csv}
     quantity: max |w - w_peer| / max |w_peer| over the crossing
     value: 0.0
     unit: "-"
     scoring: {rule: scalar, tolerance: {abs: 0.002, reason: "issue 5 must-show 2: whole history within 0.2 % of peak"}}
   - id: V.vbi2d.ramp.history_err
-    source: {ref: "VBI-2D verification VA_RampOn; DESIGN section 7", quote: "peak -0.46721 mm"}
+    source: {ref: "VBI-2D verification VA_RampOn; docs/architecture.md, Verification benchmarks", quote: "peak -0.46721 mm"}
     conditions: {study: verify, peer: sprung_mass_rampon.csv}
     quantity: max |w - w_peer| / max |w_peer| over the crossing
     value: 0.0
     unit: "-"
     scoring: {rule: scalar, tolerance: {abs: 0.002, reason: "whole history within 0.2 % of peak"}}
   - id: V.vbi2d.damped.history_err
-    source: {ref: "VBI-2D verification VA_DampOn; DESIGN section 7", quote: "peak -0.46260 mm (peer symmetrises the convective term; exact about -0.46273 mm)"}
+    source: {ref: "VBI-2D verification VA_DampOn; docs/architecture.md, Verification benchmarks", quote: "peak -0.46260 mm (peer symmetrises the convective term; exact about -0.46273 mm)"}
     conditions: {study: verify, peer: sprung_mass_dampon.csv}
     quantity: max |w - w_peer| / max |w_peer| over the crossing
     value: 0.0
@@ -44,14 +44,14 @@ items:
       dt -> 0 (tests/solve/test_coupled.py::test_vbi2d_damped_difference_is_peer_scheme).
   # ---- the coupled solver's limits
   - id: V.crawl.dif_max
-    source: {ref: "DESIGN section 4 (DIF definition); issue 5 must-show 3", quote: "a crawl over a smooth deck gives DIF -> 1"}
+    source: {ref: "docs/architecture.md, Metrics (DIF definition); issue 5 must-show 3", quote: "a crawl over a smooth deck gives DIF -> 1"}
     conditions: {study: verify, vehicle: dump_8dof, bridge: umeda_steel_40m, speeds_kmh: [1.0]}
     quantity: max over girders of dif.<girder>
     value: 1.0
     unit: "-"
     scoring: {rule: scalar, tolerance: {abs: 0.005, reason: "must-show 3: 1.000 +- 0.005"}}
   - id: V.crawl.dif_min
-    source: {ref: "DESIGN section 4; issue 5 must-show 3", quote: "a crawl gives 1"}
+    source: {ref: "docs/architecture.md, Metrics; issue 5 must-show 3", quote: "a crawl gives 1"}
     conditions: {study: verify, vehicle: dump_8dof, bridge: umeda_steel_40m, speeds_kmh: [1.0]}
     quantity: min over girders of dif.<girder>
     value: 1.0
