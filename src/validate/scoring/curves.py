@@ -57,6 +57,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vbisim.signals import pearson
+
 DEFAULT_N_SAMPLES = 2000
 
 
@@ -179,22 +181,17 @@ def _corridor_rating(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters) ->
     return float(np.mean(rating))
 
 
-def _pearson(a: np.ndarray, b: np.ndarray) -> float:
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return float(np.corrcoef(a, b)[0, -1])
-
-
 def _best_shift(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters):
     """(shift, rho, truncated ref, truncated cmp); shift > 0: comparison moved left."""
     n = ref.size
     max_shift = int(np.floor(n * round(p.eps_p, 2)))
-    best_rho, best_shift = _pearson(ref, cmp), 0
+    best_rho, best_shift = pearson(ref, cmp), 0
     best = (ref, cmp)
     for k in range(1, max_shift + 1):
-        rho_left = _pearson(ref[:-k], cmp[k:])
+        rho_left = pearson(ref[:-k], cmp[k:])
         if rho_left > best_rho:  # strictly greater: the smallest shift wins a tie
             best_rho, best_shift, best = rho_left, k, (ref[:-k], cmp[k:])
-        rho_right = _pearson(ref[k:], cmp[:-k])
+        rho_right = pearson(ref[k:], cmp[:-k])
         if rho_right > best_rho:
             best_rho, best_shift, best = rho_right, -k, (ref[k:], cmp[:-k])
     return best_shift, best_rho, best[0], best[1]

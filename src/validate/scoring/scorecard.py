@@ -48,6 +48,7 @@ from validate.scoring.functions import (
     trend_score,
     trend_statistic,
 )
+from vbisim.signals import pearson
 
 SCORED = "scored"
 INVALID = "invalid"
@@ -178,7 +179,7 @@ _REDUCERS = {
     "mean_x": lambda c: float(np.mean(c.x)),
     "mean_y": lambda c: float(np.mean(c.y)),
     "rms_y": lambda c: float(np.sqrt(np.mean((c.y - np.mean(c.y)) ** 2))),
-    "pearson_xy": lambda c: float(np.corrcoef(c.x, c.y)[0, 1]),
+    "pearson_xy": lambda c: pearson(c.x, c.y),
     "mean_abs_rel_diff_xy": lambda c: float(np.mean(np.abs(c.y - c.x) / np.abs(c.x))),
     "weighted_mean_x": lambda c: float(np.sum(c.x * c.y) / np.sum(c.y)),
     "argmax_x": lambda c: float(c.x[int(np.argmax(c.y))]),
