@@ -7,11 +7,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from validate.errors import ConfigError
 from vbisim.road.profile import RoadProfile
-from vbisim.solve import Scenario
+from vbisim.solve import Scenario, checks
 from vbisim.units import kmh_to_ms
 from vbisim.vehicle import BUILDERS, Vehicle, build_vehicle, vehicle_modes
 from vbisim.vehicle.modal import VehicleModes
@@ -125,18 +123,15 @@ def vehicle_track_m(vehicle: Vehicle) -> float:
 
 
 def check_on_deck(vehicle: Vehicle, bridge, lateral_offset_m: float) -> None:
-    """Refuse a lateral position that puts a wheel off the deck."""
-    lo, hi = bridge.deck_y_range_m
-    y = vehicle.wheel_y_m + lateral_offset_m
-    if y.size and (y.min() < lo or y.max() > hi):
-        half = float(np.max(np.abs(vehicle.wheel_y_m))) if y.size else 0.0
+    """Refuse a lateral position that puts a wheel off the deck: the physics check of
+    :func:`vbisim.solve.checks.check_on_deck`, reported as a ConfigError on its key."""
+    try:
+        checks.check_on_deck(vehicle, bridge, lateral_offset_m)
+    except checks.OffDeckError as exc:
+        lo, hi = exc.allowed_m
         raise ConfigError(
-            "scenario.lateral_offset_m",
-            lateral_offset_m,
-            f"{lo + half:.3f} .. {hi - half:.3f} m",
-            f"keeps every wheel of {vehicle.name} on the deck of {bridge.name} "
-            f"(y = {lo:.2f} .. {hi:.2f} m)",
-        )
+            "scenario.lateral_offset_m", lateral_offset_m, f"{lo:.3f} .. {hi:.3f} m", exc.detail
+        ) from None
 
 
 def check_time_step(

@@ -61,3 +61,26 @@ def test_offset_truck_loads_its_side_more(steel_bridge, dump_params):
     )
     peak = res.static_response_w_m.max(axis=0)
     assert peak[0] > peak[1] > peak[2] > peak[3]
+
+
+def test_simulate_refuses_a_vehicle_whose_wheels_are_off_the_deck(steel_bridge, dump_params):
+    from vbisim.solve import OffDeckError, check_on_deck
+    from vbisim.solve.checks import on_deck_offsets_m
+
+    veh = build_vehicle(dump_params)
+    lo_deck, hi_deck = steel_bridge.deck_y_range_m
+    # the allowed offsets put the outermost wheels exactly on the deck edges
+    lo, hi = on_deck_offsets_m(veh, steel_bridge)
+    assert lo + veh.wheel_y_m.min() == pytest.approx(lo_deck)
+    assert hi + veh.wheel_y_m.max() == pytest.approx(hi_deck)
+    check_on_deck(veh, steel_bridge, hi)  # a wheel on the edge is on the deck
+    check_on_deck(veh, steel_bridge, lo)
+    for offset in (hi + 0.01, lo - 0.01, 4.0):
+        sc = Scenario(30 / 3.6, approach_m=5.0, run_m=steel_bridge.span_m, lateral_offset_m=offset)
+        x0, x1 = sc.road_range(veh.length_m)
+        road = RoadProfile(np.array([x0, x1]), np.zeros(2), np.zeros(2))
+        with pytest.raises(OffDeckError, match="off the deck") as err:
+            simulate(veh, road, sc, bridge=steel_bridge)
+        assert err.value.allowed_m == pytest.approx((lo, hi))
+    # a rigid road has no deck edge
+    check_on_deck(veh, None, 40.0)

@@ -1,5 +1,6 @@
 """Time integration and the simulation pipeline."""
 
+from vbisim.solve.checks import OffDeckError, check_on_deck
 from vbisim.solve.coupled import simulate_coupled
 from vbisim.solve.newmark import NewmarkResult, newmark, newmark_varying
 from vbisim.solve.rigid import LiftOffWarning, simulate_rigid, wheel_road_input
@@ -10,8 +11,10 @@ def simulate(vehicle, road, scenario, bridge=None):
     """Simulate one crossing and return a :class:`~vbisim.result.SimulationResult`.
 
     ``bridge=None`` is the rigid road surface (:func:`simulate_rigid`); a modal bridge model
-    gives the coupled solution (:func:`simulate_coupled`).
+    gives the coupled solution (:func:`simulate_coupled`). Raises
+    :class:`~vbisim.solve.checks.OffDeckError` if a wheel would run off the deck.
     """
+    check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
     if bridge is None:
         return simulate_rigid(vehicle, road, scenario)
     return simulate_coupled(vehicle, road, scenario, bridge)
@@ -20,7 +23,9 @@ def simulate(vehicle, road, scenario, bridge=None):
 __all__ = [
     "LiftOffWarning",
     "NewmarkResult",
+    "OffDeckError",
     "Scenario",
+    "check_on_deck",
     "newmark",
     "newmark_varying",
     "simulate",
