@@ -103,3 +103,59 @@ def test_bump_values_and_slopes():
 def test_bad_shape_arguments_are_refused(make):
     with pytest.raises(ValueError):
         make()
+
+
+# -- closed-form evaluation (RoadProfile.shape) ---------------------------------------------
+
+
+def test_sine_is_evaluated_exactly_between_coarse_samples():
+    a, lam, dphi = 3e-3, 0.9, 0.4
+    p = sine(-5.0, 20.0, amplitude_m=a, wavelength_m=lam, phase_right_rad=dphi, dx=0.25)
+    k = 2 * np.pi / lam
+    x = np.linspace(-5.0, 20.0, 4001)  # mostly between the 0.25 m samples
+    np.testing.assert_allclose(p.elevation(x, "left"), a * np.sin(k * x), rtol=0, atol=a * 1e-13)
+    np.testing.assert_allclose(
+        p.slope(x, "right"), a * k * np.cos(k * x + dphi), rtol=0, atol=a * k * 1e-13
+    )
+    # the samples are the same closed form
+    np.testing.assert_array_equal(p.left, a * np.sin(k * p.x))
+
+
+def test_ramp_slope_is_exact_up_to_its_corners():
+    h, x0, x1 = 0.01, 2.0, 2.3
+    p = ramp(0.0, 5.0, height_m=h, start_m=x0, end_m=x1, dx=0.5)
+    x = np.array([0.0, x0 - 1e-9, x0, x0 + 1e-9, 2.15, x1 - 1e-9, x1, 4.0])
+    expected = np.array([0, 0, 1, 1, 1, 1, 0, 0]) * h / (x1 - x0)  # right derivative at kinks
+    np.testing.assert_array_equal(p.slope(x, "left"), expected)
+    assert p.elevation(2.15, "left") == pytest.approx(h / 2, rel=1e-12)
+    one_side = ramp(0.0, 5.0, height_m=h, start_m=x0, end_m=x1, sides="left")
+    assert np.all(one_side.slope(x, "right") == 0) and np.all(one_side.elevation(x, "right") == 0)
+
+
+def test_step_and_bump_slopes_are_exact():
+    p = step(0.0, 10.0, height_m=0.03, position_m=4.0, rise_m=0.02, dx=0.1)
+    assert p.slope(4.01, "left") == pytest.approx(0.03 / 0.02, rel=1e-12)
+    assert p.slope(4.5, "left") == 0.0
+    h, length, s = 0.05, 2.0, 10.0
+    b = bump(0.0, 20.0, height_m=h, length_m=length, start_m=s, dx=0.5)
+    x = np.array([s + 0.3, s + 0.77, s + 1.4])
+    exact = 0.5 * h * 2 * np.pi / length * np.sin(2 * np.pi * (x - s) / length)
+    np.testing.assert_allclose(b.slope(x, "left"), exact, rtol=1e-12)
+
+
+def test_shifted_shape_stays_exact_and_resampled_profile_is_sampled():
+    import pickle
+
+    a, lam = 1e-3, 1.3
+    p = sine(0.0, 30.0, amplitude_m=a, wavelength_m=lam, dx=0.2).shifted(-7.0)
+    x = np.linspace(-7.0, 23.0, 777)
+    np.testing.assert_allclose(
+        p.elevation(x, "left"), a * np.sin(2 * np.pi * (x + 7.0) / lam), atol=a * 1e-13
+    )
+    q = pickle.loads(pickle.dumps(p))  # crosses process boundaries (parallel case runs)
+    np.testing.assert_array_equal(q.elevation(x, "left"), p.elevation(x, "left"))
+    r = p.resampled(0.1)
+    assert r.shape is None
+    np.testing.assert_array_equal(r.elevation(r.x, "left"), np.interp(r.x, r.x, r.left))
+    with pytest.raises(ValueError, match="side"):
+        p.elevation(x, "middle")

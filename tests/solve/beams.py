@@ -22,6 +22,7 @@ class SineBeam:
         self.damping_ratio = np.full(n_modes, float(damping_ratio))
         self.scale = np.sqrt(2.0 / (mass_per_m_kg * span_m))
         self.girder_ids = ("mid",)
+        self.deck_y_range_m = (-np.inf, np.inf)  # a line beam: no lateral deck edge
 
     def _inside(self, x):
         x = np.atleast_1d(np.asarray(x, dtype=float))

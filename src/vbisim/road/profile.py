@@ -5,18 +5,49 @@ common, strictly increasing abscissa ``x`` [m]. Elevation ``r`` is positive **up
 enters the paper's contact relation ``Z0 = w - r`` (Eq. 16) with ``w`` the downward-positive
 deflection of the surface, so a bump (``r > 0``) compresses the tyre.
 
-Between samples the profile is linear; its slope is taken from central differences of the
-samples (``numpy.gradient``) and interpolated linearly too, so that the rate input
-``dr/dt = v dr/dx`` seen by a tyre damper is continuous.
+Between samples a *sampled* profile (a measured file, ISO 8608 synthesis) is linear; its slope
+is taken from central differences of the samples (``numpy.gradient``) and interpolated
+linearly too, so that the rate input ``dr/dt = v dr/dx`` seen by a tyre damper is continuous.
+
+A deterministic shape (:mod:`vbisim.road.shapes`: sine, ramp, step, bump) also carries its
+closed form as ``shape``, an :class:`ExactShape`; :meth:`RoadProfile.elevation` and
+:meth:`RoadProfile.slope` then evaluate it exactly at any ``x`` instead of interpolating the
+samples, which stay for plots, spectra and files. Resampling gives a sampled profile.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
 SIDES = ("left", "right")
+
+
+@runtime_checkable
+class ExactShape(Protocol):
+    """Closed-form elevation of a road's two tracks."""
+
+    def elevation(self, x: np.ndarray, side: str) -> np.ndarray:
+        """Elevation r(x) [m] (up +) of track ``side`` at road positions ``x`` [m]."""
+
+    def slope(self, x: np.ndarray, side: str) -> np.ndarray:
+        """Slope dr/dx [-] of track ``side`` at ``x`` [m]."""
+
+
+@dataclass(frozen=True)
+class ShiftedShape:
+    """``base`` moved along the road by ``dx_m`` [m]: r(x) = r_base(x - dx_m)."""
+
+    base: ExactShape
+    dx_m: float
+
+    def elevation(self, x, side: str) -> np.ndarray:
+        return self.base.elevation(np.asarray(x, dtype=float) - self.dx_m, side)
+
+    def slope(self, x, side: str) -> np.ndarray:
+        return self.base.slope(np.asarray(x, dtype=float) - self.dx_m, side)
 
 
 @dataclass(frozen=True, eq=False)
@@ -34,6 +65,9 @@ class RoadProfile:
         Label used in plots and logs.
     meta : dict
         Free-form provenance (generator, seed, class, source file ...).
+    shape : ExactShape or None
+        Closed form of a deterministic profile; when given, :meth:`elevation` and
+        :meth:`slope` evaluate it instead of the samples (which it must have produced).
     """
 
     x: np.ndarray
@@ -41,6 +75,7 @@ class RoadProfile:
     right: np.ndarray
     name: str = ""
     meta: dict = field(default_factory=dict)
+    shape: ExactShape | None = None
 
     def __post_init__(self):
         x = np.asarray(self.x, dtype=float)
@@ -102,15 +137,24 @@ class RoadProfile:
 
     # -- evaluation ------------------------------------------------------------------------
     def elevation(self, x, side: str) -> np.ndarray:
-        """Elevation r(x) [m] of one track, linear between samples."""
+        """Elevation r(x) [m] of one track: the closed form of :attr:`shape` if there is
+        one, else linear between samples. It enters Z0 = w - r, Eq. (16)."""
         x = np.asarray(x, dtype=float)
         self.require(float(np.min(x)), float(np.max(x)))
+        if self.shape is not None:
+            self.track(side)  # validates ``side``
+            return np.asarray(self.shape.elevation(x, side), dtype=float)
         return np.interp(x, self.x, self.track(side))
 
     def slope(self, x, side: str) -> np.ndarray:
-        """Slope dr/dx [-] of one track (central differences, linear between samples)."""
+        """Slope dr/dx [-] of one track: the closed form of :attr:`shape` if there is one,
+        else central differences of the samples, linear between them. Gives the rate
+        input dr/dt = v dr/dx of Eqs. (18)-(19)."""
         x = np.asarray(x, dtype=float)
         self.require(float(np.min(x)), float(np.max(x)))
+        if self.shape is not None:
+            self.track(side)
+            return np.asarray(self.shape.slope(x, side), dtype=float)
         return np.interp(x, self.x, self._slopes[side])
 
     def is_uniform(self, rtol: float = 1e-6) -> bool:
@@ -121,7 +165,7 @@ class RoadProfile:
     def resampled(self, dx: float | None = None) -> RoadProfile:
         """The profile linearly interpolated onto a uniform grid of spacing <= ``dx`` [m]
         (default: the mean spacing) from ``x_min`` to ``x_max``; ``self`` if already uniform
-        at that spacing."""
+        at that spacing. A resampled profile is a sampled one (no :attr:`shape`)."""
         step = self.dx if dx is None else float(dx)
         if not step > 0:
             raise ValueError(f"dx must be > 0 m, got {dx}")
@@ -136,10 +180,11 @@ class RoadProfile:
 
     def shifted(self, dx: float) -> RoadProfile:
         """The same profile with its abscissa moved by ``dx`` [m]."""
-        return RoadProfile(self.x + dx, self.left, self.right, self.name, dict(self.meta))
+        shape = None if self.shape is None else ShiftedShape(self.shape, float(dx))
+        return RoadProfile(self.x + dx, self.left, self.right, self.name, dict(self.meta), shape)
 
     def __repr__(self) -> str:
         return (
             f"RoadProfile(name={self.name!r}, x={self.x_min:.2f}..{self.x_max:.2f} m, "
-            f"n={self.x.size}, dx={self.dx:.4f} m)"
+            f"n={self.x.size}, dx={self.dx:.4f} m{', exact' if self.shape is not None else ''})"
         )

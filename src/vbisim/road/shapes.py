@@ -1,11 +1,18 @@
 """Deterministic road shapes: smooth, sine, ramp, step and (1 - cos) bump.
 
-Each generator returns a :class:`RoadProfile` sampled at a spacing of at most ``dx`` [m] on
-[x_start, x_end] [m] (end points included). The kinks of a shape (start and end of a ramp, a
-step or a bump) are inserted into the grid exactly, so that the linear interpolation of
-:meth:`RoadProfile.elevation` reproduces a ramp without rounding its corners. Elevations are
-positive upward [m]; ``sides`` selects the track(s) that carry a ramp, step or bump
-(``"both"``, ``"left"`` or ``"right"``), so that a one-sided obstacle excites roll.
+Each generator returns a :class:`RoadProfile` that carries its closed form
+(:class:`SineShape`, :class:`RampShape`, :class:`BumpShape`) as ``shape``: the elevation and
+the slope under a wheel (:meth:`RoadProfile.elevation`, :meth:`RoadProfile.slope`) are
+evaluated exactly at any ``x``, not interpolated. A sampled, linearly interpolated sine with
+central-difference slopes of 0.05 m spacing would lose about 1 % of the rate input
+``v dr/dx`` at a 0.9 m wavelength. The profile also holds samples at a spacing of at most
+``dx`` [m] on [x_start, x_end] [m] (end points and the kinks of a ramp, step or bump
+included) for plots, spectra and files. Elevations are positive upward [m]; ``sides``
+selects the track(s) that carry a ramp, step or bump (``"both"``, ``"left"`` or
+``"right"``), so that a one-sided obstacle excites roll.
+
+Slopes at a kink (the ends of a ramp or a step, where the exact slope jumps) take the value
+on the road ahead of it (the right derivative).
 
 These shapes are the verification inputs of docs/architecture.md, Verification benchmarks
 (sine road for the quarter car and the trucks, ramp for VBI-2D's sprung mass); the paper
@@ -15,7 +22,8 @@ itself uses only measured profiles.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -23,6 +31,91 @@ from vbisim.road.profile import RoadProfile
 from vbisim.road.roughness import DEFAULT_DX_M
 
 SIDE_CHOICES = ("both", "left", "right")
+
+
+def _carries(sides: str, side: str) -> bool:
+    if side not in ("left", "right"):
+        raise ValueError(f"side must be 'left' or 'right', got {side!r}")
+    return sides == "both" or sides == side
+
+
+@dataclass(frozen=True)
+class SineShape:
+    """r = a sin(2 pi x / lambda + phi_left (+ phi_right on the right track)) [m]."""
+
+    amplitude_m: float
+    wavelength_m: float
+    phase_left_rad: float = 0.0
+    phase_right_rad: float = 0.0
+
+    def _phase(self, x, side: str):
+        _carries("both", side)
+        extra = self.phase_right_rad if side == "right" else 0.0
+        k = 2.0 * np.pi / self.wavelength_m
+        return k * np.asarray(x, dtype=float) + self.phase_left_rad + extra
+
+    def elevation(self, x, side: str) -> np.ndarray:
+        """a sin(k x + phi) [m]."""
+        return self.amplitude_m * np.sin(self._phase(x, side))
+
+    def slope(self, x, side: str) -> np.ndarray:
+        """a k cos(k x + phi) [-], k = 2 pi / lambda."""
+        k = 2.0 * np.pi / self.wavelength_m
+        return self.amplitude_m * k * np.cos(self._phase(x, side))
+
+
+@dataclass(frozen=True)
+class RampShape:
+    """0 before ``start_m``, linear to ``height_m`` at ``end_m``, then ``height_m`` [m]."""
+
+    height_m: float
+    start_m: float
+    end_m: float
+    sides: str = "both"
+
+    def elevation(self, x, side: str) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        if not _carries(self.sides, side):
+            return np.zeros_like(x)
+        return self.height_m * np.clip((x - self.start_m) / (self.end_m - self.start_m), 0, 1)
+
+    def slope(self, x, side: str) -> np.ndarray:
+        """h / (end - start) on [start, end), 0 elsewhere [-]."""
+        x = np.asarray(x, dtype=float)
+        if not _carries(self.sides, side):
+            return np.zeros_like(x)
+        on = (x >= self.start_m) & (x < self.end_m)
+        return np.where(on, self.height_m / (self.end_m - self.start_m), 0.0)
+
+
+@dataclass(frozen=True)
+class BumpShape:
+    """r = h/2 (1 - cos(2 pi (x - s) / l)) on [s, s + l], 0 elsewhere [m]."""
+
+    height_m: float
+    length_m: float
+    start_m: float
+    sides: str = "both"
+
+    def _inside(self, x):
+        return (x >= self.start_m) & (x <= self.start_m + self.length_m)
+
+    def elevation(self, x, side: str) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        if not _carries(self.sides, side):
+            return np.zeros_like(x)
+        arg = 2.0 * np.pi * (x - self.start_m) / self.length_m
+        return np.where(self._inside(x), 0.5 * self.height_m * (1.0 - np.cos(arg)), 0.0)
+
+    def slope(self, x, side: str) -> np.ndarray:
+        """h pi / l sin(2 pi (x - s) / l) inside, 0 outside [-] (continuous)."""
+        x = np.asarray(x, dtype=float)
+        if not _carries(self.sides, side):
+            return np.zeros_like(x)
+        k = 2.0 * np.pi / self.length_m
+        return np.where(
+            self._inside(x), 0.5 * self.height_m * k * np.sin(k * (x - self.start_m)), 0.0
+        )
 
 
 def sample_grid(
@@ -49,27 +142,34 @@ def _two_track(
     x_start: float,
     x_end: float,
     dx: float,
-    shape: Callable[[np.ndarray], np.ndarray],
-    sides: str,
+    shape,
     breakpoints: Iterable[float],
     name: str | None,
     meta: dict,
 ) -> RoadProfile:
+    """A profile sampled from ``shape`` (an ExactShape) that keeps ``shape`` for evaluation."""
+    x = sample_grid(x_start, x_end, dx, breakpoints)
+    left = shape.elevation(x, "left")
+    right = shape.elevation(x, "right")
+    return RoadProfile(
+        x, left, right, name or kind, {"generator": kind, "dx_m": dx, **meta}, shape=shape
+    )
+
+
+def _check_sides(sides: str) -> str:
     if sides not in SIDE_CHOICES:
         raise ValueError(f"sides must be one of {SIDE_CHOICES}, got {sides!r}")
-    x = sample_grid(x_start, x_end, dx, breakpoints)
-    r = shape(x)
-    zero = np.zeros_like(r)
-    left = r if sides in ("both", "left") else zero
-    right = r if sides in ("both", "right") else zero
-    return RoadProfile(x, left, right, name or kind, {"generator": kind, "dx_m": dx, **meta})
+    return sides
 
 
 def smooth(
     x_start: float, x_end: float, *, dx: float = DEFAULT_DX_M, name: str | None = None
 ) -> RoadProfile:
-    """A perfectly smooth road: zero elevation on both tracks over [x_start, x_end] [m]."""
-    return _two_track("smooth", x_start, x_end, dx, np.zeros_like, "both", (), name, {})
+    """A perfectly smooth road: zero elevation on both tracks over [x_start, x_end] [m]
+    (sampled: linear interpolation of zeros is exact)."""
+    x = sample_grid(x_start, x_end, dx)
+    zero = np.zeros_like(x)
+    return RoadProfile(x, zero, zero.copy(), name or "smooth", {"generator": "smooth", "dx_m": dx})
 
 
 def sine(
@@ -91,19 +191,14 @@ def sine(
     """
     if not wavelength_m > 0:
         raise ValueError(f"wavelength must be > 0 m, got {wavelength_m}")
-    k = 2.0 * np.pi / wavelength_m
-    x = sample_grid(x_start, x_end, dx)
-    left = amplitude_m * np.sin(k * x + phase_left_rad)
-    right = amplitude_m * np.sin(k * x + phase_left_rad + phase_right_rad)
+    shape = SineShape(amplitude_m, wavelength_m, phase_left_rad, phase_right_rad)
     meta = {
-        "generator": "sine",
-        "dx_m": dx,
         "amplitude_m": amplitude_m,
         "wavelength_m": wavelength_m,
         "phase_left_rad": phase_left_rad,
         "phase_right_rad": phase_right_rad,
     }
-    return RoadProfile(x, left, right, name or "sine", meta)
+    return _two_track("sine", x_start, x_end, dx, shape, (), name, meta)
 
 
 def ramp(
@@ -121,12 +216,9 @@ def ramp(
     then level at ``height_m``."""
     if not end_m > start_m:
         raise ValueError(f"ramp needs end_m > start_m, got {start_m}, {end_m}")
-
-    def shape(x):
-        return height_m * np.clip((x - start_m) / (end_m - start_m), 0.0, 1.0)
-
+    shape = RampShape(height_m, start_m, end_m, _check_sides(sides))
     meta = {"height_m": height_m, "start_m": start_m, "end_m": end_m, "sides": sides}
-    return _two_track("ramp", x_start, x_end, dx, shape, sides, (start_m, end_m), name, meta)
+    return _two_track("ramp", x_start, x_end, dx, shape, (start_m, end_m), name, meta)
 
 
 def step(
@@ -141,7 +233,8 @@ def step(
     name: str | None = None,
 ) -> RoadProfile:
     """A step of ``height_m`` [m] at ``position_m`` [m]: a ramp over ``rise_m`` [m] (default
-    ``dx``), since a sampled, linearly interpolated profile cannot jump."""
+    ``dx``). A true jump would give the tyre damper an infinite rate input (a force impulse
+    ``c h``); the short ramp keeps it finite (``c h v / rise_m`` over ``rise_m / v``)."""
     rise = dx if rise_m is None else rise_m
     if not rise > 0:
         raise ValueError(f"step needs rise_m > 0 m, got {rise}")
@@ -163,7 +256,7 @@ def step(
         "rise_m": rise,
         "sides": sides,
     }
-    return RoadProfile(p.x, p.left, p.right, p.name, meta)
+    return RoadProfile(p.x, p.left, p.right, p.name, meta, shape=p.shape)
 
 
 def bump(
@@ -183,13 +276,7 @@ def bump(
     """
     if not length_m > 0:
         raise ValueError(f"bump length must be > 0 m, got {length_m}")
-
-    def shape(x):
-        inside = (x >= start_m) & (x <= start_m + length_m)
-        return np.where(
-            inside, 0.5 * height_m * (1.0 - np.cos(2.0 * np.pi * (x - start_m) / length_m)), 0.0
-        )
-
+    shape = BumpShape(height_m, length_m, start_m, _check_sides(sides))
     meta = {"height_m": height_m, "length_m": length_m, "start_m": start_m, "sides": sides}
     corners = (start_m, start_m + length_m)
-    return _two_track("bump", x_start, x_end, dx, shape, sides, corners, name, meta)
+    return _two_track("bump", x_start, x_end, dx, shape, corners, name, meta)
