@@ -5,24 +5,86 @@ import pytest
 
 from conftest import load_bridge_preset
 from vbisim.bridge import build_bridge, equilibrium_check
-from vbisim.bridge.modal import rayleigh_damping_ratios
 
-PAPER = {  # Section 3: first and second natural frequencies [Hz]
-    "umeda_steel_40m": (2.34, 3.89),
-    "pc_18m": (4.69, 6.65),
-}
+PRESETS = ("pc_18m", "umeda_steel_40m")
 
 
-@pytest.mark.parametrize("name", sorted(PAPER))
-def test_preset_matches_the_paper_frequencies_with_bending_then_torsion(name):
-    bridge = build_bridge(load_bridge_preset(name))
-    # the issue's tolerance 0.5 %; the calibration itself reaches ~1e-9
-    assert bridge.freq_hz[:2] == pytest.approx(PAPER[name], rel=5e-3)
-    assert bridge.mode_types[:2] == ("bending", "torsion")
+@pytest.mark.parametrize("name", PRESETS)
+def test_stored_calibration_still_reproduces_its_targets(name):
+    # A regression check of the calibration, NOT agreement with the paper: the targets are
+    # the paper's Section 3 frequencies and the stored factors were fitted to them, so this
+    # fails only if the FE model changed under the fitted factors (then re-calibrate).
+    params = load_bridge_preset(name)
+    bridge = build_bridge(params)
+    assert bridge.freq_hz[:2] == pytest.approx(params["calibration"]["targets_hz"], rel=5e-3)
+    assert bridge.mode_types[:2] == tuple(params["calibration"]["target_mode_types"])
     assert tuple(bridge.mode_half_waves[:2]) == (1, 1)
     assert bridge.n_modes == 30
     assert np.all(np.diff(bridge.freq_hz) >= 0)
     assert np.all(np.isfinite(bridge.field.w))
+
+
+def _composite_I_m4(b_m, n_ratio, web, top, bottom, haunch_m, slab_m):
+    """Second moment [m^4] of a steel plate girder with a slab of width ``b_m`` (transformed by
+    1 / n_ratio) above a haunch gap, about the composite neutral axis (parallel axes)."""
+    (hw, tw), (bt, tt), (bb, tb) = web, top, bottom
+    parts = [  # (area, centroid above the bottom, own second moment)
+        (bb * tb, tb / 2, bb * tb**3 / 12),
+        (tw * hw, tb + hw / 2, tw * hw**3 / 12),
+        (bt * tt, tb + hw + tt / 2, bt * tt**3 / 12),
+        (
+            b_m * slab_m / n_ratio,
+            tb + hw + tt + haunch_m + slab_m / 2,
+            b_m * slab_m**3 / 12 / n_ratio,
+        ),
+    ]
+    area = sum(a for a, _, _ in parts)
+    z = sum(a * c for a, c, _ in parts) / area
+    return sum(i + a * (c - z) ** 2 for a, c, i in parts)
+
+
+def test_steel_preset_first_bending_frequency_matches_beam_theory(umeda_params):
+    # Independent of the FE code: the whole bridge as one simply supported Euler-Bernoulli
+    # beam, f1 = pi / (2 L^2) sqrt(EI / m), with EI the calibrated composite girders
+    # (full deck width effective, modular ratio Es / Ec) and m the mass per metre of every
+    # item of the preset, both worked out here by hand from the YAML values. Beam theory
+    # leaves out shear deformation, shear lag and the cross frames' lumped distribution:
+    # a 2 % allowance (the two agree to about 0.4 %).
+    p = umeda_params
+    L = p["span_m"]
+    Es = p["materials"]["steel"]["E_Pa"]
+    concrete = p["materials"]["deck_concrete"]
+    sec = p["girders"]["section"]
+    web = (sec["web_depth_m"], sec["web_thickness_m"])
+    top = (sec["top_flange_width_m"], sec["top_flange_thickness_m"])
+    bottom = (sec["bottom_flange_width_m"], sec["bottom_flange_thickness_m"])
+    spacing, overhang = p["girders"]["spacing_m"], p["deck"]["overhang_m"]
+    t, haunch = p["deck"]["thickness_m"], p["girders"]["haunch_m"]
+    n_ratio = Es / concrete["E_Pa"]
+    widths = [spacing / 2 + overhang, spacing, spacing, spacing / 2 + overhang]  # tributary
+    I = sum(_composite_I_m4(b, n_ratio, web, top, bottom, haunch, t) for b in widths)
+    EI = p["calibration"]["girder_bending_scale"] * Es * I
+    deck_width = 3 * spacing + 2 * overhang
+    steel_area = web[0] * web[1] + top[0] * top[1] + bottom[0] * bottom[1]
+    rho_s = p["materials"]["steel"]["density_kg_m3"]
+    ns = p["non_structural"]
+    m = (
+        concrete["density_kg_m3"] * t * deck_width
+        + ns["pavement_density_kg_m3"] * ns["pavement_thickness_m"] * ns["pavement_width_m"]
+        + 2 * ns["barrier_mass_per_m_kg"]
+        + 4 * rho_s * (1 + p["girders"]["extra_mass_fraction"]) * steel_area
+        + 4 * concrete["density_kg_m3"] * haunch * top[0]  # haunch concrete
+    )
+    # intermediate cross frames (7 panels: 6 frames between the outer girders) and one bottom
+    # lateral diagonal per panel and bay; the end diaphragms sit on the supports
+    panel = L / 7
+    cross = 6 * p["cross_beams"]["section"]["A_m2"] * 3 * spacing * rho_s
+    diagonals = 7 * 3 * np.hypot(panel, spacing) * p["bracing"]["section"]["A_m2"] * rho_s
+    m += (cross + diagonals) / L
+    f1_beam = np.pi / (2 * L**2) * np.sqrt(EI / m)
+    bridge = build_bridge(umeda_params)
+    assert bridge.mode_types[0] == "bending"
+    assert bridge.freq_hz[0] == pytest.approx(f1_beam, rel=0.02)
 
 
 @pytest.mark.parametrize("fixture", ["umeda_solved", "pc_solved"])
@@ -44,16 +106,21 @@ def test_modes_are_mass_normalised_and_stiffness_orthogonal(fixture, request):
     )
 
 
-@pytest.mark.parametrize("name", sorted(PAPER))
+@pytest.mark.parametrize("name", PRESETS)
 def test_rayleigh_damping_and_equilibrium(name):
     params = load_bridge_preset(name)
     bridge = build_bridge(params)
-    # the two anchor modes get their ratios; the others follow alpha / 2 omega + beta omega / 2
-    assert bridge.damping_ratio[:2] == pytest.approx(params["damping"]["ratios"], rel=1e-12)
-    expected = rayleigh_damping_ratios(
-        bridge.omega_rad_s, bridge.rayleigh_alpha_per_s, bridge.rayleigh_beta_s
-    )
+    # Rayleigh C = alpha M + beta K through the anchor modes i, j with ratios zeta_i, zeta_j,
+    # solved here by hand (Cramer's rule on zeta = alpha / 2 omega + beta omega / 2):
+    (i, j), (zi, zj) = params["damping"]["modes"], params["damping"]["ratios"]
+    wi, wj = bridge.omega_rad_s[i - 1], bridge.omega_rad_s[j - 1]
+    alpha = 2 * wi * wj * (zi * wj - zj * wi) / (wj**2 - wi**2)
+    beta = 2 * (zj * wj - zi * wi) / (wj**2 - wi**2)
+    assert bridge.rayleigh_alpha_per_s == pytest.approx(alpha, rel=1e-12)
+    assert bridge.rayleigh_beta_s == pytest.approx(beta, rel=1e-12)
+    expected = alpha / (2 * bridge.omega_rad_s) + beta * bridge.omega_rad_s / 2
     assert bridge.damping_ratio == pytest.approx(expected, rel=1e-12)
+    assert bridge.damping_ratio[[i - 1, j - 1]] == pytest.approx([zi, zj], rel=1e-12)
     # support reactions balance each mode's inertia forces
     assert np.abs(equilibrium_check(bridge)).max() < 1e-9
 
