@@ -175,5 +175,13 @@ def test_paper_gross_weights_differ_from_table2(tno_params, dump_params):
     """The text's 161.8 kN / 190.8 kN are not what Table 2's masses weigh: report, never fudge."""
     w7 = build_vehicle(tno_params).gross_weight_N / 1e3
     w8 = build_vehicle(dump_params).gross_weight_N / 1e3
-    assert abs(w7 - 161.8) / 161.8 < 0.002  # 0.1 %: rounding of g or of the masses
-    assert 0.05 < (w8 - 190.8) / 190.8 < 0.053  # 5.1 % heavier than the text says
+    # the assembled trucks weigh Table 2's masses (m11 + m12 + m22, printed digits) times g
+    assert w7 == pytest.approx((14790 + 650 + 1070) * G / 1e3, rel=1e-12)  # 161.96 kN
+    assert w8 == pytest.approx((18500 + 500 + 1450) * G / 1e3, rel=1e-12)  # 200.61 kN
+    # 7-DOF: the text's 161.8 kN is the same truck with g = 9.8 m/s^2 (rounding only)
+    w7_g98 = build_vehicle({**tno_params, "g": 9.8}).gross_weight_N / 1e3
+    assert w7_g98 == pytest.approx(161.8, abs=0.005)
+    # 8-DOF: 190.8 kN would need g = 9.33 m/s^2: no rounding of g explains it, so the text
+    # and Table 2 disagree (reported in the catalogue, not fudged)
+    g_needed = 190.8 / (w8 / G)
+    assert g_needed < 9.78  # below g anywhere on Earth's surface
