@@ -200,12 +200,46 @@ def test_skipped_items_in_junit(items):
     assert int(suite.get("skipped")) == 4
 
 
-def test_metrics_keys_are_mlflow_safe_for_the_whole_catalogue():
+def _documented_tolerance(item) -> float:
+    """docs/validation.md, scalar: the largest of abs, rel x |ref| and resolution_multiple x
+    resolution, worked out here from the item's fields."""
+    t = item.scoring.tolerance
+    parts = []
+    if t.abs is not None:
+        parts.append(t.abs)
+    if t.rel is not None:
+        parts.append(t.rel * abs(item.value))
+    if t.resolution_multiple is not None:
+        parts.append(t.resolution_multiple * item.resolution)
+    return max(parts)
+
+
+def test_whole_catalogue_scores_an_offset_as_documented():
+    # Every scalar item of the real catalogue is given a value two tolerances off its
+    # reference (or, for an exact item, one unit off), and must score what docs/validation.md
+    # says: (k - 2) / (k - 1) with k = zero_at, 0 for an exact item. The total is their
+    # weighted mean. (Scoring items against their own values could only ever give 1.)
     catalogue = load_catalogue()
-    values = {item.id: item.value for item in catalogue if item.value is not None}
+    values, expected, weights = {}, {}, {}
+    for item in catalogue:
+        if item.value is None or item.figure_data is not None or item.scoring.rule != "scalar":
+            continue
+        tol = _documented_tolerance(item)
+        k = item.scoring.zero_at
+        if tol == 0:
+            values[item.id], expected[item.id] = item.value + 1.0, 0.0
+        else:
+            values[item.id], expected[item.id] = item.value + 2 * tol, max(0.0, (k - 2) / (k - 1))
+        weights[item.id] = item.weight
+    assert len(values) > 100  # the catalogue's scalar items, not a handful
     card = Scorecard.build(catalogue, values)
+    scored = {r.item_id: r for r in card.results if r.item_id in values}
+    for item_id, score in expected.items():
+        assert scored[item_id].status == "scored", item_id
+        assert scored[item_id].score == pytest.approx(score, abs=1e-12), item_id
+    total = sum(weights[i] * expected[i] for i in expected) / sum(weights.values())
     metrics = card.metrics()
-    assert metrics["score.total"] == pytest.approx(1.0)  # every item against its own value
+    assert metrics["score.total"] == pytest.approx(total, rel=1e-12)
     assert len(metrics) == len(values) + 1
     assert all(MLFLOW_KEY.match(key) for key in metrics)
     # figure items without data say so; no value was invented for them
