@@ -79,7 +79,7 @@ def test_psd_integrates_to_the_mean_square_of_a_sine(freq_hz):
 def test_psd_integrates_to_the_variance_of_white_noise_with_segments():
     rng = np.random.default_rng(11)
     sigma = 0.7
-    x = rng.normal(0.0, sigma, 200_000)
+    x = rng.normal(0.0, sigma, 60_000)
     spec = signals.psd(x, FS, segment_s=5.0)
     assert spec.resolution_hz == pytest.approx(1 / 5.0)
     assert integral(spec) == pytest.approx(sigma**2, rel=0.02)
@@ -190,3 +190,73 @@ def test_pearson_of_a_constant_is_nan_and_lengths_must_match():
     assert np.isnan(signals.pearson([1.0, 1.0, 1.0], [1.0, 2.0, 3.0]))
     with pytest.raises(ValueError, match="equal length"):
         signals.pearson([1.0, 2.0], [1.0, 2.0, 3.0])
+
+
+# -- edges found by mutation testing (docs/mutation.md) ------------------------------------
+
+
+def welch_by_hand(x, fs, nperseg, noverlap, nfft):
+    """One-sided Welch density written out: Hann segments (periodic window), mean removed,
+    zero-padded to nfft, |FFT|^2 / (fs sum w^2), doubled except at 0 and Nyquist, averaged."""
+    n = np.arange(nperseg)
+    w = 0.5 - 0.5 * np.cos(2 * np.pi * n / nperseg)
+    step = nperseg - noverlap
+    starts = range(0, x.size - nperseg + 1, step)
+    acc = np.zeros(nfft // 2 + 1)
+    for s in starts:
+        seg = x[s : s + nperseg]
+        acc += np.abs(np.fft.rfft((seg - seg.mean()) * w, nfft)) ** 2
+    p = acc / len(starts) / (fs * np.sum(w**2))
+    p[1 : -1 if nfft % 2 == 0 else None] *= 2
+    return p
+
+
+@pytest.mark.parametrize("overlap", [0.0, 0.5, 0.75])
+def test_psd_is_the_documented_welch_average(overlap):
+    rng = np.random.default_rng(5)
+    x = rng.normal(size=3000) + sine(2.0, 13.0, duration_s=15.0)
+    spec = signals.psd(x, FS, segment_s=2.0, overlap=overlap)
+    nperseg = 400
+    nfft = int(round(FS / (spec.freq_hz[1] - spec.freq_hz[0])))  # whatever grid it chose
+    expected = welch_by_hand(x, FS, nperseg, int(overlap * nperseg), nfft)
+    np.testing.assert_allclose(spec.psd, expected, rtol=1e-9, atol=1e-12 * expected.max())
+    assert spec.resolution_hz == pytest.approx(FS / nperseg)
+
+
+def test_psd_takes_any_positive_rate_and_eight_samples():
+    spec = signals.psd(np.sin(np.arange(8.0)), 0.5)  # 0.5 Hz sampling, the minimum length
+    assert spec.resolution_hz == pytest.approx(0.5 / 8)
+    assert spec.freq_hz[-1] == pytest.approx(0.25)
+
+
+def test_dominant_frequency_band_edges_and_slow_signals():
+    x = sine(1.0, 2.2) + sine(4.0, 7.5, phase=0.9)
+    # fmax below the stronger peak: the weaker one is the answer
+    assert abs(signals.dominant_frequency(x, FS, fmax_hz=5.0) - 2.2) <= 1.0 / T
+    # fmax exactly at the peak's grid frequency keeps it (the band is closed above)
+    spec = signals.psd(x, FS)
+    peak = spec.freq_hz[np.argmax(spec.psd)]
+    assert signals.dominant_frequency(x, FS, fmax_hz=peak) == peak
+    # 1.2 periods in the record: the peak is the sine's, never the excluded 0 Hz bin
+    slow = sine(1.0, 0.12)
+    assert signals.dominant_frequency(slow, FS) > 0.0
+
+
+def test_rms_of_large_integers_does_not_overflow():
+    x = np.full(4, 3_000_000_000, dtype=np.int64)  # x * x overflows in int64
+    assert signals.rms(x) == pytest.approx(3.0e9, rel=1e-15)
+
+
+def test_dif_refuses_a_static_maximum_of_zero():
+    with pytest.raises(ValueError, match="DIF undefined"):
+        signals.dif(np.ones(5), np.zeros(5))
+
+
+def test_pearson_of_two_points_and_of_one_constant_series():
+    import warnings
+
+    assert signals.pearson([0.0, 1.0], [3.0, 5.0]) == pytest.approx(1.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # NaN by decision, not by a 0/0 inside numpy
+        assert np.isnan(signals.pearson([1.0, 2.0, 3.0], [2.0, 2.0, 2.0]))
+        assert np.isnan(signals.pearson([2.0, 2.0, 2.0], [1.0, 2.0, 3.0]))
