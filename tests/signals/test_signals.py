@@ -223,6 +223,23 @@ def test_psd_is_the_documented_welch_average(overlap):
     assert spec.resolution_hz == pytest.approx(FS / nperseg)
 
 
+def test_psd_segments_are_at_least_eight_samples():
+    spec = signals.psd(sine(1.0, 4.0), FS, segment_s=0.001)  # 0.2 samples asked for
+    assert spec.resolution_hz == pytest.approx(FS / 8)
+
+
+def test_dominant_frequency_passes_psd_options_on():
+    # 3 Hz only in the middle third of the record, 8 Hz only in the outer thirds, equally
+    # strong. The default single Hann segment weights the middle of the record (its w^2
+    # puts 75 % of the weight there), so 3 Hz wins; 1 s Welch segments weight every instant
+    # alike, so the 8 Hz present twice as long wins.
+    t = np.arange(int(T * FS)) / FS
+    middle = (t >= T / 3) & (t < 2 * T / 3)
+    x = np.where(middle, np.sin(2 * np.pi * 3.0 * t), np.sin(2 * np.pi * 8.0 * t))
+    assert abs(signals.dominant_frequency(x, FS) - 3.0) <= 1.0 / T
+    assert abs(signals.dominant_frequency(x, FS, segment_s=1.0) - 8.0) <= 1.0
+
+
 def test_psd_takes_any_positive_rate_and_eight_samples():
     spec = signals.psd(np.sin(np.arange(8.0)), 0.5)  # 0.5 Hz sampling, the minimum length
     assert spec.resolution_hz == pytest.approx(0.5 / 8)
@@ -243,8 +260,8 @@ def test_dominant_frequency_band_edges_and_slow_signals():
 
 
 def test_rms_of_large_integers_does_not_overflow():
-    x = np.full(4, 3_000_000_000, dtype=np.int64)  # x * x overflows in int64
-    assert signals.rms(x) == pytest.approx(3.0e9, rel=1e-15)
+    x = np.full(4, 4_000_000_000, dtype=np.int64)  # x * x = 1.6e19 overflows int64
+    assert signals.rms(x) == pytest.approx(4.0e9, rel=1e-15)
 
 
 def test_dif_refuses_a_static_maximum_of_zero():
