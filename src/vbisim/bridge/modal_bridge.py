@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from vbisim.bridge.fields import DeckGridField, HermiteBeamField, SineBeamField
+from vbisim.bridge.wheel_lines import WheelLines, field_wheel_lines
 
 
 @dataclass(frozen=True, eq=False)
@@ -142,6 +143,14 @@ class ModalBridge:
         boundaries; beams: continuous. 0 outside the span.
         """
         return self.field.slopes(x, y)
+
+    def wheel_lines(self, line_y_m) -> WheelLines:
+        """The mode shapes along the deck lines ``y = line_y_m`` [m] in the compact form the
+        coupled kernel evaluates at every step (:mod:`vbisim.bridge.wheel_lines`); exact: the
+        same interpolation as :meth:`modal_load` and :meth:`modal_load_slope`."""
+        for y in np.atleast_1d(line_y_m):
+            self.field.values([0.0], float(y))  # refuses a line off the deck
+        return field_wheel_lines(self.field, self.span_m, line_y_m)
 
     def girder_midspan_modes(self) -> np.ndarray:
         """Downward midspan deflection (n_girders, n_modes) per unit modal coordinate [m]."""

@@ -28,9 +28,9 @@ answer (tested), at a hundredth of the speed.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 
+from vbisim._jit import FASTMATH, njit
 from vbisim.result import SimulationResult
 from vbisim.road.profile import RoadProfile
 from vbisim.solve.newmark import newmark_coefficients
@@ -90,11 +90,68 @@ def coupled_force(vehicle: Vehicle, phi_w, r, rd):
     return np.concatenate([f_v, f_b])
 
 
-@numba.njit(cache=True)
-def _solve_small(A, b):  # pragma: no cover - jit; Gaussian elimination with partial pivoting
+@njit(fastmath=FASTMATH)
+def _contact_rows(kind, X, V, S, amp, span, line, offset, xf, ptr, P, dP):  # pragma: no cover
+    """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_m) of every wheel with the first
+    axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`);
+    ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1))."""
+    nw, nm = P.shape
+    nk = X.size
+    for w in range(nw):
+        xw = xf + offset[w]
+        if xw < 0.0 or xw > span:
+            for i in range(nm):
+                P[w, i] = 0.0
+                dP[w, i] = 0.0
+            continue
+        if kind == 2:  # closed-form sine modes, sin/cos(n theta) by rotation
+            kx = np.pi / span
+            c1 = np.cos(kx * xw)
+            s1 = np.sin(kx * xw)
+            cn = c1
+            sn = s1
+            for i in range(nm):
+                P[w, i] = amp * sn
+                dP[w, i] = amp * kx * (i + 1) * cn
+                cn, sn = cn * c1 - sn * s1, sn * c1 + cn * s1
+            continue
+        p = ptr[w]
+        while p > 0 and xw < X[p]:
+            p -= 1
+        while p < nk - 2 and xw >= X[p + 1]:
+            p += 1
+        ptr[w] = p
+        h = X[p + 1] - X[p]
+        s = (xw - X[p]) / h
+        ln = line[w]
+        if kind == 0:  # bilinear plate field along a line: linear, element slope ahead
+            for i in range(nm):
+                v0 = V[ln, p, i]
+                P[w, i] = v0 + s * (V[ln, p + 1, i] - v0)
+                dP[w, i] = S[ln, p, i]
+        else:  # cubic Hermite
+            s2 = s * s
+            s3 = s2 * s
+            h00 = 2.0 * s3 - 3.0 * s2 + 1.0
+            h10 = (s3 - 2.0 * s2 + s) * h
+            h01 = 3.0 * s2 - 2.0 * s3
+            h11 = (s3 - s2) * h
+            d00 = (6.0 * s2 - 6.0 * s) / h
+            d10 = 3.0 * s2 - 4.0 * s + 1.0
+            d01 = -d00
+            d11 = 3.0 * s2 - 2.0 * s
+            for i in range(nm):
+                v0 = V[ln, p, i]
+                t0 = S[ln, p, i]
+                v1 = V[ln, p + 1, i]
+                t1 = S[ln, p + 1, i]
+                P[w, i] = h00 * v0 + h10 * t0 + h01 * v1 + h11 * t1
+                dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
+
+
+@njit(fastmath=FASTMATH)
+def _solve_in_place(A, b):  # pragma: no cover - Gaussian elimination, partial pivoting
     n = b.size
-    A = A.copy()
-    x = b.copy()
     for col in range(n):
         piv = col
         for r in range(col + 1, n):
@@ -103,135 +160,145 @@ def _solve_small(A, b):  # pragma: no cover - jit; Gaussian elimination with par
         if piv != col:
             for j in range(n):
                 A[col, j], A[piv, j] = A[piv, j], A[col, j]
-            x[col], x[piv] = x[piv], x[col]
+            b[col], b[piv] = b[piv], b[col]
+        inv = 1.0 / A[col, col]
         for r in range(col + 1, n):
-            f = A[r, col] / A[col, col]
-            for j in range(col, n):
+            f = A[r, col] * inv
+            for j in range(col + 1, n):
                 A[r, j] -= f * A[col, j]
-            x[r] -= f * x[col]
+            b[r] -= f * b[col]
     for r in range(n - 1, -1, -1):
-        s = x[r]
+        s = b[r]
         for j in range(r + 1, n):
-            s -= A[r, j] * x[j]
-        x[r] = s / A[r, r]
-    return x
+            s -= A[r, j] * b[j]
+        b[r] = s / A[r, r]
 
 
-@numba.njit(cache=True)
+@njit(fastmath=FASTMATH)
 def _coupled_kernel(
-    Mv,
-    Cv,
-    Sv_inv,
-    Y,
-    W,
-    B,
-    k,
-    c,
-    speed,
-    omega2,
-    xi,
-    phi,
-    dphi,
-    r,
-    rd,
-    Ps,
-    q,
-    qd,
-    qdd,
-    a,
-    ad,
-    add,
-    c0,
-    c1,
-    c2,
-    c3,
-    c4,
-    c5,
-    dt,
-    gamma,
-):  # pragma: no cover
-    n_t = q.shape[0]
+    Tq, Tqd, Tqdd, Y, B, F, k, c, g, Ps,
+    xi, Dinv, speed,
+    kind, X, V, S, amp, span, line, offset,
+    x, r, rd, Gm, Gs,
+    c0, c1, c2, c3, c4, c5, dt, gamma,
+    q, qd, qdd, a, ad, add,
+    wc_out, load_out, racc_out, rstat_out,
+):  # pragma: no cover  # fmt: skip
+    """Newmark steps 1..n_t-1 of the coupled system (module docstring), in place.
+
+    Inputs: the constant vehicle operators ``Tq, Tqd, Tqdd`` (predictor ``Sv^-1 (a_k M + a_l
+    C)``), ``Y = Sv^-1 B``, ``F = I - diag(g) B^T Y``; tyre ``k, c``, ``g = k + a1 c``, static
+    loads ``Ps``; bridge ``xi = 2 zeta omega``, ``Dinv = 1/(omega^2 + a0 + a1 xi)``; the
+    wheel-line tables; the first-axle path ``x`` and road input ``r, rd`` (n_t, n_w); output
+    projections ``Gm`` (girder midspan per mode) and ``Gs = Gm / omega^2``.
+    State: ``q, qd, qdd`` (n_t, n_v) and ``a`` (n_t, n_m) hold row 0 on entry and are filled;
+    ``ad, add`` (n_m,) are the current bridge velocity and acceleration.
+    Outputs per step: contact deflection ``wc_out`` and wheel load ``load_out`` (n_t, n_w),
+    girder acceleration ``racc_out`` and static deflection ``rstat_out`` (n_t, n_g).
+    """
+    n_t = x.size
     nv = q.shape[1]
     nm = a.shape[1]
     nw = k.size
-    g = k + c1 * c
-    D = omega2 + c0 + c1 * xi
-    hq = np.empty(nv)
-    cq = np.empty(nv)
-    rv = np.empty(nv)
-    rb = np.empty(nm)
+    ng = Gm.shape[0]
+    vc = speed * c
+    P = np.zeros((nw, nm))
+    dP = np.zeros((nw, nm))
+    PD = np.empty((nw, nm))
     H = np.empty((nw, nm))
-    E = np.empty((nw, nw))
-    beta_ = np.empty(nw)
+    ptr = np.zeros(nw, dtype=np.int64)
+    ca = np.empty(nm)
+    rbD = np.empty(nm)
+    fs = np.empty(nm)
+    cq = np.empty(nv)
     qv = np.empty(nv)
+    u = np.empty(nw)
+    fw = np.empty(nw)
+    phic = np.empty(nw)
+    road = np.empty(nw)
+    beta_ = np.empty(nw)
     sigma = np.empty(nw)
     sn = np.empty(nw)
+    zz = np.empty(nw)
+    E = np.empty((nw, nw))
     A = np.empty((nw, nw))
-    rhs = np.empty(nw)
+    z = np.empty(nw)
+
+    # row 0 of the outputs, from the initial state
+    _contact_rows(kind, X, V, S, amp, span, line, offset, x[0], ptr, P, dP)
+    _outputs_at(0, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, a, ad, add, r, rd,
+                wc_out, load_out, racc_out, rstat_out)  # fmt: skip
+
     for n in range(n_t - 1):
         m = n + 1
-        P = phi[:, m, :]
-        dP = dphi[:, m, :]
-        # History terms of Newmark (module docstring of vbisim.solve.newmark).
+        _contact_rows(kind, X, V, S, amp, span, line, offset, x[m], ptr, P, dP)
+        # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
         for i in range(nv):
-            hq[i] = c0 * q[n, i] + c2 * qd[n, i] + c3 * qdd[n, i]
             cq[i] = c1 * q[n, i] + c4 * qd[n, i] + c5 * qdd[n, i]
         for i in range(nm):
-            ca = c1 * a[n, i] + c4 * ad[n, i] + c5 * add[n, i]
-            rb[i] = c0 * a[n, i] + c2 * ad[n, i] + c3 * add[n, i] + xi[i] * ca
-        # Right-hand sides at t_{n+1}: road input, static loads, C(t_{n+1}) history coupling.
-        for i in range(nv):
-            s = 0.0
-            for j in range(nv):
-                s += Mv[i, j] * hq[j] + Cv[i, j] * cq[j]
-            rv[i] = s
+            cai = c1 * a[n, i] + c4 * ad[i] + c5 * add[i]
+            ca[i] = cai
+            rbD[i] = c0 * a[n, i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
+        # per wheel: road input, the history part of the contact rate, modal load weights
         for w in range(nw):
-            road = k[w] * r[m, w] + c[w] * rd[m, w]
-            phic = 0.0
+            rw = k[w] * r[m, w] + c[w] * rd[m, w]
+            s = 0.0
             for i in range(nm):
-                phic += P[w, i] * (c1 * a[n, i] + c4 * ad[n, i] + c5 * add[n, i])
+                s += P[w, i] * ca[i]
             bcq = 0.0
             for i in range(nv):
                 bcq += B[i, w] * cq[i]
-            for i in range(nv):
-                rv[i] += -B[i, w] * road - B[i, w] * c[w] * phic
-            load = Ps[w] + road + c[w] * (phic - bcq)
-            for i in range(nm):
-                rb[i] += P[w, i] * load
-        # Contact elimination: z_w = h_w . a, (I + E - E G W) z = beta + E G sigma.
+            road[w] = rw
+            phic[w] = s
+            u[w] = rw + c[w] * s
+            fw[w] = Ps[w] + rw + c[w] * (s - bcq)
+        for i in range(nm):
+            s = rbD[i]
+            t = 0.0
+            for w in range(nw):
+                s += P[w, i] * fw[w]
+                t += P[w, i] * Ps[w]
+            rbD[i] = s * Dinv[i]
+            fs[i] = t
+        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
         for w in range(nw):
+            gw = g[w]
+            vw = vc[w]
             for i in range(nm):
-                H[w, i] = g[w] * P[w, i] + speed * c[w] * dP[w, i]
+                PD[w, i] = P[w, i] * Dinv[i]
+                H[w, i] = gw * P[w, i] + vw * dP[w, i]
         for j in range(nw):
             s = 0.0
             for i in range(nm):
-                s += H[j, i] * rb[i] / D[i]
+                s += H[j, i] * rbD[i]
             beta_[j] = s
             for w in range(nw):
-                s = 0.0
+                t = 0.0
                 for i in range(nm):
-                    s += H[j, i] * P[w, i] / D[i]
-                E[j, w] = s
+                    t += H[j, i] * PD[w, i]
+                E[j, w] = t
         for i in range(nv):
             s = 0.0
             for j in range(nv):
-                s += Sv_inv[i, j] * rv[j]
+                s += Tq[i, j] * q[n, j] + Tqd[i, j] * qd[n, j] + Tqdd[i, j] * qdd[n, j]
+            for w in range(nw):
+                s -= Y[i, w] * u[w]
             qv[i] = s
         for w in range(nw):
             s = 0.0
             for i in range(nv):
                 s += B[i, w] * qv[i]
-            sigma[w] = s
+            sigma[w] = g[w] * s
         for j in range(nw):
             s = beta_[j]
             for w in range(nw):
-                s += E[j, w] * g[w] * sigma[w]
-                t = 0.0
+                t = 1.0 if j == w else 0.0
                 for l in range(nw):
-                    t += E[j, l] * g[l] * W[l, w]
-                A[j, w] = (1.0 if j == w else 0.0) + E[j, w] - t
-            rhs[j] = s
-        z = _solve_small(A, rhs)
+                    t += E[j, l] * F[l, w]
+                A[j, w] = t
+                s += E[j, w] * sigma[w]
+            z[j] = s
+        _solve_in_place(A, z)
         for i in range(nv):
             s = qv[i]
             for w in range(nw):
@@ -242,34 +309,121 @@ def _coupled_kernel(
             for i in range(nv):
                 s += B[i, w] * q[m, i]
             sn[w] = s
+            zz[w] = z[w] - g[w] * s
         for i in range(nm):
-            s = rb[i]
+            s = rbD[i]
             for w in range(nw):
-                s -= P[w, i] * (z[w] - g[w] * sn[w])
-            a[m, i] = s / D[i]
+                s -= PD[w, i] * zz[w]
+            a[m, i] = s
+        # Newmark updates
         for i in range(nv):
             acc = c0 * (q[m, i] - q[n, i]) - c2 * qd[n, i] - c3 * qdd[n, i]
             qd[m, i] = qd[n, i] + dt * ((1.0 - gamma) * qdd[n, i] + gamma * acc)
             qdd[m, i] = acc
         for i in range(nm):
-            acc = c0 * (a[m, i] - a[n, i]) - c2 * ad[n, i] - c3 * add[n, i]
-            ad[m, i] = ad[n, i] + dt * ((1.0 - gamma) * add[n, i] + gamma * acc)
-            add[m, i] = acc
+            acc = c0 * (a[m, i] - a[n, i]) - c2 * ad[i] - c3 * add[i]
+            ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
+            add[i] = acc
+        # outputs: contact deflection, wheel load (Eqs. 14-19), girder responses
+        for w in range(nw):
+            s = 0.0
+            for i in range(nm):
+                s += P[w, i] * a[m, i]
+            wc_out[m, w] = s
+            bqd = 0.0
+            for i in range(nv):
+                bqd += B[i, w] * qd[m, i]
+            # k Z0 + c Z0' = z - c phic - road  (Z0' = phi.a' + v phi'.a - r', a' = a1 a - ca)
+            load_out[m, w] = Ps[w] + k[w] * sn[w] + c[w] * bqd - (z[w] - c[w] * phic[w] - road[w])
+        for j in range(ng):
+            s = 0.0
+            t = 0.0
+            for i in range(nm):
+                s += Gm[j, i] * add[i]
+                t += Gs[j, i] * fs[i]
+            racc_out[m, j] = s
+            rstat_out[m, j] = t
+
+
+@njit(fastmath=FASTMATH)
+def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, a, ad, add, r, rd,
+                wc_out, load_out, racc_out, rstat_out):  # pragma: no cover  # fmt: skip
+    """Outputs of row ``m`` from the state directly (used for the initial row)."""
+    nw, nm = P.shape
+    nv = q.shape[1]
+    for w in range(nw):
+        wc = 0.0
+        wd = 0.0
+        for i in range(nm):
+            wc += P[w, i] * a[m, i]
+            wd += P[w, i] * ad[i] + speed * dP[w, i] * a[m, i]
+        bq = 0.0
+        bqd = 0.0
+        for i in range(nv):
+            bq += B[i, w] * q[m, i]
+            bqd += B[i, w] * qd[m, i]
+        wc_out[m, w] = wc
+        load_out[m, w] = Ps[w] + k[w] * (bq - wc + r[m, w]) + c[w] * (bqd - wd + rd[m, w])
+    for j in range(Gm.shape[0]):
+        s = 0.0
+        t = 0.0
+        for i in range(nm):
+            s += Gm[j, i] * add[i]
+            f = 0.0
+            for w in range(nw):
+                f += P[w, i] * Ps[w]
+            t += Gs[j, i] * f
+        racc_out[m, j] = s
+        rstat_out[m, j] = t
+
+
+def wheel_line_tables(bridge, vehicle: Vehicle, lateral_offset_m: float):
+    """The bridge's mode shapes along the vehicle's wheel lines and each wheel's line index.
+
+    Returns ``(lines, line_of_wheel)``: a :class:`~vbisim.bridge.wheel_lines.WheelLines`
+    (exact for a :class:`~vbisim.bridge.ModalBridge`, sampled to a measured tolerance for
+    any other :class:`~vbisim.bridge.protocol.ModalDeck`) and (n_w,) indices into it.
+    """
+    from vbisim.bridge.wheel_lines import wheel_lines  # not at import: vbisim.bridge pulls scipy
+
+    yw = lateral_offset_m + np.asarray(vehicle.wheel_y_m, dtype=float)
+    lines = wheel_lines(bridge, yw)
+    index = np.array([lines.line_index(y) for y in yw], dtype=np.int64)
+    if lines.kind == "sine":
+        index[:] = 0
+    return lines, index
+
+
+def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
+    """Contact modal vectors and slopes (n_w, n_m) with the first axle at ``x_front`` [m],
+    evaluated exactly as the kernel does."""
+    nw = len(line_of_wheel)
+    P = np.zeros((nw, lines.n_modes))
+    dP = np.zeros_like(P)
+    _contact_rows(
+        lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
+        np.asarray(line_of_wheel, dtype=np.int64), np.asarray(offset_m, dtype=float),
+        float(x_front), np.zeros(nw, dtype=np.int64), P, dP,
+    )  # fmt: skip
+    return P, dP
 
 
 def simulate_coupled(
     vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
 ) -> SimulationResult:
-    """Simulate ``vehicle`` crossing ``bridge`` (a ``ModalBridge``) on ``road``.
+    """Simulate ``vehicle`` crossing ``bridge`` (a :class:`~vbisim.bridge.protocol.ModalDeck`,
+    e.g. a ``ModalBridge``) on ``road``.
 
     The bridge starts at rest; the vehicle in static equilibrium on the approach
-    (``scenario.initial_state``). The evaluation window is the span.
+    (``scenario.initial_state``). The evaluation window is the span. Memory: the wheel-line
+    tables (independent of the run length) plus the output histories.
     """
     x = scenario.front_axle_path(vehicle.length_m)
     road.require(*scenario.road_range(vehicle.length_m), what="the run (approach + span + exit)")
-    v = scenario.speed_m_s
+    v = float(scenario.speed_m_s)
     r, rd = wheel_road_input(vehicle, road, x, v)
-    phi, dphi = wheel_paths(bridge, vehicle, x, scenario.lateral_offset_m)
+    lines, line_of_wheel = wheel_line_tables(bridge, vehicle, scenario.lateral_offset_m)
+    offset = np.ascontiguousarray(vehicle.wheel_offset_m, dtype=float)
     omega = np.asarray(bridge.omega_rad_s, dtype=float)
     xi = 2.0 * np.asarray(bridge.damping_ratio, dtype=float) * omega
     nv, nm, nt = vehicle.n_dof, omega.size, x.size
@@ -279,65 +433,55 @@ def simulate_coupled(
     qd = np.zeros_like(q)
     qdd = np.zeros_like(q)
     a = np.zeros((nt, nm))
-    ad = np.zeros_like(a)
-    add = np.zeros_like(a)
     # Initial state: bridge at rest; vehicle in static equilibrium on the road at the start.
+    P0, dP0 = contact_rows(lines, line_of_wheel, offset, x[0])
     if nv and scenario.initial_state == "road":
-        z00 = phi[:, 0] @ a[0] - r[0]
+        z00 = P0 @ a[0] - r[0]
         q[0] = np.linalg.solve(vehicle.K, vehicle.tyre_b @ (vehicle.tyre_k * z00))
-    M0, C0, K0 = coupled_matrices(vehicle, omega, xi, phi[:, 0], dphi[:, 0], v)
+    M0, C0, K0 = coupled_matrices(vehicle, omega, xi, P0, dP0, v)
     u0 = np.concatenate([q[0], a[0]])
-    acc0 = np.linalg.solve(M0, coupled_force(vehicle, phi[:, 0], r[0], rd[0]) - K0 @ u0)
-    qdd[0], add[0] = acc0[:nv], acc0[nv:]
+    acc0 = np.linalg.solve(M0, coupled_force(vehicle, P0, r[0], rd[0]) - K0 @ u0)
+    qdd[0] = acc0[:nv]
+    ad = np.zeros(nm)
+    add = np.ascontiguousarray(acc0[nv:])
 
+    # Constant vehicle operators of the eliminated step (module docstring).
+    B = np.ascontiguousarray(vehicle.tyre_b, dtype=float)
+    k = np.ascontiguousarray(vehicle.tyre_k, dtype=float)
+    c = np.ascontiguousarray(vehicle.tyre_c, dtype=float)
+    g = k + c1 * c
     Sv = vehicle.K + c0 * vehicle.M + c1 * vehicle.C
     Sv_inv = np.linalg.inv(Sv) if nv else np.zeros((0, 0))
-    B = np.ascontiguousarray(vehicle.tyre_b)
-    Y = Sv_inv @ B
-    W = B.T @ Y
-    _coupled_kernel(
-        np.ascontiguousarray(vehicle.M),
-        np.ascontiguousarray(vehicle.C),
-        Sv_inv,
-        Y,
-        W,
-        B,
-        vehicle.tyre_k,
-        vehicle.tyre_c,
-        float(v),
-        omega**2,
-        xi,
-        phi,
-        dphi,
-        r,
-        rd,
-        vehicle.static_load_N,
-        q,
-        qd,
-        qdd,
-        a,
-        ad,
-        add,
-        c0,
-        c1,
-        c2,
-        c3,
-        c4,
-        c5,
-        float(scenario.dt_s),
-        float(scenario.gamma),
+    Mv, Cv = vehicle.M, vehicle.C
+    Tq, Tqd, Tqdd = (
+        np.ascontiguousarray(Sv_inv @ (ca_ * Mv + cc_ * Cv))
+        for ca_, cc_ in ((c0, c1), (c2, c4), (c3, c5))
     )
+    Y = np.ascontiguousarray(Sv_inv @ B)
+    F = np.ascontiguousarray(np.eye(k.size) - g[:, None] * (B.T @ Y))
+    Dinv = 1.0 / (omega**2 + c0 + c1 * xi)
 
-    w_contact = np.einsum("wti,ti->tw", phi, a)
-    wd_contact = np.einsum("wti,ti->tw", phi, ad) + v * np.einsum("wti,ti->tw", dphi, a)
-    z0, z0d = w_contact - r, wd_contact - rd
-    load = vehicle.static_load_N + vehicle.tyre_forces(q, qd, z0, z0d)
+    girders = np.ascontiguousarray(bridge.girder_midspan_modes(), dtype=float)  # (n_g, n_m)
+    ng = girders.shape[0]
+    wc = np.empty((nt, k.size))
+    load = np.empty((nt, k.size))
+    racc = np.empty((nt, ng))
+    rstat = np.empty((nt, ng))
+    _coupled_kernel(
+        Tq, Tqd, Tqdd, Y, B, F, k, c, g, np.ascontiguousarray(vehicle.static_load_N, dtype=float),
+        xi, Dinv, v,
+        lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
+        line_of_wheel, offset,
+        x, r, rd, girders, np.ascontiguousarray(girders / omega**2),
+        c0, c1, c2, c3, c4, c5, float(scenario.dt_s), float(scenario.gamma),
+        q, qd, qdd, a, ad, add,
+        wc, load, racc, rstat,
+    )  # fmt: skip
 
-    girders = np.asarray(bridge.girder_midspan_modes())  # (n_g, n_m)
     has_strain = getattr(bridge, "has_strain", True)
     strain_modes = np.asarray(bridge.girder_midspan_strain_modes()) if has_strain else None
-    a_static = np.einsum("wti,w->ti", phi, vehicle.static_load_N) / omega**2
     check_lift_off(vehicle.wheel_ids, load)
+    wc -= r  # the contact relative displacement Z0 = w - r (Eq. 16)
 
     return crossing_result(
         vehicle,
@@ -349,14 +493,14 @@ def simulate_coupled(
         qdd,
         load,
         r,
-        z0,
+        wc,
         run_m=bridge.span_m,
         bridge_name=bridge.name,
         meta={"n_modes": nm},
         response_ids=tuple(bridge.girder_ids),
         response_w_m=a @ girders.T,
-        response_acc_m_s2=add @ girders.T,
+        response_acc_m_s2=racc,
         response_strain=None if strain_modes is None else a @ strain_modes.T,
-        static_response_w_m=a_static @ girders.T,
+        static_response_w_m=rstat,
         modal_coordinates=a,
     )

@@ -27,9 +27,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import scipy.linalg as sla
+
+from vbisim._jit import njit
 
 
 @dataclass(frozen=True)
@@ -64,7 +65,7 @@ def newmark_coefficients(dt: float, beta: float, gamma: float) -> tuple[float, .
     )
 
 
-@numba.njit(cache=True)
+@njit
 def _lti_kernel(g, Pu, Pv, Pa, u0, v0, acc0, c0, c2, c3, dt, gamma):  # pragma: no cover - jit
     n_t, n = g.shape
     u = np.empty((n_t, n))
