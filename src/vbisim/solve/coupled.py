@@ -90,11 +90,28 @@ def coupled_force(vehicle: Vehicle, phi_w, r, rd):
     return np.concatenate([f_v, f_b])
 
 
-@njit(fastmath=FASTMATH)
-def _contact_rows(kind, X, V, S, amp, span, line, offset, xf, ptr, P, dP):  # pragma: no cover
-    """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_m) of every wheel with the first
-    axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`);
-    ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1))."""
+LANES = 8
+"""The kernel pads the mode axis to a multiple of this (zero modes), so that its loops over
+modes run as whole SIMD vectors (8 doubles = one AVX-512 register)."""
+
+RESYNC_STEPS = 256
+"""Sine modes: the contact angles advance by a fixed rotation each step and are recomputed
+exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
+
+
+@njit(fastmath=FASTMATH, inline="always")
+def _contact_rows(kind, X, V, S, amp, span, nmodes, line, offset, xf, ptr, cth, sth, P, dP,
+                  slopes=True):  # fmt: skip
+    """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
+    first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
+
+    ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1)).
+    ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
+    ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes by rotation:
+    n = 1..8 one after the other, then in blocks of 8 (one vector rotation by 8 theta).
+    ``slopes=False`` leaves ``dP`` untouched for the linear kind (the kernel reads the element
+    slopes from ``S`` directly).
+    """
     nw, nm = P.shape
     nk = X.size
     for w in range(nw):
@@ -104,16 +121,26 @@ def _contact_rows(kind, X, V, S, amp, span, line, offset, xf, ptr, P, dP):  # pr
                 P[w, i] = 0.0
                 dP[w, i] = 0.0
             continue
-        if kind == 2:  # closed-form sine modes, sin/cos(n theta) by rotation
+        if kind == 2:
             kx = np.pi / span
-            c1 = np.cos(kx * xw)
-            s1 = np.sin(kx * xw)
+            c1 = cth[w]
+            s1 = sth[w]
             cn = c1
             sn = s1
-            for i in range(nm):
-                P[w, i] = amp * sn
-                dP[w, i] = amp * kx * (i + 1) * cn
+            head = min(nmodes, 8)
+            for i in range(head):
+                P[w, i] = sn
+                dP[w, i] = cn
                 cn, sn = cn * c1 - sn * s1, sn * c1 + cn * s1
+            # (cn, sn) is now (cos, sin) of 9 theta; rotate by 8 theta in blocks of 8
+            c8 = cn * c1 + sn * s1
+            s8 = sn * c1 - cn * s1
+            for i in range(8, nmodes):
+                P[w, i] = P[w, i - 8] * c8 + dP[w, i - 8] * s8
+                dP[w, i] = dP[w, i - 8] * c8 - P[w, i - 8] * s8
+            for i in range(nmodes):
+                P[w, i] = amp * P[w, i]
+                dP[w, i] = amp * kx * (i + 1) * dP[w, i]
             continue
         p = ptr[w]
         while p > 0 and xw < X[p]:
@@ -128,7 +155,9 @@ def _contact_rows(kind, X, V, S, amp, span, line, offset, xf, ptr, P, dP):  # pr
             for i in range(nm):
                 v0 = V[ln, p, i]
                 P[w, i] = v0 + s * (V[ln, p + 1, i] - v0)
-                dP[w, i] = S[ln, p, i]
+            if slopes:
+                for i in range(nm):
+                    dP[w, i] = S[ln, p, i]
         else:  # cubic Hermite
             s2 = s * s
             s3 = s2 * s
@@ -149,34 +178,48 @@ def _contact_rows(kind, X, V, S, amp, span, line, offset, xf, ptr, P, dP):  # pr
                 dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
 
 
-@njit(fastmath=FASTMATH)
-def _solve_in_place(A, b):  # pragma: no cover - Gaussian elimination, partial pivoting
+@njit(fastmath=FASTMATH, inline="always")
+def _angles(span, offset, xf, cth, sth):  # pragma: no cover
+    """``cos``, ``sin`` of every wheel's angle ``pi x_w / L`` (sine modes)."""
+    for w in range(offset.size):
+        th = np.pi * (xf + offset[w]) / span
+        cth[w] = np.cos(th)
+        sth[w] = np.sin(th)
+
+
+@njit(fastmath=FASTMATH, inline="always")
+def _solve_in_place(A, b):  # pragma: no cover
+    """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
+    whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
+    Whole-row operations keep every update one SIMD instruction wide."""
     n = b.size
+    width = A.shape[1]
     for col in range(n):
         piv = col
+        big = abs(A[col, col])
         for r in range(col + 1, n):
-            if abs(A[r, col]) > abs(A[piv, col]):
+            if abs(A[r, col]) > big:
                 piv = r
+                big = abs(A[r, col])
         if piv != col:
-            for j in range(n):
+            for j in range(width):
                 A[col, j], A[piv, j] = A[piv, j], A[col, j]
             b[col], b[piv] = b[piv], b[col]
         inv = 1.0 / A[col, col]
-        for r in range(col + 1, n):
-            f = A[r, col] * inv
-            for j in range(col + 1, n):
-                A[r, j] -= f * A[col, j]
-            b[r] -= f * b[col]
-    for r in range(n - 1, -1, -1):
-        s = b[r]
-        for j in range(r + 1, n):
-            s -= A[r, j] * b[j]
-        b[r] = s / A[r, r]
+        for j in range(width):
+            A[col, j] *= inv
+        b[col] *= inv
+        for r in range(n):
+            if r != col:
+                f = A[r, col]
+                for j in range(width):
+                    A[r, j] -= f * A[col, j]
+                b[r] -= f * b[col]
 
 
 @njit(fastmath=FASTMATH)
 def _coupled_kernel(
-    Tq, Tqd, Tqdd, Y, B, F, k, c, g, Ps,
+    TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
     kind, X, V, S, amp, span, line, offset,
     x, r, rd, Gm, Gs,
@@ -186,20 +229,26 @@ def _coupled_kernel(
 ):  # pragma: no cover  # fmt: skip
     """Newmark steps 1..n_t-1 of the coupled system (module docstring), in place.
 
-    Inputs: the constant vehicle operators ``Tq, Tqd, Tqdd`` (predictor ``Sv^-1 (a_k M + a_l
-    C)``), ``Y = Sv^-1 B``, ``F = I - diag(g) B^T Y``; tyre ``k, c``, ``g = k + a1 c``, static
-    loads ``Ps``; bridge ``xi = 2 zeta omega``, ``Dinv = 1/(omega^2 + a0 + a1 xi)``; the
-    wheel-line tables; the first-axle path ``x`` and road input ``r, rd`` (n_t, n_w); output
-    projections ``Gm`` (girder midspan per mode) and ``Gs = Gm / omega^2``.
+    Inputs: the constant vehicle operators, transposed: ``TqT, TqdT, TqddT`` (predictor
+    ``Sv^-1 (a_k M + a_l C)``), ``YT = (Sv^-1 B)^T``; ``B`` (n_v, n_wp) and ``F = I - diag(g)
+    B^T Y`` (n_w, n_wp) with the wheel axis padded by zero columns to ``n_wp``, a multiple of
+    ``LANES``; tyre ``k, c``, ``g = k + a1 c``, static loads ``Ps``; bridge
+    ``xi = 2 zeta omega``, ``Dinv = 1/(omega^2 + a0 + a1 xi)``; the wheel-line tables;
+    the first-axle path ``x`` (``x[m] = x[0] + m v dt``) and road input
+    ``r, rd`` (n_t, n_w); output projections ``Gm`` (girder midspan per mode) and
+    ``Gs = Gm / omega^2``. Every per-mode array (``xi, Dinv, V, S, Gm, Gs, ad, add``) is
+    padded with zero modes to ``n_pad``, a multiple of ``LANES``.
     State: ``q, qd, qdd`` (n_t, n_v) and ``a`` (n_t, n_m) hold row 0 on entry and are filled;
-    ``ad, add`` (n_m,) are the current bridge velocity and acceleration.
+    ``ad, add`` (n_pad,) are the current bridge velocity and acceleration.
     Outputs per step: contact deflection ``wc_out`` and wheel load ``load_out`` (n_t, n_w),
     girder acceleration ``racc_out`` and static deflection ``rstat_out`` (n_t, n_g).
     """
     n_t = x.size
     nv = q.shape[1]
-    nm = a.shape[1]
+    nmodes = a.shape[1]
+    nm = Dinv.size
     nw = k.size
+    nwp = B.shape[1]
     ng = Gm.shape[0]
     vc = speed * c
     P = np.zeros((nw, nm))
@@ -207,66 +256,96 @@ def _coupled_kernel(
     PD = np.empty((nw, nm))
     H = np.empty((nw, nm))
     ptr = np.zeros(nw, dtype=np.int64)
+    cur = np.zeros(nm)
     ca = np.empty(nm)
     rbD = np.empty(nm)
     fs = np.empty(nm)
-    cq = np.empty(nv)
     qv = np.empty(nv)
     u = np.empty(nw)
-    fw = np.empty(nw)
     phic = np.empty(nw)
     road = np.empty(nw)
     beta_ = np.empty(nw)
-    sigma = np.empty(nw)
-    sn = np.empty(nw)
+    sigma = np.zeros(nwp)
+    sn = np.zeros(nwp)
+    bq = np.zeros(nwp)
     zz = np.empty(nw)
     E = np.empty((nw, nw))
-    A = np.empty((nw, nw))
+    A = np.zeros((nw, nwp))
     z = np.empty(nw)
+    cth = np.empty(nw)
+    sth = np.empty(nw)
+    for i in range(nmodes):
+        cur[i] = a[0, i]
+    dth = np.pi * (x[1] - x[0]) / span if n_t > 1 else 0.0
+    cd = np.cos(dth)
+    sd = np.sin(dth)
 
     # row 0 of the outputs, from the initial state
-    _contact_rows(kind, X, V, S, amp, span, line, offset, x[0], ptr, P, dP)
-    _outputs_at(0, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, a, ad, add, r, rd,
+    if kind == 2:
+        _angles(span, offset, x[0], cth, sth)
+    _contact_rows(kind, X, V, S, amp, span, nmodes, line, offset, x[0], ptr, cth, sth, P, dP)
+    _outputs_at(0, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out)  # fmt: skip
 
     for n in range(n_t - 1):
         m = n + 1
-        _contact_rows(kind, X, V, S, amp, span, line, offset, x[m], ptr, P, dP)
+        if kind == 2:
+            if m % RESYNC_STEPS == 0:
+                _angles(span, offset, x[m], cth, sth)
+            else:
+                for w in range(nw):
+                    ct = cth[w]
+                    cth[w] = ct * cd - sth[w] * sd
+                    sth[w] = sth[w] * cd + ct * sd
+        _contact_rows(
+            kind, X, V, S, amp, span, nmodes, line, offset, x[m], ptr, cth, sth, P, dP, kind != 0
+        )
         # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
+        for w in range(nwp):
+            bq[w] = 0.0
         for i in range(nv):
-            cq[i] = c1 * q[n, i] + c4 * qd[n, i] + c5 * qdd[n, i]
+            cqi = c1 * q[n, i] + c4 * qd[n, i] + c5 * qdd[n, i]
+            for w in range(nwp):
+                bq[w] += B[i, w] * cqi  # b_w . cq
         for i in range(nm):
-            cai = c1 * a[n, i] + c4 * ad[i] + c5 * add[i]
+            cai = c1 * cur[i] + c4 * ad[i] + c5 * add[i]
             ca[i] = cai
-            rbD[i] = c0 * a[n, i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
-        # per wheel: road input, the history part of the contact rate, modal load weights
+            rbD[i] = c0 * cur[i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
+            fs[i] = 0.0
+        # per wheel: road input, the history part of the contact rate, modal load weights,
+        # P / D and the contact rows h_w = g_w phi_w + v c_w phi'_w
         for w in range(nw):
             rw = k[w] * r[m, w] + c[w] * rd[m, w]
             s = 0.0
             for i in range(nm):
                 s += P[w, i] * ca[i]
-            bcq = 0.0
-            for i in range(nv):
-                bcq += B[i, w] * cq[i]
+            bcq = bq[w]
             road[w] = rw
             phic[w] = s
             u[w] = rw + c[w] * s
-            fw[w] = Ps[w] + rw + c[w] * (s - bcq)
-        for i in range(nm):
-            s = rbD[i]
-            t = 0.0
-            for w in range(nw):
-                s += P[w, i] * fw[w]
-                t += P[w, i] * Ps[w]
-            rbD[i] = s * Dinv[i]
-            fs[i] = t
-        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
-        for w in range(nw):
+            f = Ps[w] + rw + c[w] * (s - bcq)
+            ps = Ps[w]
             gw = g[w]
             vw = vc[w]
-            for i in range(nm):
-                PD[w, i] = P[w, i] * Dinv[i]
-                H[w, i] = gw * P[w, i] + vw * dP[w, i]
+            if kind == 0:
+                ln = line[w]
+                pw = ptr[w]
+                for i in range(nm):
+                    pwi = P[w, i]
+                    rbD[i] += pwi * f
+                    fs[i] += pwi * ps
+                    PD[w, i] = pwi * Dinv[i]
+                    H[w, i] = gw * pwi + vw * S[ln, pw, i]
+            else:
+                for i in range(nm):
+                    pwi = P[w, i]
+                    rbD[i] += pwi * f
+                    fs[i] += pwi * ps
+                    PD[w, i] = pwi * Dinv[i]
+                    H[w, i] = gw * pwi + vw * dP[w, i]
+        for i in range(nm):
+            rbD[i] *= Dinv[i]
+        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
         for j in range(nw):
             s = 0.0
             for i in range(nm):
@@ -277,62 +356,83 @@ def _coupled_kernel(
                 for i in range(nm):
                     t += H[j, i] * PD[w, i]
                 E[j, w] = t
+        # vehicle predictor qv = Tq q + Tqd q' + Tqdd q'' - Y u (axpy form)
         for i in range(nv):
-            s = 0.0
-            for j in range(nv):
-                s += Tq[i, j] * q[n, j] + Tqd[i, j] * qd[n, j] + Tqdd[i, j] * qdd[n, j]
-            for w in range(nw):
-                s -= Y[i, w] * u[w]
-            qv[i] = s
-        for w in range(nw):
-            s = 0.0
+            qv[i] = 0.0
+        for j in range(nv):
+            qj = q[n, j]
+            vj = qd[n, j]
+            aj = qdd[n, j]
             for i in range(nv):
-                s += B[i, w] * qv[i]
-            sigma[w] = g[w] * s
+                qv[i] += TqT[j, i] * qj + TqdT[j, i] * vj + TqddT[j, i] * aj
+        for w in range(nw):
+            uw = u[w]
+            for i in range(nv):
+                qv[i] -= YT[w, i] * uw
+        for w in range(nwp):
+            sigma[w] = 0.0
+        for i in range(nv):
+            qi = qv[i]
+            for w in range(nwp):
+                sigma[w] += B[i, w] * qi
+        # A = I + E F (whole padded rows), rhs = beta + E diag(g) sigma
         for j in range(nw):
+            for w in range(nwp):
+                A[j, w] = 0.0
+            A[j, j] = 1.0
             s = beta_[j]
-            for w in range(nw):
-                t = 1.0 if j == w else 0.0
-                for l in range(nw):
-                    t += E[j, l] * F[l, w]
-                A[j, w] = t
-                s += E[j, w] * sigma[w]
+            for l in range(nw):
+                e = E[j, l]
+                s += e * g[l] * sigma[l]
+                for w in range(nwp):
+                    A[j, w] += e * F[l, w]
             z[j] = s
         _solve_in_place(A, z)
         for i in range(nv):
-            s = qv[i]
-            for w in range(nw):
-                s += Y[i, w] * z[w]
-            q[m, i] = s
+            q[m, i] = qv[i]
         for w in range(nw):
-            s = 0.0
+            zw = z[w]
             for i in range(nv):
-                s += B[i, w] * q[m, i]
-            sn[w] = s
-            zz[w] = z[w] - g[w] * s
+                q[m, i] += YT[w, i] * zw
+        for w in range(nwp):
+            sn[w] = 0.0
+        for i in range(nv):
+            qi = q[m, i]
+            for w in range(nwp):
+                sn[w] += B[i, w] * qi
+        for w in range(nw):
+            zz[w] = z[w] - g[w] * sn[w]
+        # new modal coordinates; Newmark updates of the bridge (ad, add) in place
         for i in range(nm):
-            s = rbD[i]
-            for w in range(nw):
-                s -= PD[w, i] * zz[w]
-            a[m, i] = s
-        # Newmark updates
+            ca[i] = cur[i]  # a at step n
+            cur[i] = rbD[i]
+        for w in range(nw):
+            zw = zz[w]
+            for i in range(nm):
+                cur[i] -= PD[w, i] * zw
+        for i in range(nm):
+            acc = c0 * (cur[i] - ca[i]) - c2 * ad[i] - c3 * add[i]
+            ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
+            add[i] = acc
+        for i in range(nmodes):
+            a[m, i] = cur[i]
         for i in range(nv):
             acc = c0 * (q[m, i] - q[n, i]) - c2 * qd[n, i] - c3 * qdd[n, i]
             qd[m, i] = qd[n, i] + dt * ((1.0 - gamma) * qdd[n, i] + gamma * acc)
             qdd[m, i] = acc
-        for i in range(nm):
-            acc = c0 * (a[m, i] - a[n, i]) - c2 * ad[i] - c3 * add[i]
-            ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
-            add[i] = acc
         # outputs: contact deflection, wheel load (Eqs. 14-19), girder responses
+        for w in range(nwp):
+            bq[w] = 0.0
+        for i in range(nv):
+            vi = qd[m, i]
+            for w in range(nwp):
+                bq[w] += B[i, w] * vi  # b_w . q'
         for w in range(nw):
             s = 0.0
             for i in range(nm):
-                s += P[w, i] * a[m, i]
+                s += P[w, i] * cur[i]
             wc_out[m, w] = s
-            bqd = 0.0
-            for i in range(nv):
-                bqd += B[i, w] * qd[m, i]
+            bqd = bq[w]
             # k Z0 + c Z0' = z - c phic - road  (Z0' = phi.a' + v phi'.a - r', a' = a1 a - ca)
             load_out[m, w] = Ps[w] + k[w] * sn[w] + c[w] * bqd - (z[w] - c[w] * phic[w] - road[w])
         for j in range(ng):
@@ -346,7 +446,7 @@ def _coupled_kernel(
 
 
 @njit(fastmath=FASTMATH)
-def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, a, ad, add, r, rd,
+def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, acur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out):  # pragma: no cover  # fmt: skip
     """Outputs of row ``m`` from the state directly (used for the initial row)."""
     nw, nm = P.shape
@@ -355,8 +455,8 @@ def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, a, ad, add, r, rd,
         wc = 0.0
         wd = 0.0
         for i in range(nm):
-            wc += P[w, i] * a[m, i]
-            wd += P[w, i] * ad[i] + speed * dP[w, i] * a[m, i]
+            wc += P[w, i] * acur[i]
+            wd += P[w, i] * ad[i] + speed * dP[w, i] * acur[i]
         bq = 0.0
         bqd = 0.0
         for i in range(nv):
@@ -375,6 +475,14 @@ def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, a, ad, add, r, rd,
             t += Gs[j, i] * f
         racc_out[m, j] = s
         rstat_out[m, j] = t
+
+
+def _pad(array, n_pad, axis=-1):
+    """``array`` with zeros appended along ``axis`` up to ``n_pad`` entries, C-contiguous."""
+    array = np.asarray(array, dtype=float)
+    width = [(0, 0)] * array.ndim
+    width[axis] = (0, n_pad - array.shape[axis])
+    return np.ascontiguousarray(np.pad(array, width))
 
 
 def wheel_line_tables(bridge, vehicle: Vehicle, lateral_offset_m: float):
@@ -398,26 +506,25 @@ def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
     """Contact modal vectors and slopes (n_w, n_m) with the first axle at ``x_front`` [m],
     evaluated exactly as the kernel does."""
     nw = len(line_of_wheel)
+    offset = np.asarray(offset_m, dtype=float)
     P = np.zeros((nw, lines.n_modes))
     dP = np.zeros_like(P)
+    cth, sth = np.empty(nw), np.empty(nw)
+    if lines.kind == "sine":
+        _angles(lines.span_m, offset, float(x_front), cth, sth)
     _contact_rows(
         lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
-        np.asarray(line_of_wheel, dtype=np.int64), np.asarray(offset_m, dtype=float),
-        float(x_front), np.zeros(nw, dtype=np.int64), P, dP,
+        lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), offset, float(x_front),
+        np.zeros(nw, dtype=np.int64), cth, sth, P, dP,
     )  # fmt: skip
     return P, dP
 
 
-def simulate_coupled(
-    vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
-) -> SimulationResult:
-    """Simulate ``vehicle`` crossing ``bridge`` (a :class:`~vbisim.bridge.protocol.ModalDeck`,
-    e.g. a ``ModalBridge``) on ``road``.
-
-    The bridge starts at rest; the vehicle in static equilibrium on the approach
-    (``scenario.initial_state``). The evaluation window is the span. Memory: the wheel-line
-    tables (independent of the run length) plus the output histories.
-    """
+def kernel_setup(vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge):
+    """Everything :func:`_coupled_kernel` needs for one crossing: ``(args, out)`` with the
+    kernel's positional arguments and a dict of the arrays it fills (and the inputs the
+    result needs). Separate from :func:`simulate_coupled` so benchmarks can time the kernel
+    alone."""
     x = scenario.front_axle_path(vehicle.length_m)
     road.require(*scenario.road_range(vehicle.length_m), what="the run (approach + span + exit)")
     v = float(scenario.speed_m_s)
@@ -442,8 +549,9 @@ def simulate_coupled(
     u0 = np.concatenate([q[0], a[0]])
     acc0 = np.linalg.solve(M0, coupled_force(vehicle, P0, r[0], rd[0]) - K0 @ u0)
     qdd[0] = acc0[:nv]
-    ad = np.zeros(nm)
-    add = np.ascontiguousarray(acc0[nv:])
+    n_pad = -(-nm // LANES) * LANES
+    ad = np.zeros(n_pad)
+    add = _pad(acc0[nv:], n_pad)
 
     # Constant vehicle operators of the eliminated step (module docstring).
     B = np.ascontiguousarray(vehicle.tyre_b, dtype=float)
@@ -457,9 +565,10 @@ def simulate_coupled(
         np.ascontiguousarray(Sv_inv @ (ca_ * Mv + cc_ * Cv))
         for ca_, cc_ in ((c0, c1), (c2, c4), (c3, c5))
     )
-    Y = np.ascontiguousarray(Sv_inv @ B)
-    F = np.ascontiguousarray(np.eye(k.size) - g[:, None] * (B.T @ Y))
-    Dinv = 1.0 / (omega**2 + c0 + c1 * xi)
+    Y = Sv_inv @ B
+    n_wpad = -(-k.size // LANES) * LANES
+    F = _pad(np.eye(k.size) - g[:, None] * (B.T @ Y), n_wpad)
+    Dinv = _pad(1.0 / (omega**2 + c0 + c1 * xi), n_pad)
 
     girders = np.ascontiguousarray(bridge.girder_midspan_modes(), dtype=float)  # (n_g, n_m)
     ng = girders.shape[0]
@@ -467,16 +576,37 @@ def simulate_coupled(
     load = np.empty((nt, k.size))
     racc = np.empty((nt, ng))
     rstat = np.empty((nt, ng))
-    _coupled_kernel(
-        Tq, Tqd, Tqdd, Y, B, F, k, c, g, np.ascontiguousarray(vehicle.static_load_N, dtype=float),
-        xi, Dinv, v,
-        lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
-        line_of_wheel, offset,
-        x, r, rd, girders, np.ascontiguousarray(girders / omega**2),
+    args = (
+        _pad(Tq.T, nv), _pad(Tqd.T, nv), _pad(Tqdd.T, nv), _pad(Y.T, nv), _pad(B, n_wpad), F,
+        k, c, g, np.ascontiguousarray(vehicle.static_load_N, dtype=float),
+        _pad(xi, n_pad), Dinv, v,
+        lines.code, lines.knots_m, _pad(lines.values, n_pad), _pad(lines.slopes, n_pad),
+        lines.amplitude, lines.span_m, line_of_wheel, offset,
+        x, r, rd, _pad(girders, n_pad), _pad(girders / omega**2, n_pad),
         c0, c1, c2, c3, c4, c5, float(scenario.dt_s), float(scenario.gamma),
         q, qd, qdd, a, ad, add,
         wc, load, racc, rstat,
     )  # fmt: skip
+    out = dict(x=x, r=r, q=q, qd=qd, qdd=qdd, a=a, wc=wc, load=load, racc=racc, rstat=rstat,
+               girders=girders, n_modes=nm)  # fmt: skip
+    return args, out
+
+
+def simulate_coupled(
+    vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
+) -> SimulationResult:
+    """Simulate ``vehicle`` crossing ``bridge`` (a :class:`~vbisim.bridge.protocol.ModalDeck`,
+    e.g. a ``ModalBridge``) on ``road``.
+
+    The bridge starts at rest; the vehicle in static equilibrium on the approach
+    (``scenario.initial_state``). The evaluation window is the span. Memory: the wheel-line
+    tables (independent of the run length) plus the output histories.
+    """
+    args, out = kernel_setup(vehicle, road, scenario, bridge)
+    _coupled_kernel(*args)
+    x, r, q, qd, qdd, a = (out[name] for name in ("x", "r", "q", "qd", "qdd", "a"))
+    wc, load, racc, rstat, girders = (out[n] for n in ("wc", "load", "racc", "rstat", "girders"))
+    nm = out["n_modes"]
 
     has_strain = getattr(bridge, "has_strain", True)
     strain_modes = np.asarray(bridge.girder_midspan_strain_modes()) if has_strain else None
