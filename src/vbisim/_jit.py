@@ -85,6 +85,11 @@ FASTMATH = {"reassoc", "contract", "nsz"}
 """Floating-point licences of the coupled kernel: reassociation (vectorised dot products) and
 fused multiply-add; no assumptions about NaN or infinity, so a NaN still propagates."""
 
+KERNEL = {"fastmath": FASTMATH, "error_model": "numpy"}
+"""Options of the time-stepping kernels: ``FASTMATH``, and numpy's error model (a division
+by zero gives inf/NaN instead of a Python exception, so the loops carry no zero checks;
+about 10 % faster)."""
+
 
 def njit(*args, **kwargs):
     """``numba.njit`` with the on-disk cache of this module (``cache=True`` when possible)."""

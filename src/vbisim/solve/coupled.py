@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from vbisim._jit import FASTMATH, njit
+from vbisim._jit import KERNEL, njit
 from vbisim.result import SimulationResult
 from vbisim.road.profile import RoadProfile
 from vbisim.solve.newmark import newmark_coefficients
@@ -99,9 +99,10 @@ RESYNC_STEPS = 256
 exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
 
 
-@njit(fastmath=FASTMATH, inline="always")
-def _contact_rows(kind, X, V, S, amp, span, nmodes, line, offset, xf, ptr, cth, sth, P, dP,
-                  slopes=True):  # fmt: skip
+@njit(inline="always", **KERNEL)
+def _contact_rows(
+    kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, slopes=True
+):
     """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
     first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
 
@@ -109,12 +110,19 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, offset, xf, ptr, cth, 
     ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
     ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes by rotation:
     n = 1..8 one after the other, then in blocks of 8 (one vector rotation by 8 theta).
+    ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied) or -1.
     ``slopes=False`` leaves ``dP`` untouched for the linear kind (the kernel reads the element
     slopes from ``S`` directly).
     """
     nw, nm = P.shape
     nk = X.size
     for w in range(nw):
+        twin = same[w]
+        if twin >= 0:  # an earlier wheel at the same point of the same line: same rows
+            for i in range(nm):
+                P[w, i] = P[twin, i]
+                dP[w, i] = dP[twin, i]
+            continue
         xw = xf + offset[w]
         if xw < 0.0 or xw > span:
             for i in range(nm):
@@ -178,7 +186,7 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, offset, xf, ptr, cth, 
                 dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
 
 
-@njit(fastmath=FASTMATH, inline="always")
+@njit(inline="always", **KERNEL)
 def _angles(span, offset, xf, cth, sth):  # pragma: no cover
     """``cos``, ``sin`` of every wheel's angle ``pi x_w / L`` (sine modes)."""
     for w in range(offset.size):
@@ -187,7 +195,7 @@ def _angles(span, offset, xf, cth, sth):  # pragma: no cover
         sth[w] = np.sin(th)
 
 
-@njit(fastmath=FASTMATH, inline="always")
+@njit(inline="always", **KERNEL)
 def _solve_in_place(A, b):  # pragma: no cover
     """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
     whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
@@ -217,11 +225,11 @@ def _solve_in_place(A, b):  # pragma: no cover
                 b[r] -= f * b[col]
 
 
-@njit(fastmath=FASTMATH)
+@njit(**KERNEL)
 def _coupled_kernel(
     TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
-    kind, X, V, S, amp, span, line, offset,
+    kind, X, V, S, amp, span, line, same, offset,
     x, r, rd, Gm, Gs,
     c0, c1, c2, c3, c4, c5, dt, gamma,
     q, qd, qdd, a, ad, add,
@@ -283,7 +291,7 @@ def _coupled_kernel(
     # row 0 of the outputs, from the initial state
     if kind == 2:
         _angles(span, offset, x[0], cth, sth)
-    _contact_rows(kind, X, V, S, amp, span, nmodes, line, offset, x[0], ptr, cth, sth, P, dP)
+    _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP)
     _outputs_at(0, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out)  # fmt: skip
 
@@ -298,7 +306,23 @@ def _coupled_kernel(
                     cth[w] = ct * cd - sth[w] * sd
                     sth[w] = sth[w] * cd + ct * sd
         _contact_rows(
-            kind, X, V, S, amp, span, nmodes, line, offset, x[m], ptr, cth, sth, P, dP, kind != 0
+            kind,
+            X,
+            V,
+            S,
+            amp,
+            span,
+            nmodes,
+            line,
+            same,
+            offset,
+            x[m],
+            ptr,
+            cth,
+            sth,
+            P,
+            dP,
+            kind != 0,
         )
         # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
         for w in range(nwp):
@@ -445,7 +469,7 @@ def _coupled_kernel(
             rstat_out[m, j] = t
 
 
-@njit(fastmath=FASTMATH)
+@njit(**KERNEL)
 def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, acur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out):  # pragma: no cover  # fmt: skip
     """Outputs of row ``m`` from the state directly (used for the initial row)."""
@@ -475,6 +499,18 @@ def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, acur, ad, add, r, r
             t += Gs[j, i] * f
         racc_out[m, j] = s
         rstat_out[m, j] = t
+
+
+def _twins(line_of_wheel, offset) -> np.ndarray:
+    """For each wheel, an earlier wheel on the same line at the same offset (identical contact
+    rows), or -1."""
+    out = np.full(len(offset), -1, dtype=np.int64)
+    for w in range(len(offset)):
+        for e in range(w):
+            if line_of_wheel[e] == line_of_wheel[w] and offset[e] == offset[w]:
+                out[w] = e
+                break
+    return out
 
 
 def _pad(array, n_pad, axis=-1):
@@ -514,7 +550,8 @@ def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
         _angles(lines.span_m, offset, float(x_front), cth, sth)
     _contact_rows(
         lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
-        lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), offset, float(x_front),
+        lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), _twins(line_of_wheel, offset),
+        offset, float(x_front),
         np.zeros(nw, dtype=np.int64), cth, sth, P, dP,
     )  # fmt: skip
     return P, dP
@@ -581,7 +618,7 @@ def kernel_setup(vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
         k, c, g, np.ascontiguousarray(vehicle.static_load_N, dtype=float),
         _pad(xi, n_pad), Dinv, v,
         lines.code, lines.knots_m, _pad(lines.values, n_pad), _pad(lines.slopes, n_pad),
-        lines.amplitude, lines.span_m, line_of_wheel, offset,
+        lines.amplitude, lines.span_m, line_of_wheel, _twins(line_of_wheel, offset), offset,
         x, r, rd, _pad(girders, n_pad), _pad(girders / omega**2, n_pad),
         c0, c1, c2, c3, c4, c5, float(scenario.dt_s), float(scenario.gamma),
         q, qd, qdd, a, ad, add,
