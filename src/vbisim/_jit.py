@@ -8,8 +8,8 @@ the first kernel is decorated, in this order:
 
 1. ``NUMBA_CACHE_DIR`` if the user set it (numba's own setting, respected as given);
 2. the package's own ``__pycache__`` directories, if writable (numba's default);
-3. ``$VBISIM_CACHE_DIR`` or the user cache directory (``$XDG_CACHE_HOME/vbisim/numba``,
-   default ``~/.cache/vbisim/numba``), created if needed;
+3. ``numba/`` in vbisim's user cache directory (``$VBISIM_CACHE_DIR``, else
+   ``$XDG_CACHE_HOME/vbisim``, default ``~/.cache/vbisim``), created if needed;
 4. ``<tmp>/vbisim-numba-<uid>``.
 
 For 3 and 4 it sets ``NUMBA_CACHE_DIR`` (and ``numba.config.CACHE_DIR``, in case numba was
@@ -40,11 +40,12 @@ def _writable(directory: Path) -> bool:
 
 
 def user_cache_dir() -> Path:
-    """The user-level kernel cache: ``$VBISIM_CACHE_DIR`` or ``$XDG_CACHE_HOME/vbisim/numba``
-    (default ``~/.cache/vbisim/numba``)."""
+    """The user-level kernel cache: ``numba/`` in vbisim's cache directory, which is
+    ``$VBISIM_CACHE_DIR`` (also where bridge modes are cached, :mod:`vbisim.bridge.cache`) or
+    ``$XDG_CACHE_HOME/vbisim`` (default ``~/.cache/vbisim``)."""
     explicit = os.environ.get("VBISIM_CACHE_DIR")
     if explicit:
-        return Path(explicit)
+        return Path(explicit) / "numba"
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
     return Path(base) / "vbisim" / "numba"
 

@@ -1,5 +1,7 @@
 """Time integration and the simulation pipeline."""
 
+from threadpoolctl import threadpool_limits
+
 from vbisim.solve.coupled import simulate_coupled
 from vbisim.solve.newmark import NewmarkResult, newmark, newmark_varying
 from vbisim.solve.rigid import LiftOffWarning, simulate_rigid, wheel_road_input
@@ -10,11 +12,13 @@ def simulate(vehicle, road, scenario, bridge=None):
     """Simulate one crossing and return a :class:`~vbisim.result.SimulationResult`.
 
     ``bridge=None`` is the rigid road surface (:func:`simulate_rigid`); a modal bridge model
-    gives the coupled solution (:func:`simulate_coupled`).
+    gives the coupled solution (:func:`simulate_coupled`). BLAS runs on one thread inside (the
+    matrices are small: more threads only add synchronisation, 5-15x slower with 100 modes).
     """
-    if bridge is None:
-        return simulate_rigid(vehicle, road, scenario)
-    return simulate_coupled(vehicle, road, scenario, bridge)
+    with threadpool_limits(limits=1, user_api="blas"):
+        if bridge is None:
+            return simulate_rigid(vehicle, road, scenario)
+        return simulate_coupled(vehicle, road, scenario, bridge)
 
 
 __all__ = [

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from vbisim._jit import njit
+from vbisim._jit import KERNEL, njit
 
 
 @dataclass(frozen=True)
@@ -65,26 +65,30 @@ def newmark_coefficients(dt: float, beta: float, gamma: float) -> tuple[float, .
     )
 
 
-@njit
-def _lti_kernel(g, Pu, Pv, Pa, u0, v0, acc0, c0, c2, c3, dt, gamma):  # pragma: no cover - jit
-    n_t, n = g.shape
-    u = np.empty((n_t, n))
-    v = np.empty((n_t, n))
-    a = np.empty((n_t, n))
-    u[0] = u0
-    v[0] = v0
-    a[0] = acc0
+@njit(**KERNEL)
+def _lti_kernel(f, SiT, PuT, PvT, PaT, u, v, a, c0, c2, c3, dt, gamma):  # pragma: no cover - jit
+    """Newmark steps 1..n_t-1 of an LTI system in place (rows 0 of ``u, v, a`` given).
+
+    ``u_{k+1} = S^-1 f_{k+1} + Pu u_k + Pv v_k + Pa a_k`` with the operators passed
+    transposed (``SiT = (S^-1)^T`` ...) so that every update is a contiguous axpy."""
+    n_t, n = f.shape
+    x = np.empty(n)
     for k in range(n_t - 1):
+        m = k + 1
         for i in range(n):
-            s = g[k + 1, i]
-            for j in range(n):
-                s += Pu[i, j] * u[k, j] + Pv[i, j] * v[k, j] + Pa[i, j] * a[k, j]
-            u[k + 1, i] = s
+            x[i] = 0.0
+        for j in range(n):
+            fj = f[m, j]
+            uj = u[k, j]
+            vj = v[k, j]
+            aj = a[k, j]
+            for i in range(n):
+                x[i] += SiT[j, i] * fj + PuT[j, i] * uj + PvT[j, i] * vj + PaT[j, i] * aj
         for i in range(n):
-            an = c0 * (u[k + 1, i] - u[k, i]) - c2 * v[k, i] - c3 * a[k, i]
-            a[k + 1, i] = an
-            v[k + 1, i] = v[k, i] + dt * ((1.0 - gamma) * a[k, i] + gamma * an)
-    return u, v, a
+            an = c0 * (x[i] - u[k, i]) - c2 * v[k, i] - c3 * a[k, i]
+            u[m, i] = x[i]
+            a[m, i] = an
+            v[m, i] = v[k, i] + dt * ((1.0 - gamma) * a[k, i] + gamma * an)
 
 
 def _initial_acceleration(M, C, K, f0, u0, v0):
@@ -124,15 +128,15 @@ def newmark(
     v0 = np.zeros(n) if v0 is None else np.asarray(v0, dtype=float)
     c0, c1, c2, c3, c4, c5 = newmark_coefficients(dt, beta, gamma)
     S = K + c0 * M + c1 * C
-    lu = sla.lu_factor(S)
-    Pu = sla.lu_solve(lu, c0 * M + c1 * C)
-    Pv = sla.lu_solve(lu, c2 * M + c4 * C)
-    Pa = sla.lu_solve(lu, c3 * M + c5 * C)
-    g = sla.lu_solve(lu, force.T).T if n else force
-    acc0 = _initial_acceleration(M, C, K, force[0], u0, v0) if n else np.zeros(0)
-    u, v, a = _lti_kernel(
-        np.ascontiguousarray(g), Pu, Pv, Pa, u0, v0, acc0, c0, c2, c3, float(dt), float(gamma)
-    )
+    lu = sla.lu_factor(S) if n else None
+    ops = [
+        np.ascontiguousarray(sla.lu_solve(lu, rhs).T) if n else np.zeros((0, 0))
+        for rhs in (np.eye(n), c0 * M + c1 * C, c2 * M + c4 * C, c3 * M + c5 * C)
+    ]  # S^-1, Pu, Pv, Pa, transposed
+    u, v, a = (np.empty((n_t, n)) for _ in range(3))
+    u[0], v[0] = u0, v0
+    a[0] = _initial_acceleration(M, C, K, force[0], u0, v0) if n else np.zeros(0)
+    _lti_kernel(force, *ops, u, v, a, c0, c2, c3, float(dt), float(gamma))
     return NewmarkResult(np.arange(n_t) * dt, u, v, a)
 
 
