@@ -100,9 +100,7 @@ exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below
 
 
 @njit(inline="always", **KERNEL)
-def _contact_rows(
-    kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, slopes=True
-):
+def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP):
     """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
     first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
 
@@ -111,8 +109,6 @@ def _contact_rows(
     ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes by rotation:
     n = 1..8 one after the other, then in blocks of 8 (one vector rotation by 8 theta).
     ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied) or -1.
-    ``slopes=False`` leaves ``dP`` untouched for the linear kind (the kernel reads the element
-    slopes from ``S`` directly).
     """
     nw, nm = P.shape
     nk = X.size
@@ -122,6 +118,7 @@ def _contact_rows(
             for i in range(nm):
                 P[w, i] = P[twin, i]
                 dP[w, i] = dP[twin, i]
+            ptr[w] = ptr[twin]
             continue
         xw = xf + offset[w]
         if xw < 0.0 or xw > span:
@@ -163,9 +160,8 @@ def _contact_rows(
             for i in range(nm):
                 v0 = V[ln, p, i]
                 P[w, i] = v0 + s * (V[ln, p + 1, i] - v0)
-            if slopes:
-                for i in range(nm):
-                    dP[w, i] = S[ln, p, i]
+            for i in range(nm):
+                dP[w, i] = S[ln, p, i]
         else:  # cubic Hermite
             s2 = s * s
             s3 = s2 * s
@@ -322,7 +318,6 @@ def _coupled_kernel(
             sth,
             P,
             dP,
-            kind != 0,
         )
         # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
         for w in range(nwp):
@@ -351,22 +346,12 @@ def _coupled_kernel(
             ps = Ps[w]
             gw = g[w]
             vw = vc[w]
-            if kind == 0:
-                ln = line[w]
-                pw = ptr[w]
-                for i in range(nm):
-                    pwi = P[w, i]
-                    rbD[i] += pwi * f
-                    fs[i] += pwi * ps
-                    PD[w, i] = pwi * Dinv[i]
-                    H[w, i] = gw * pwi + vw * S[ln, pw, i]
-            else:
-                for i in range(nm):
-                    pwi = P[w, i]
-                    rbD[i] += pwi * f
-                    fs[i] += pwi * ps
-                    PD[w, i] = pwi * Dinv[i]
-                    H[w, i] = gw * pwi + vw * dP[w, i]
+            for i in range(nm):
+                pwi = P[w, i]
+                rbD[i] += pwi * f
+                fs[i] += pwi * ps
+                PD[w, i] = pwi * Dinv[i]
+                H[w, i] = gw * pwi + vw * dP[w, i]
         for i in range(nm):
             rbD[i] *= Dinv[i]
         # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
