@@ -1,5 +1,7 @@
 """Time integration and the simulation pipeline."""
 
+from threadpoolctl import threadpool_limits
+
 from vbisim.solve.checks import OffDeckError, check_on_deck
 from vbisim.solve.coupled import simulate_coupled
 from vbisim.solve.newmark import NewmarkResult, newmark, newmark_varying
@@ -12,12 +14,15 @@ def simulate(vehicle, road, scenario, bridge=None):
 
     ``bridge=None`` is the rigid road surface (:func:`simulate_rigid`); a modal bridge model
     gives the coupled solution (:func:`simulate_coupled`). Raises
-    :class:`~vbisim.solve.checks.OffDeckError` if a wheel would run off the deck.
+    :class:`~vbisim.solve.checks.OffDeckError` if a wheel would run off the deck. BLAS runs on
+    one thread inside (the matrices are small: more threads only add synchronisation, 5-15x
+    slower with 100 modes).
     """
     check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
-    if bridge is None:
-        return simulate_rigid(vehicle, road, scenario)
-    return simulate_coupled(vehicle, road, scenario, bridge)
+    with threadpool_limits(limits=1, user_api="blas"):
+        if bridge is None:
+            return simulate_rigid(vehicle, road, scenario)
+        return simulate_coupled(vehicle, road, scenario, bridge)
 
 
 __all__ = [
