@@ -1,5 +1,9 @@
 """The Hydra application behind ``python -m validate``.
 
+Start-up cost: this module imports only Hydra, OmegaConf and the schemas, so ``--help``,
+``--cfg job`` and a refused input never load numba, scipy, pandas, matplotlib or MLflow; the
+simulation and tracking modules are imported inside the functions that need them.
+
 ``python -m validate [group=option ...] [key=value ...]`` runs one simulation into Hydra's run
 directory; ``python -m validate +case=NAME`` runs a validation case (a set of simulations and
 the suite that scores them). See README.md for the command line and DESIGN section 5 for the
@@ -20,7 +24,6 @@ from omegaconf import DictConfig, OmegaConf
 
 from validate import schema
 from validate.errors import EXIT_BAD_INPUT, ConfigError
-from validate.run import simulate_config
 
 log = logging.getLogger("validate")
 
@@ -32,10 +35,15 @@ def _output_dir() -> Path:
 
 
 def run_single(cfg: dict, out_dir: Path) -> None:
-    """One simulation; logged as one run (a child of the sweep's parent in a multirun)."""
-    from validate import tracking_glue
+    """One simulation; logged as one run (a child of the sweep's parent in a multirun).
 
-    out = simulate_config(cfg, out_dir)
+    The run directory and the metrics come first; the per-run plots (``output.plots``) are
+    drawn after the metrics are logged, and added to the same run.
+    """
+    from validate import tracking_glue
+    from validate.run import draw_run_plots, simulate_config
+
+    out = simulate_config(cfg, out_dir, make_plots=False)
     log.info("run directory %s (%.2f s)", out.run_dir, out.seconds)
     for wid in out.result.wheel_ids:
         log.info(
@@ -45,7 +53,10 @@ def run_single(cfg: dict, out_dir: Path) -> None:
             out.summary[f"rms_kN.{wid}"],
             out.summary[f"domfreq_hz.{wid}"],
         )
-    tracking_glue.log_single(cfg, out)
+    plots_wanted = bool((cfg.get("output") or {}).get("plots", True))
+    tracking_glue.log_single(
+        cfg, out, draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None
+    )
 
 
 @hydra.main(config_path="conf", config_name="config", version_base="1.3")

@@ -1,7 +1,10 @@
 """One simulation: build the models, simulate, write the run directory.
 
-The run directory is complete (``timeseries.parquet``, ``summary.json``, the resolved config,
-plots) before anything is sent to a tracking store, so a tracking failure loses no result.
+The run directory is complete (``timeseries.parquet``, ``summary.json``, the resolved config)
+before anything is sent to a tracking store, so a tracking failure loses no result. Per-run
+plots (``output.plots``, default true) are drawn by :func:`draw_run_plots`; the app draws them
+after the run's metrics are logged, and a case's simulations draw none (the case draws its own
+summary figures). matplotlib is imported only when a plot is drawn.
 """
 
 from __future__ import annotations
@@ -13,7 +16,6 @@ from pathlib import Path
 
 import yaml
 
-from validate import plots
 from validate.build import Models, build_models
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
@@ -44,7 +46,13 @@ def run_summary(models: Models, result: SimulationResult) -> dict:
 def simulate_config(
     cfg: Mapping, run_dir: Path, make_plots: bool = True, models: Models | None = None
 ) -> RunOutput:
-    """Run the simulation described by the resolved config ``cfg`` into ``run_dir``."""
+    """Run the simulation described by the resolved config ``cfg`` into ``run_dir``.
+
+    ``make_plots`` draws the per-run plots right away (when ``output.plots`` is not false);
+    the app passes False and calls :func:`draw_run_plots` after logging the metrics.
+    ``output.timeseries_dtype`` (``float64`` default, or ``float32``) sets the precision of
+    the channels stored in ``timeseries.parquet``.
+    """
     t0 = time.perf_counter()
     models = models or build_models(cfg)
     result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
@@ -53,26 +61,43 @@ def simulate_config(
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots", True)
     kept = result.cropped(-float(output.get("record_before_m", 20.0)))
-    files = write_run_dir(kept, run_dir, summary)
+    files = write_run_dir(
+        kept, run_dir, summary, dtype=str(output.get("timeseries_dtype", "float64"))
+    )
     config_path = run_dir / "config_resolved.yaml"
     config_path.write_text(yaml.safe_dump(_plain(cfg), sort_keys=False))
     artifacts = [files["timeseries"], files["summary"], config_path]
+    out = RunOutput(run_dir, result, summary, models, artifacts, 0.0)
     if make_plots:
-        label = f"{result.speed_m_s * 3.6:.2f} km/h"
-        title = f"{models.vehicle.name} on {models.road.name or 'road'}, {label}"
-        artifacts.append(
+        draw_run_plots(out)
+    out.seconds = time.perf_counter() - t0
+    return out
+
+
+def draw_run_plots(out: RunOutput) -> list[Path]:
+    """The per-run plots (wheel loads; their PSDs when the loads vary) in ``<run dir>/plots``.
+
+    The files are appended to ``out.artifacts`` and returned.
+    """
+    from validate import plots
+
+    result, models = out.result, out.models
+    label = f"{result.speed_m_s * 3.6:.2f} km/h"
+    title = f"{models.vehicle.name} on {models.road.name or 'road'}, {label}"
+    drawn = [
+        plots.save(
+            plots.wheel_loads([result], [label], title), out.run_dir / "plots" / "wheel_loads.png"
+        )
+    ]
+    if any(result.dynamic_load_N(w).std() > 0 for w in result.wheel_ids):
+        drawn.append(
             plots.save(
-                plots.wheel_loads([result], [label], title), run_dir / "plots" / "wheel_loads.png"
+                plots.wheel_load_psds([result], [label], title),
+                out.run_dir / "plots" / "wheel_load_psd.png",
             )
         )
-        if any(result.dynamic_load_N(w).std() > 0 for w in result.wheel_ids):
-            artifacts.append(
-                plots.save(
-                    plots.wheel_load_psds([result], [label], title),
-                    run_dir / "plots" / "wheel_load_psd.png",
-                )
-            )
-    return RunOutput(run_dir, result, summary, models, artifacts, time.perf_counter() - t0)
+    out.artifacts.extend(drawn)
+    return drawn
 
 
 def _plain(cfg):

@@ -182,8 +182,9 @@ class ScenarioConfig:
 class OutputConfig:
     """What a run directory keeps."""
 
-    plots: bool = True
+    plots: bool = True  # per-run plots of a single run (a case draws only its own figures)
     record_before_m: float = 20.0  # approach kept in timeseries.parquet before x = 0 [m]
+    timeseries_dtype: str = "float64"  # channels of timeseries.parquet: float64 | float32
 
 
 @dataclass
@@ -280,8 +281,16 @@ RULES: tuple[Rule, ...] = (
 )
 
 
+#: Keys that take one of a few words: key -> the allowed values.
+CHOICES: dict[str, tuple[str, ...]] = {
+    "output.timeseries_dtype": ("float64", "float32"),
+}
+
+
 def allowed_range(key: str) -> str | None:
     """The allowed-range text of the first rule matching ``key``."""
+    if key in CHOICES:
+        return " | ".join(CHOICES[key])
     for rule in RULES:
         if fnmatch.fnmatchcase(key, rule.pattern):
             return rule.allowed
@@ -302,6 +311,8 @@ def check_ranges(cfg: Mapping) -> None:
     ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``).
     """
     for key, value in _leaves({k: v for k, v in cfg.items() if k not in ("hydra", "case")}):
+        if key in CHOICES and value not in CHOICES[key]:
+            raise ConfigError(key, value, " | ".join(CHOICES[key]))
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
         for rule in RULES:

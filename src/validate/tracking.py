@@ -404,6 +404,10 @@ def _status_for(exc: BaseException) -> str:
     return "FAILED"
 
 
+#: Public name of the status an exception ends a run with (FAILED, KILLED, FINISHED).
+status_for = _status_for
+
+
 def _chunks(items: list, size: int) -> Iterator[list]:
     for start in range(0, len(items), size):
         yield items[start : start + size]
@@ -425,6 +429,7 @@ class Tracker:
         self.root = Path(root) if root is not None else project_root()
         self.client = _client(self.store)
         self._skipped: dict[str, dict[str, str]] = {}
+        self._experiments: dict[str, str] = {}
 
     # -- starting runs
 
@@ -449,6 +454,31 @@ class Tracker:
             raise
         return run_id
 
+    def start_child(
+        self,
+        parent_id: str,
+        run_name: str,
+        params: Mapping | None = None,
+        tags: Mapping[str, Any] | None = None,
+    ) -> str:
+        """Open a child run of ``parent_id`` (tag ``mlflow.parentRunId``) with its params;
+        return its id. The caller ends it with :meth:`finish`."""
+        if not parent_id:
+            raise ValueError(
+                "a child run needs the parent run id (Tracker.start_parent, Tracker.parent_run "
+                "or, in a multirun, multirun_parent_id())"
+            )
+        experiment_id = self._experiment_of(parent_id)
+        run_id = self._create(
+            experiment_id, run_name, {**(tags or {}), "mlflow.parentRunId": parent_id}
+        )
+        try:
+            self.log_params(run_id, params or {})
+        except BaseException as exc:
+            self._terminate_quietly(run_id, _status_for(exc))
+            raise
+        return run_id
+
     def log_child(
         self,
         parent_id: str,
@@ -462,7 +492,8 @@ class Tracker:
         """One simulation as a complete child run of ``parent_id``; return its id.
 
         Creates the run (tag ``mlflow.parentRunId``) in the parent's experiment, logs
-        ``params`` (flattened, :func:`flatten`), ``metrics`` and tags in batches, uploads
+        ``params`` (flattened, :func:`flatten`) and ``metrics`` together in as few
+        ``log_batch`` requests as MLflow's limits allow (one for up to 100 params), uploads
         ``artifacts`` (see :meth:`log_artifacts`) and ends the run FINISHED. If anything raises
         the run ends FAILED (KILLED for KeyboardInterrupt) and the exception propagates.
         """
@@ -471,13 +502,12 @@ class Tracker:
                 "log_child needs the parent run id (Tracker.start_parent, Tracker.parent_run "
                 "or, in a multirun, multirun_parent_id())"
             )
-        experiment_id = self.client.get_run(parent_id).info.experiment_id
+        experiment_id = self._experiment_of(parent_id)
         run_id = self._create(
             experiment_id, run_name, {**(tags or {}), "mlflow.parentRunId": parent_id}
         )
         try:
-            self.log_params(run_id, params or {})
-            self.log_metrics(run_id, metrics or {})
+            self._log_params_and_metrics(run_id, params or {}, metrics or {})
             self.log_artifacts(run_id, artifacts, base_dir=base_dir)
         except BaseException as exc:
             self._terminate_quietly(run_id, _status_for(exc))
@@ -524,6 +554,12 @@ class Tracker:
         them (``key=value`` pairs, accumulated over calls). A non-numeric value raises
         TypeError.
         """
+        for batch in _chunks(self._metric_entities(run_id, metrics, step), METRICS_PER_BATCH):
+            self.client.log_batch(run_id, metrics=batch)
+
+    def _metric_entities(self, run_id: str, metrics: Mapping, step: int = 0) -> list:
+        """The finite metrics as MLflow entities; the non-finite ones are recorded in the
+        run's ``skipped_nonfinite_metrics`` tag (sent here)."""
         from mlflow.entities import Metric
 
         stamp = int(time.time() * 1000)
@@ -537,13 +573,28 @@ class Tracker:
                 finite.append(Metric(key, number, stamp, step))
             else:
                 skipped[key] = str(number)
-        for batch in _chunks(finite, METRICS_PER_BATCH):
-            self.client.log_batch(run_id, metrics=batch)
         if skipped:
             seen = self._skipped.setdefault(run_id, {})
             seen.update(skipped)
             listing = ", ".join(f"{k}={v}" for k, v in sorted(seen.items()))
             self.set_tags(run_id, {SKIPPED_METRICS_TAG: listing})
+        return finite
+
+    def _log_params_and_metrics(self, run_id: str, params: Mapping, metrics: Mapping) -> None:
+        """Params and metrics in the fewest ``log_batch`` requests MLflow accepts (each holds
+        at most 100 params and 1000 entities in all)."""
+        from mlflow.entities import Param
+
+        param_items = [Param(k, v) for k, v in flatten(params).items()]
+        metric_items = self._metric_entities(run_id, metrics)
+        param_batches = list(_chunks(param_items, PARAMS_TAGS_PER_BATCH)) or [[]]
+        for batch in param_batches:
+            room = METRICS_PER_BATCH - len(batch)
+            take, metric_items = metric_items[:room], metric_items[room:]
+            if batch or take:
+                self.client.log_batch(run_id, params=batch, metrics=take)
+        for batch in _chunks(metric_items, METRICS_PER_BATCH):
+            self.client.log_batch(run_id, metrics=batch)
 
     def set_tags(self, run_id: str, tags: Mapping[str, Any]) -> None:
         """Set tags (values as text, ``gate`` normalised to pass/fail, None dropped)."""
@@ -643,6 +694,13 @@ class Tracker:
                 text, MAX_TAG_VALUE_LENGTH
             )
         return out
+
+    def _experiment_of(self, run_id: str) -> str:
+        """The experiment id of a run (cached: a parent's children all ask for it)."""
+        cached = self._experiments.get(run_id)
+        if cached is None:
+            cached = self._experiments[run_id] = self.client.get_run(run_id).info.experiment_id
+        return cached
 
     def _create(self, experiment_id: str, run_name: str, tags: Mapping[str, Any] | None) -> str:
         texts = {"git_commit": git_commit(self.root), **self._tag_texts(tags)}

@@ -39,27 +39,33 @@ def case_tags(cfg: Mapping, gate=None, models=None) -> dict:
     return tags
 
 
-def log_single(cfg: Mapping, out) -> str | None:
-    """Log one simulation: a child of the sweep's parent in a multirun, else a run of its own."""
+def log_single(cfg: Mapping, out, draw_plots=None) -> str | None:
+    """Log one simulation: a child of the sweep's parent in a multirun, else a run of its own.
+
+    ``draw_plots`` (optional) draws the run's plots and returns their files: it is called
+    after the params and metrics are logged (with tracking off, right away), and the plots
+    are added to the same run.
+    """
     if not enabled(cfg):
+        if draw_plots is not None:
+            draw_plots()
         return None
     tracker = tracker_for(cfg)
     name = simulation_name(cfg)
     parent = tracking.multirun_parent_id()
+    data_files = list(out.artifacts)
     if parent:
-        return tracker.log_child(
-            parent,
-            name,
-            params=cfg,
-            metrics=out.summary,
-            artifacts=out.artifacts,
-            tags=case_tags(cfg),
-            base_dir=out.run_dir,
+        run_id = tracker.start_child(parent, name, params=cfg, tags=case_tags(cfg))
+    else:
+        run_id = tracker.start_parent(
+            tracking.experiment_name(cfg), name, tags=case_tags(cfg), params=cfg
         )
-    run_id = tracker.start_parent(
-        tracking.experiment_name(cfg), name, tags=case_tags(cfg), params=cfg
-    )
-    tracker.finish(
-        run_id, "FINISHED", metrics=out.summary, artifacts=out.artifacts, base_dir=out.run_dir
-    )
+    try:
+        tracker.log_metrics(run_id, out.summary)
+        tracker.log_artifacts(run_id, data_files, base_dir=out.run_dir)
+        plot_files = draw_plots() if draw_plots is not None else []
+    except BaseException as exc:
+        tracker.finish(run_id, tracking.status_for(exc))
+        raise
+    tracker.finish(run_id, "FINISHED", artifacts=plot_files, base_dir=out.run_dir)
     return run_id

@@ -16,11 +16,14 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from vbisim import signals
+
+if TYPE_CHECKING:  # pandas is imported where a table is made, not with the results
+    import pandas as pd
 
 
 @dataclass(eq=False)
@@ -130,9 +133,18 @@ class SimulationResult:
         return replace(self, **arrays)
 
     # -- export ----------------------------------------------------------------------------
-    def to_frame(self) -> pd.DataFrame:
-        """The DESIGN section 5 time-series table."""
-        cols: dict[str, np.ndarray] = {"t_s": self.t_s, "x_m": self.x_m}
+    def to_frame(self, dtype: str = "float64") -> pd.DataFrame:
+        """The time-series table of ``timeseries.parquet``.
+
+        ``dtype`` (``float64`` or ``float32``) is the precision of every channel except the
+        axes ``t_s`` and ``x_m``, which stay float64 (float32 keeps about 7 significant
+        digits: ample for loads, motions and deflections, not for a time axis of 10^5 steps).
+        """
+        import pandas as pd
+
+        if dtype not in ("float64", "float32"):
+            raise ValueError(f"dtype must be float64 or float32, got {dtype!r}")
+        cols: dict[str, np.ndarray] = {}
         for w, wid in enumerate(self.wheel_ids):
             cols[f"P_{wid}_N"] = self.wheel_load_N[:, w]
         for w, wid in enumerate(self.wheel_ids):
@@ -151,7 +163,9 @@ class SimulationResult:
                 continue
             for r, rid in enumerate(self.response_ids):
                 cols[name.format(rid)] = arr[:, r]
-        return pd.DataFrame(cols)
+        if dtype != "float64":
+            cols = {k: np.asarray(v, dtype=dtype) for k, v in cols.items()}
+        return pd.DataFrame({"t_s": self.t_s, "x_m": self.x_m, **cols}, copy=False)
 
 
 def summary_metrics(
@@ -227,9 +241,12 @@ def _jsonable(value):
     return value
 
 
-def write_run_dir(result: SimulationResult, path, summary: dict) -> dict[str, Path]:
+def write_run_dir(
+    result: SimulationResult, path, summary: dict, dtype: str = "float64"
+) -> dict[str, Path]:
     """Write ``timeseries.parquet`` and ``summary.json`` into ``path`` (created if needed).
 
+    ``dtype`` is the precision of the stored channels (:meth:`SimulationResult.to_frame`).
     Non-finite metric values are written as JSON ``null``. Files are written to a temporary
     name and renamed, so a crash never leaves a half-written file behind.
     """
@@ -238,7 +255,7 @@ def write_run_dir(result: SimulationResult, path, summary: dict) -> dict[str, Pa
     ts = path / "timeseries.parquet"
     sm = path / "summary.json"
     tmp = path / ".timeseries.parquet.tmp"
-    result.to_frame().to_parquet(tmp, index=False)
+    result.to_frame(dtype).to_parquet(tmp, index=False)
     tmp.replace(ts)
     tmp = path / ".summary.json.tmp"
     tmp.write_text(json.dumps(_jsonable(summary), indent=2, sort_keys=True))
