@@ -11,6 +11,9 @@ from pathlib import Path
 
 import yaml
 
+#: libyaml's C loader (several times faster on the catalogue), the pure-Python one without it.
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 CONF = Path(__file__).resolve().parent / "conf"
 
 
@@ -24,6 +27,6 @@ def load_preset(group: str, name: str) -> dict:
     path = CONF / group / f"{name}.yaml"
     if not path.is_file():
         raise ValueError(f"no {group} preset {name!r}; available: {options(group)}")
-    data = yaml.safe_load(path.read_text())
+    data = yaml.load(path.read_text(), Loader=_YAML_LOADER)
     data.pop("defaults", None)
     return data

@@ -40,6 +40,9 @@ from typing import Any
 import numpy as np
 import yaml
 
+#: libyaml's C loader (several times faster on the catalogue), the pure-Python one without it.
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 KINDS = ("EXP", "ANAL", "MODEL", "CLAIM")
 ROLES = ("calibration", "validation")
 RULES = (
@@ -599,7 +602,7 @@ def load_catalogue_file(path: str | Path) -> list[ReferenceItem]:
     """Items of one catalogue YAML file (``part``, optional ``defaults``, ``items``)."""
     path = Path(path)
     with path.open(encoding="utf-8") as handle:
-        data = yaml.safe_load(handle)
+        data = yaml.load(handle, Loader=_YAML_LOADER)
     if not isinstance(data, Mapping) or "items" not in data:
         raise CatalogueError(f"{path.name}: expected a mapping with 'items'")
     defaults = data.get("defaults") or {}
@@ -766,7 +769,7 @@ def read_wpd_csv(path: str | Path, default_name: str | None = None) -> Digitised
     meta: dict[str, Any] = {}
     sidecar = path.with_name(path.stem + ".meta.yaml")
     if sidecar.exists():
-        meta = yaml.safe_load(sidecar.read_text(encoding="utf-8")) or {}
+        meta = yaml.load(sidecar.read_text(encoding="utf-8"), Loader=_YAML_LOADER) or {}
     return DigitisedFile(
         path=path,
         datasets=datasets,

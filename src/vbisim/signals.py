@@ -7,11 +7,22 @@
 - :func:`dif`: dynamic increment factor, max dynamic / max static response.
 - :func:`pearson`: correlation coefficient between two series (Table 3).
 
-The evaluation windows of the paper are short (one span, 1-4 s), so by default the PSD is a
-single Hann-windowed segment over the whole record (Welch with one segment), zero-padded to a
-0.01 Hz grid so that the peak can be located between the record's natural bins. The true
-frequency resolution stays ``1 / T``; :class:`PSD` carries it as ``resolution_hz`` and every
-dominant frequency should be read with it.
+PSD estimate and frequency grid. The evaluation windows of the paper are short (one span,
+1-10 s), so by default the PSD is a single Hann-windowed segment over the whole record
+(Welch with one segment). Its true frequency resolution is ``1 / T`` (T the segment length
+[s]; :class:`PSD` carries it as ``resolution_hz``), and every dominant frequency should be
+read with it. The spectrum is evaluated on the grid of an FFT of ``nfft`` points, the
+smallest power of two holding twice the segment (grid spacing ``fs / nfft`` <= 1 / (2 T)),
+not on a fixed fine grid: an FFT of 131 072 points per channel cost more than the
+simulation. :func:`dominant_frequency` then locates the peak on a fine grid (``df_hz``,
+default 0.01 Hz, as before) by evaluating the same Welch estimate directly (a DFT at a few
+hundred frequencies) around the few largest local maxima of the FFT grid: the answer is that
+of zero-padding every segment to ``fs / df_hz`` points, at a small fraction of the cost.
+
+Welch is implemented here with numpy (segments, constant detrend, window, one-sided density
+scaling, as ``scipy.signal.welch`` with ``detrend="constant"``, ``scaling="density"``,
+``average="mean"``), so that a simulation does not import ``scipy.signal`` (1-4 s). Windows
+other than ``hann``, ``hamming`` and ``boxcar`` are taken from ``scipy.signal.get_window``.
 """
 
 from __future__ import annotations
@@ -19,7 +30,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal as sps
 
 
 @dataclass(frozen=True)
@@ -60,57 +70,153 @@ def dynamic_rms(load, static: float) -> float:
     return rms(np.asarray(load, dtype=float) - static)
 
 
-def psd(
-    x,
-    fs: float,
-    segment_s: float | None = None,
-    overlap: float = 0.5,
-    df_hz: float = 0.01,
-    window: str = "hann",
-) -> PSD:
-    """Welch PSD of ``x`` sampled at ``fs`` [Hz].
+def _window(name: str, n: int) -> np.ndarray:
+    """Periodic (DFT-even) window of ``n`` points, as ``scipy.signal.get_window(name, n)``."""
+    k = np.arange(n)
+    if name in ("hann", "hanning"):
+        return 0.5 - 0.5 * np.cos(2.0 * np.pi * k / n)
+    if name == "hamming":
+        return 0.54 - 0.46 * np.cos(2.0 * np.pi * k / n)
+    if name in ("boxcar", "rectangular", "ones"):
+        return np.ones(n)
+    from scipy.signal import get_window  # any other window; imported only when asked for
 
-    ``segment_s`` is the segment length [s] (default: the whole record, i.e. one segment);
-    segments overlap by ``overlap``; each is mean-removed (``detrend="constant"``),
-    Hann-windowed and zero-padded to the frequency grid ``df_hz`` [Hz].
-    """
+    return get_window(name, n)
+
+
+@dataclass(frozen=True)
+class _Welch:
+    """Detrended, windowed segments and the density scale of one Welch estimate."""
+
+    segments: np.ndarray  # (n_seg, nperseg), mean-removed and windowed
+    scale: float  # 1 / (fs * sum(window^2)) [1/Hz]
+    fs: float
+    nperseg: int
+
+    def at(self, freq_hz: np.ndarray) -> np.ndarray:
+        """One-sided density at arbitrary frequencies [unit^2/Hz] (a direct DFT)."""
+        freq_hz = np.asarray(freq_hz, dtype=float)
+        n = np.arange(self.nperseg)
+        basis = np.exp(-2j * np.pi * np.outer(n, freq_hz) / self.fs)
+        power = np.abs(self.segments @ basis) ** 2
+        one_sided = np.where((freq_hz > 0) & (freq_hz < self.fs / 2), 2.0, 1.0)
+        return power.mean(axis=0) * self.scale * one_sided
+
+
+def _welch(x: np.ndarray, fs: float, nperseg: int, noverlap: int, window: str) -> _Welch:
+    step = nperseg - noverlap
+    segments = np.lib.stride_tricks.sliding_window_view(x, nperseg)[::step]
+    win = _window(window, nperseg)
+    segments = (segments - segments.mean(axis=1, keepdims=True)) * win
+    return _Welch(segments, 1.0 / (fs * float(np.sum(win * win))), fs, nperseg)
+
+
+def _segment_length(n: int, fs: float, segment_s: float | None) -> int:
+    return n if segment_s is None else min(n, max(8, int(round(segment_s * fs))))
+
+
+def _check(x, fs: float) -> np.ndarray:
     x = _finite_1d(x)
     if not fs > 0:
         raise ValueError(f"fs must be > 0, got {fs}")
     if x.size < 8:
         raise ValueError(f"PSD needs at least 8 samples, got {x.size}")
-    nperseg = x.size if segment_s is None else min(x.size, max(8, int(round(segment_s * fs))))
-    nfft = max(nperseg, int(2 ** np.ceil(np.log2(fs / df_hz))))
-    f, p = sps.welch(
-        x,
-        fs=fs,
-        window=window,
-        nperseg=nperseg,
-        noverlap=int(overlap * nperseg) if nperseg < x.size else 0,
-        nfft=nfft,
-        detrend="constant",
-        scaling="density",
-    )
-    return PSD(f, p, fs / nperseg)
+    return x
+
+
+def psd(
+    x,
+    fs: float,
+    segment_s: float | None = None,
+    overlap: float = 0.5,
+    df_hz: float | None = None,
+    window: str = "hann",
+) -> PSD:
+    """Welch PSD of ``x`` sampled at ``fs`` [Hz], one-sided [unit^2/Hz].
+
+    ``segment_s`` is the segment length T [s] (default: the whole record, i.e. one segment);
+    segments overlap by ``overlap``; each is mean-removed (constant detrend), windowed
+    (``window``, periodic Hann by default) and zero-padded to ``nfft`` points. ``nfft`` is the
+    smallest power of two >= 2 x the segment, so the grid spacing is ``fs / nfft`` <=
+    1 / (2 T); ``df_hz`` [Hz] asks for a finer grid (``nfft`` = the power of two >=
+    ``fs / df_hz``), e.g. for a smooth plot. Either way the true resolution is 1 / T
+    (``resolution_hz``); the Hann window's -3 dB main-lobe width is 1.44 / T.
+    """
+    x = _check(x, fs)
+    nperseg = _segment_length(x.size, fs, segment_s)
+    noverlap = int(overlap * nperseg) if nperseg < x.size else 0
+    nfft = int(2 ** np.ceil(np.log2(2 * nperseg)))
+    if df_hz is not None:
+        if not df_hz > 0:
+            raise ValueError(f"df_hz must be > 0, got {df_hz}")
+        nfft = max(nfft, int(2 ** np.ceil(np.log2(fs / df_hz))))
+    est = _welch(x, fs, nperseg, noverlap, window)
+    spectrum = np.fft.rfft(est.segments, n=nfft, axis=1)
+    p = (spectrum.real**2 + spectrum.imag**2).mean(axis=0) * est.scale
+    p[1 : -1 if nfft % 2 == 0 else None] *= 2.0
+    return PSD(np.fft.rfftfreq(nfft, 1.0 / fs), p, fs / nperseg)
 
 
 def dominant_frequency(
-    x, fs: float, fmin_hz: float = 0.0, fmax_hz: float | None = None, **psd_kwargs
+    x,
+    fs: float,
+    fmin_hz: float = 0.0,
+    fmax_hz: float | None = None,
+    df_hz: float = 0.01,
+    **psd_kwargs,
 ) -> float:
     """Frequency [Hz] of the largest PSD value in ``(fmin_hz, fmax_hz]`` (zero bin excluded).
 
-    Returns NaN when the signal has no variation (a flat PSD has no dominant frequency).
+    The PSD is :func:`psd` (``psd_kwargs``: ``segment_s``, ``overlap``, ``window``) on its
+    FFT grid; the peak is then located on the grid ``fs / N``, N the power of two >=
+    ``fs / df_hz`` (spacing <= ``df_hz``; 0.0076 Hz at 1 kHz and the default 0.01 Hz), by
+    evaluating the same estimate at the fine-grid frequencies within 1.5 FFT bins of every
+    local maximum that reaches half the largest one. This gives the frequency an FFT of N
+    points would give. Returns NaN when the signal has no variation (a flat PSD has no
+    dominant frequency).
     """
+    x = _check(x, fs)
     spec = psd(x, fs, **psd_kwargs)
-    sel = (spec.freq_hz > max(fmin_hz, 0.0)) & (
-        spec.freq_hz <= (fmax_hz if fmax_hz is not None else np.inf)
-    )
+    hi = fmax_hz if fmax_hz is not None else np.inf
+    lo = max(fmin_hz, 0.0)
+    sel = (spec.freq_hz > lo) & (spec.freq_hz <= hi)
     if not np.any(sel):
         raise ValueError(f"no PSD bins in ({fmin_hz}, {fmax_hz}] Hz")
-    p = spec.psd[sel]
+    f, p = spec.freq_hz[sel], spec.psd[sel]
     if not np.any(p > 0):
         return float("nan")
-    return float(spec.freq_hz[sel][np.argmax(p)])
+    coarse_df = spec.freq_hz[1] - spec.freq_hz[0]
+    n_fine = int(2 ** np.ceil(np.log2(fs / df_hz)))
+    fine_df = fs / n_fine
+    if fine_df >= coarse_df * (1 - 1e-12):
+        return float(f[np.argmax(p)])
+    # local maxima of the FFT grid (the band's ends count), largest first
+    left = np.concatenate(([-np.inf], p[:-1]))
+    right = np.concatenate((p[1:], [-np.inf]))
+    peaks = np.flatnonzero((p >= left) & (p >= right) & (p >= 0.5 * p.max()))
+    peaks = peaks[np.argsort(p[peaks])[::-1][:8]]
+    nperseg = _segment_length(x.size, fs, psd_kwargs.get("segment_s"))
+    overlap = psd_kwargs.get("overlap", 0.5)
+    est = _welch(
+        x,
+        fs,
+        nperseg,
+        int(overlap * nperseg) if nperseg < x.size else 0,
+        psd_kwargs.get("window", "hann"),
+    )
+    best_f, best_p = float(f[np.argmax(p)]), -np.inf
+    for i in peaks:
+        k_lo = int(np.ceil(max(f[i] - 1.5 * coarse_df, lo) / fine_df))
+        k_hi = int(np.floor(min(f[i] + 1.5 * coarse_df, hi) / fine_df))
+        k = np.arange(k_lo, k_hi + 1)
+        k = k[k * fine_df > lo]
+        if k.size == 0:
+            continue
+        fine = est.at(k * fine_df)
+        j = int(np.argmax(fine))
+        if fine[j] > best_p:
+            best_f, best_p = float(k[j] * fine_df), float(fine[j])
+    return best_f
 
 
 def dif(dynamic, static) -> float:

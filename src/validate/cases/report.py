@@ -7,7 +7,6 @@ from pathlib import Path
 
 import numpy as np
 
-from validate import plots
 from validate.cases.sweep import SweepResults
 from validate.scoring import Scorecard
 
@@ -39,6 +38,8 @@ def _first_seed_runs(sweep: SweepResults):
 
 def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
     """Wheel loads and PSDs per speed (first seed), RMS / dominant frequency / DIF vs speed."""
+    from validate import plots  # matplotlib only when a case draws its figures
+
     case = cfg["case"]
     runs = _first_seed_runs(sweep)
     results = [o.result for _, o in runs]

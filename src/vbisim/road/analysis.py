@@ -29,7 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import linalg, signal
+from scipy import linalg
 
 from vbisim.road.profile import SIDES, RoadProfile
 from vbisim.road.roughness import (
@@ -127,6 +127,8 @@ def profile_psd(profile: RoadProfile, segment_length_m: float | None = None) -> 
         "noverlap": nperseg // 2,
         "detrend": "linear",
     }
+    from scipy import signal  # imported here: a simulation never needs it (slow import)
+
     n, g_left = signal.welch(uniform.left, **opts)
     _, g_right = signal.welch(uniform.right, **opts)
     _, g_cross = signal.csd(uniform.left, uniform.right, **opts)
