@@ -15,9 +15,10 @@ read with it. The spectrum is evaluated on the grid of an FFT of ``nfft`` points
 smallest power of two holding twice the segment (grid spacing ``fs / nfft`` <= 1 / (2 T)),
 not on a fixed fine grid: an FFT of 131 072 points per channel cost more than the
 simulation. :func:`dominant_frequency` then locates the peak on a fine grid (``df_hz``,
-default 0.01 Hz, as before) by evaluating the same Welch estimate directly (a DFT at a few
-hundred frequencies) around the few largest local maxima of the FFT grid: the answer is that
-of zero-padding every segment to ``fs / df_hz`` points, at a small fraction of the cost.
+default 0.01 Hz, as before) by evaluating the same Welch estimate on that grid (a chirp
+transform of a few hundred bins) around the largest local maxima of the FFT grid: the answer
+is that of zero-padding every segment to ``fs / df_hz`` points, at a small fraction of the
+cost.
 
 Welch is implemented here with numpy (segments, constant detrend, window, one-sided density
 scaling, as ``scipy.signal.welch`` with ``detrend="constant"``, ``scaling="density"``,
@@ -93,14 +94,32 @@ class _Welch:
     fs: float
     nperseg: int
 
-    def at(self, freq_hz: np.ndarray) -> np.ndarray:
-        """One-sided density at arbitrary frequencies [unit^2/Hz] (a direct DFT)."""
-        freq_hz = np.asarray(freq_hz, dtype=float)
-        n = np.arange(self.nperseg)
-        basis = np.exp(-2j * np.pi * np.outer(n, freq_hz) / self.fs)
-        power = np.abs(self.segments @ basis) ** 2
-        one_sided = np.where((freq_hz > 0) & (freq_hz < self.fs / 2), 2.0, 1.0)
-        return power.mean(axis=0) * self.scale * one_sided
+    def on_grid(self, k0: int, m: int, n_grid: int) -> np.ndarray:
+        """One-sided density at the ``m`` frequencies ``(k0 + j) fs / n_grid``, j = 0..m-1
+        [unit^2/Hz]: the bins ``k0 .. k0+m-1`` of an ``n_grid``-point zero-padded FFT,
+        computed by Bluestein's chirp transform with FFTs of about nperseg + m points."""
+        n = self.nperseg
+        length = int(2 ** np.ceil(np.log2(n + m - 1)))
+
+        def chirp(j):  # exp(-i pi j^2 / n_grid), its phase reduced exactly in integers
+            j = np.asarray(j, dtype=np.int64)
+            return np.exp(-1j * np.pi * ((j * j) % (2 * n_grid)) / n_grid)
+
+        idx = np.arange(n, dtype=np.int64)
+        shift = np.exp(-2j * np.pi * ((k0 * idx) % n_grid) / n_grid)
+        kernel = np.zeros(length, dtype=complex)
+        kernel[:m] = np.conj(chirp(np.arange(m)))
+        if n > 1:
+            kernel[length - n + 1 :] = np.conj(chirp(np.arange(n - 1, 0, -1)))
+        conv = np.fft.ifft(
+            np.fft.fft(self.segments * (shift * chirp(idx)), n=length, axis=1) * np.fft.fft(kernel),
+            axis=1,
+        )[:, :m]
+        spectrum = conv * chirp(np.arange(m))
+        k = k0 + np.arange(m)
+        one_sided = np.where((k > 0) & (2 * k < n_grid), 2.0, 1.0)
+        power = (spectrum.real**2 + spectrum.imag**2).mean(axis=0)
+        return power * self.scale * one_sided
 
 
 def _welch(x: np.ndarray, fs: float, nperseg: int, noverlap: int, window: str) -> _Welch:
@@ -170,9 +189,9 @@ def dominant_frequency(
     The PSD is :func:`psd` (``psd_kwargs``: ``segment_s``, ``overlap``, ``window``) on its
     FFT grid; the peak is then located on the grid ``fs / N``, N the power of two >=
     ``fs / df_hz`` (spacing <= ``df_hz``; 0.0076 Hz at 1 kHz and the default 0.01 Hz), by
-    evaluating the same estimate at the fine-grid frequencies within 1.5 FFT bins of every
-    local maximum that reaches half the largest one. This gives the frequency an FFT of N
-    points would give. Returns NaN when the signal has no variation (a flat PSD has no
+    evaluating the same estimate at the fine-grid frequencies within one FFT bin of each of
+    the (at most 8) local maxima that reach half the largest one. This gives the frequency an
+    FFT of N points would give. Returns NaN when the signal has no variation (a flat PSD has no
     dominant frequency).
     """
     x = _check(x, fs)
@@ -204,18 +223,19 @@ def dominant_frequency(
         int(overlap * nperseg) if nperseg < x.size else 0,
         psd_kwargs.get("window", "hann"),
     )
+    ratio = n_fine // (spec.freq_hz.size * 2 - 2)  # fine bins per FFT bin (a power of 2)
     best_f, best_p = float(f[np.argmax(p)]), -np.inf
     for i in peaks:
-        k_lo = int(np.ceil(max(f[i] - 1.5 * coarse_df, lo) / fine_df))
-        k_hi = int(np.floor(min(f[i] + 1.5 * coarse_df, hi) / fine_df))
-        k = np.arange(k_lo, k_hi + 1)
-        k = k[k * fine_df > lo]
-        if k.size == 0:
+        centre = int(round(f[i] / coarse_df)) * ratio  # the FFT bin on the fine grid
+        k = np.arange(centre - ratio, centre + ratio + 1)
+        keep = (k * fine_df > lo) & (k * fine_df <= hi)
+        if not keep.any():
             continue
-        fine = est.at(k * fine_df)
+        k_lo, k_hi = k[keep][0], k[keep][-1]
+        fine = est.on_grid(int(k_lo), int(k_hi - k_lo + 1), n_fine)
         j = int(np.argmax(fine))
         if fine[j] > best_p:
-            best_f, best_p = float(k[j] * fine_df), float(fine[j])
+            best_f, best_p = float((k_lo + j) * fine_df), float(fine[j])
     return best_f
 
 

@@ -10,7 +10,9 @@ reference item it scores (:mod:`validate.cases.extract`), builds the scorecard
 Tracking: one parent run per case invocation in the experiment named after the case, a child
 run per simulation, ``score.*`` metrics and the reports on the parent, tags ``case``,
 ``suite``, ``gate``. Every input is checked (all models built) before the parent run is
-opened, so bad input leaves no run behind.
+opened, so bad input leaves no run behind. The logging runs in a second process
+(:mod:`validate.tracking_worker`), started first so that MLflow's import overlaps the
+simulations' imports; each child is queued once its run directory is written.
 
 Exit code: 0 when every gate passes, 1 when one fails (the scorecard names it).
 """
@@ -22,9 +24,6 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from validate import tracking_glue
-from validate.cases import report
-from validate.cases.extract import simulated_values
-from validate.cases.sweep import build_all, plan_sweep, run_sweep
 from validate.errors import EXIT_GATE_FAILED, EXIT_OK, ConfigError
 from validate.reference import catalogue_dir, digitised_dir, load_catalogue, load_digitised
 
@@ -43,6 +42,30 @@ def _items(case: Mapping):
 
 def run_case(cfg: Mapping, out_dir: Path) -> int:
     """Run the case in ``cfg["case"]`` into ``out_dir``; return the exit code."""
+    # The tracking worker starts before the simulation stack is imported (numba, scipy ...),
+    # so that the two imports run side by side; it opens no run until the input is checked.
+    tracker = None
+    if tracking_glue.enabled(cfg):
+        from validate.tracking_worker import BackgroundTracker
+
+        tracker = BackgroundTracker((cfg.get("tracking") or {}).get("uri"))
+    try:
+        return _run_case(cfg, out_dir, tracker)
+    except BaseException as exc:
+        if tracker is not None:
+            status = "KILLED" if isinstance(exc, KeyboardInterrupt) else "FAILED"
+            try:
+                tracker.finish(status)
+            except Exception as tracking_exc:  # noqa: BLE001 - the original error matters more
+                print(f"warning: {tracking_exc}", file=sys.stderr)
+        raise
+
+
+def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
+    from validate.cases import report
+    from validate.cases.extract import simulated_values
+    from validate.cases.sweep import build_all, plan_sweep, run_sweep
+
     case = cfg["case"]
     items = _items(case)
     sims = plan_sweep(cfg)
@@ -54,12 +77,10 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
         flush=True,
     )
 
-    tracker = parent = None
-    if tracking_glue.enabled(cfg):
+    if tracker is not None:
         from validate import tracking
 
-        tracker = tracking_glue.tracker_for(cfg)
-        parent = tracker.start_parent(
+        tracker.start_parent(
             tracking.experiment_name(cfg),
             f"{case['name']} ({len(sims)} simulations)",
             tags=tracking_glue.case_tags(cfg, models=sims[0].models),
@@ -69,7 +90,6 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
     def log_child(sim, out):
         if tracker is not None:
             tracker.log_child(
-                parent,
                 sim.key,
                 params=sim.cfg,
                 metrics=out.summary,
@@ -78,24 +98,18 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
                 base_dir=out.run_dir,
             )
 
-    try:
-        sweep = run_sweep(sims, out_dir / "sims", on_done=log_child)
-        values = simulated_values(sweep, case.get("items") or {})
-        card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
-        print(card.to_text(gates), flush=True)
-        if tracker is not None:
-            metrics = {**card.metrics(), **report.aggregate_metrics(sweep)}
-            tracker.finish(
-                parent,
-                "FINISHED",
-                metrics=metrics,
-                artifacts=files,
-                tags=tracking_glue.case_tags(cfg, gate=gates.passed),
-                base_dir=out_dir,
-            )
-    except BaseException as exc:
-        if tracker is not None:
-            tracker.finish(parent, "KILLED" if isinstance(exc, KeyboardInterrupt) else "FAILED")
-        raise
+    sweep = run_sweep(sims, out_dir / "sims", on_done=log_child)
+    values = simulated_values(sweep, case.get("items") or {})
+    card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
+    print(card.to_text(gates), flush=True)
+    if tracker is not None:
+        metrics = {**card.metrics(), **report.aggregate_metrics(sweep)}
+        tracker.finish(
+            "FINISHED",
+            metrics=metrics,
+            artifacts=files,
+            tags=tracking_glue.case_tags(cfg, gate=gates.passed),
+            base_dir=out_dir,
+        )
     print(f"results in {out_dir}", file=sys.stderr)
     return EXIT_OK if gates.passed else EXIT_GATE_FAILED

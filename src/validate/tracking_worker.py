@@ -1,0 +1,272 @@
+"""A case's MLflow logging in a second process, off the simulations' critical path.
+
+Importing MLflow takes 2-3 s and each child run costs a few SQLite transactions; a case logs
+one child per simulation. :class:`BackgroundTracker` starts one worker process (``spawn``:
+a fresh interpreter, nothing inherited from the numba/BLAS state of the app) as soon as the
+case starts; the worker imports MLflow on the other core while the app imports numba and
+runs the first simulation, and logs each child while the next simulation runs. The app only
+queues messages (a ``multiprocessing`` queue, which never blocks the sender) and waits
+once, at :meth:`BackgroundTracker.finish`, for the worker to end the parent run and report.
+
+The order of work is unchanged: every run directory is complete before its child is queued,
+so a tracking failure loses no result. A failure in the worker stops its logging, ends the
+parent FAILED, and :meth:`~BackgroundTracker.finish` raises :class:`TrackingError` with the
+worker's message after the case's files are written. The worker ignores SIGINT (the app
+decides and sends KILLED); if the app dies without a word, the worker notices that its
+parent process is gone and ends the parent run FAILED, so no run of the case stays RUNNING.
+
+Where a worker cannot be started (e.g. inside a daemonic process), the same calls run in
+this process, one after the other, as before.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import queue
+import signal
+import sys
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+#: Seconds :meth:`BackgroundTracker.finish` waits for the worker after the last message.
+FINISH_TIMEOUT_S = 600.0
+
+
+class TrackingError(RuntimeError):
+    """The tracking worker failed; the message is the worker's error."""
+
+
+def _paths(paths: Sequence[Path] | None) -> list[str]:
+    return [str(p) for p in paths or ()]
+
+
+class _Session:
+    """The logging itself: one parent run and its children (runs in the worker)."""
+
+    def __init__(self, tracking_uri: str | None):
+        from validate import tracking
+
+        self.tracking = tracking
+        self.tracker = tracking.Tracker(tracking.resolve_store(tracking_uri))
+        self.parent_id: str | None = None
+        self.error: str | None = None
+
+    def handle(self, op: str, kwargs: dict) -> None:
+        if self.error is not None and op != "finish":
+            return  # after a failure only the parent's closing is attempted
+        try:
+            if op == "start_parent":
+                self.parent_id = self.tracker.start_parent(**kwargs)
+            elif op == "log_child":
+                kwargs["artifacts"] = [Path(p) for p in kwargs.get("artifacts", ())]
+                self.tracker.log_child(self.parent_id, **kwargs)
+            elif op == "finish":
+                self.finish(**kwargs)
+            else:
+                raise ValueError(f"unknown tracking operation {op!r}")
+        except Exception as exc:  # noqa: BLE001 - reported to the app at finish
+            if self.error is None:
+                self.error = f"{type(exc).__name__}: {exc}"
+            if op == "finish":
+                self.close("FAILED")
+
+    def finish(self, status: str, metrics=None, artifacts=(), tags=None, base_dir=None) -> None:
+        if self.parent_id is None:
+            return
+        if self.error is not None:
+            self.close("FAILED")
+            return
+        self.tracker.finish(
+            self.parent_id,
+            status,
+            metrics=metrics,
+            artifacts=[Path(p) for p in artifacts],
+            tags=tags,
+            base_dir=Path(base_dir) if base_dir else None,
+        )
+
+    def close(self, status: str) -> None:
+        """End the parent with ``status`` if it is still RUNNING (best effort)."""
+        if self.parent_id is None:
+            return
+        try:
+            if self.tracker.status(self.parent_id) == "RUNNING":
+                self.tracker.client.set_terminated(self.parent_id, status)
+        except Exception as exc:  # noqa: BLE001 - nothing better to do in a dying worker
+            print(f"warning: could not end MLflow run {self.parent_id}: {exc}", file=sys.stderr)
+
+
+def _worker(tracking_uri: str | None, inbox, outbox, app_pid: int) -> None:
+    """Worker process: apply the app's messages in order until ``finish``."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        session = _Session(tracking_uri)
+    except Exception as exc:  # noqa: BLE001 - reported to the app at finish
+        outbox.put(("error", None, f"{type(exc).__name__}: {exc}"))
+        return
+    while True:
+        try:
+            op, kwargs = inbox.get(timeout=1.0)
+        except queue.Empty:
+            if os.getppid() != app_pid:  # the app is gone: never leave the parent open
+                session.close("FAILED")
+                return
+            continue
+        session.handle(op, kwargs)
+        if op == "finish":
+            outbox.put(("done", session.parent_id, session.error))
+            outbox.close()
+            outbox.join_thread()
+            # Every run is ended and committed: skip MLflow's exit handlers (its telemetry
+            # flush and thread joins take 1-2 s), which the app would otherwise wait for.
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(0)
+
+
+class BackgroundTracker:
+    """A case's parent run and child runs, logged by a worker process (see module doc).
+
+    Parameters
+    ----------
+    tracking_uri : str or None
+        ``tracking.uri`` of the config (None: the embedded store).
+    background : bool
+        False runs every call in this process, synchronously.
+    """
+
+    def __init__(self, tracking_uri: str | None, background: bool = True):
+        self._uri = tracking_uri
+        self._inline: _Session | None = None
+        self._process = None
+        self._started = False  # a parent run was queued
+        self._finished = False
+        self.parent_id: str | None = None
+        if background:
+            try:
+                ctx = multiprocessing.get_context("spawn")
+                self._inbox, self._outbox = ctx.Queue(), ctx.Queue()
+                self._process = ctx.Process(
+                    target=_worker,
+                    args=(tracking_uri, self._inbox, self._outbox, os.getpid()),
+                    name="vbisim-tracking",
+                    daemon=False,
+                )
+                self._process.start()
+            except (OSError, AssertionError, ValueError, RuntimeError):
+                self._process = None  # e.g. a daemonic parent may not have children
+        if self._process is None:
+            self._inline = _Session(tracking_uri)
+
+    def _send(self, op: str, **kwargs: Any) -> None:
+        if self._inline is not None:
+            self._inline.handle(op, kwargs)
+            return
+        try:
+            self._inbox.put((op, kwargs))
+        except (OSError, ValueError):
+            pass  # the queue is closed; finish() reports it
+
+    def start_parent(
+        self,
+        experiment: str,
+        run_name: str,
+        tags: Mapping[str, Any] | None = None,
+        params: Mapping | None = None,
+    ) -> None:
+        """Queue the parent run (a case invocation) in ``experiment``."""
+        self._started = True
+        self._send(
+            "start_parent",
+            experiment=experiment,
+            run_name=run_name,
+            tags=dict(tags or {}),
+            params=params,
+        )
+
+    def log_child(
+        self,
+        run_name: str,
+        params: Mapping | None = None,
+        metrics: Mapping | None = None,
+        artifacts: Sequence[Path] = (),
+        tags: Mapping[str, Any] | None = None,
+        base_dir: Path | None = None,
+    ) -> None:
+        """Queue one simulation as a complete child run of the parent."""
+        self._send(
+            "log_child",
+            run_name=run_name,
+            params=params,
+            metrics=dict(metrics or {}),
+            artifacts=_paths(artifacts),
+            tags=dict(tags or {}),
+            base_dir=str(base_dir) if base_dir is not None else None,
+        )
+
+    def finish(
+        self,
+        status: str = "FINISHED",
+        metrics: Mapping | None = None,
+        artifacts: Sequence[Path] = (),
+        tags: Mapping[str, Any] | None = None,
+        base_dir: Path | None = None,
+    ) -> str | None:
+        """End the parent with ``status`` after every queued call; wait for the worker.
+
+        Returns the parent run id. Raises :class:`TrackingError` if any tracking call
+        failed (the parent then ends FAILED). Without a queued parent (bad input stopped the
+        case first) the worker is stopped at once. A second call does nothing.
+        """
+        if self._finished:
+            return self.parent_id
+        self._finished = True
+        if not self._started:
+            if self._process is not None:
+                self._process.terminate()
+                self._process.join(timeout=30)
+            return None
+        self._send(
+            "finish",
+            status=status,
+            metrics=dict(metrics or {}),
+            artifacts=_paths(artifacts),
+            tags=dict(tags or {}),
+            base_dir=str(base_dir) if base_dir is not None else None,
+        )
+        if self._inline is not None:
+            self.parent_id, error = self._inline.parent_id, self._inline.error
+        else:
+            self.parent_id, error = self._wait()
+        if error:
+            raise TrackingError(f"MLflow tracking failed: {error}")
+        return self.parent_id
+
+    def _wait(self) -> tuple[str | None, str | None]:
+        reply: tuple = ("error", None, "the tracking worker ended without a reply")
+        try:
+            deadline = FINISH_TIMEOUT_S
+            while deadline > 0:
+                try:
+                    reply = self._outbox.get(timeout=1.0)
+                    break
+                except queue.Empty:
+                    deadline -= 1.0
+                    if not self._process.is_alive() and self._outbox.empty():
+                        code = self._process.exitcode
+                        reply = ("error", None, f"the tracking worker died (exit code {code})")
+                        break
+            else:
+                reply = (
+                    "error",
+                    None,
+                    f"no reply from the tracking worker in {FINISH_TIMEOUT_S} s",
+                )
+        finally:
+            self._process.join(timeout=30)
+            if self._process.is_alive():
+                self._process.terminate()
+        _, parent_id, error = reply
+        return parent_id, error

@@ -1,0 +1,105 @@
+"""The case's tracking worker (validate.tracking_worker): the same runs as in-process logging,
+failures reported at finish, and no run left RUNNING when the app dies."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+import time
+
+import pytest
+
+from validate import tracking
+from validate.tracking_worker import BackgroundTracker, TrackingError
+
+
+def _runs(uri: str, experiment: str):
+    from mlflow import MlflowClient
+
+    client = MlflowClient(uri)
+    exp = client.get_experiment_by_name(experiment)
+    return [] if exp is None else client.search_runs([exp.experiment_id])
+
+
+@pytest.fixture(scope="module")
+def uri(tmp_path_factory):
+    """One store for the module: creating its tables is the slow part, done once."""
+    store = tracking.resolve_store(f"sqlite:///{tmp_path_factory.mktemp('store') / 'mlflow.db'}")
+    tracking.prepare(store, "warm-up")
+    return store.tracking_uri
+
+
+@pytest.mark.parametrize("background", [True, False])
+def test_parent_and_children_land_finished(tmp_path, uri, background):
+    art = tmp_path / "run" / "summary.json"
+    art.parent.mkdir()
+    art.write_text("{}")
+    bt = BackgroundTracker(uri, background=background)
+    assert (bt._process is not None) == background
+    experiment = f"worker-{background}"
+    bt.start_parent(experiment, "case", tags={"case": "unit"}, params={"speed_kmh": 60.0})
+    for k in range(3):
+        bt.log_child(
+            f"sim{k}",
+            params={"speed_kmh": 60.0 + k, "road": {"seed": k}},
+            metrics={"rms_kN.FL": 1.0 + k, "bad": float("nan")},
+            artifacts=[art],
+            base_dir=art.parent,
+        )
+    parent_id = bt.finish("FINISHED", metrics={"score.total": 0.5}, tags={"gate": True})
+    runs = {r.info.run_id: r for r in _runs(uri, experiment)}
+    assert parent_id in runs and runs[parent_id].info.status == "FINISHED"
+    assert runs[parent_id].data.metrics["score.total"] == 0.5
+    assert runs[parent_id].data.tags["gate"] == "pass"
+    children = [r for r in runs.values() if r.data.tags.get("mlflow.parentRunId") == parent_id]
+    assert sorted(c.info.run_name for c in children) == ["sim0", "sim1", "sim2"]
+    assert all(c.info.status == "FINISHED" for c in children)
+    assert sorted(c.data.metrics["rms_kN.FL"] for c in children) == [1.0, 2.0, 3.0]
+    assert all("bad" in c.data.tags[tracking.SKIPPED_METRICS_TAG] for c in children)
+    assert sorted(c.data.params["road.seed"] for c in children) == ["0", "1", "2"]
+    assert bt.finish("FINISHED") == parent_id  # a second finish does nothing
+
+
+def test_a_failed_child_is_reported_at_finish_and_the_parent_ends_failed(tmp_path, uri):
+    bt = BackgroundTracker(uri)
+    bt.start_parent("worker-failure", "case")
+    bt.log_child("sim0", metrics={"x": 1.0}, artifacts=[tmp_path / "missing.png"])
+    bt.log_child("sim1", metrics={"x": 2.0})  # not logged after the failure
+    with pytest.raises(TrackingError, match="missing.png"):
+        bt.finish("FINISHED")
+    runs = _runs(uri, "worker-failure")
+    assert runs and {r.info.status for r in runs} == {"FAILED"}
+    assert [r.info.run_name for r in runs if r.info.run_name.startswith("sim")] == ["sim0"]
+
+
+def test_finish_without_a_parent_stops_the_worker_at_once(uri):
+    bt = BackgroundTracker(uri)
+    t0 = time.perf_counter()
+    assert bt.finish("FAILED") is None
+    assert time.perf_counter() - t0 < 5.0  # no wait for MLflow's import
+    assert not bt._process.is_alive()
+
+
+def test_the_parent_is_closed_when_the_app_dies(uri):
+    app = textwrap.dedent(
+        f"""
+        import os, time
+        from validate.tracking_worker import BackgroundTracker
+        bt = BackgroundTracker({uri!r})
+        bt.start_parent("worker-dies", "case")
+        bt.log_child("sim0", metrics={{"x": 1.0}})
+        time.sleep(0.5)
+        os._exit(9)  # the app dies without finishing
+        """
+    )
+    proc = subprocess.run([sys.executable, "-c", app], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 9, proc.stderr
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        runs = _runs(uri, "worker-dies")
+        parents = [r for r in runs if r.info.run_name == "case"]
+        if parents and all(r.info.status != "RUNNING" for r in runs):
+            break
+        time.sleep(0.5)
+    assert parents and parents[0].info.status == "FAILED"
