@@ -20,9 +20,11 @@ from vbisim.result import SimulationResult  # noqa: E402
 
 
 def save(fig, path: Path) -> Path:
+    """Write ``fig`` as PNG and close it. The figures are laid out by ``tight_layout`` when
+    drawn, so no ``bbox_inches="tight"`` (a second full render of every figure)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
+    fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
 
@@ -76,7 +78,7 @@ def wheel_load_psds(
             dyn = res.dynamic_load_N(wid)[res.wheel_window(wid)]
             if np.ptp(dyn) == 0:
                 continue
-            spec = signals.psd(dyn / 1e3, res.fs_hz)
+            spec = signals.psd(dyn / 1e3, res.fs_hz, df_hz=0.05)  # a smooth curve to look at
             sel = spec.freq_hz <= fmax_hz
             ax.semilogy(spec.freq_hz[sel], spec.psd[sel], lw=0.9, label=lab)
         ax.set_title(wid, fontsize=9)
