@@ -53,7 +53,9 @@ def run_single(cfg: dict, out_dir: Path) -> None:
             out.summary[f"rms_kN.{wid}"],
             out.summary[f"domfreq_hz.{wid}"],
         )
-    plots_wanted = bool((cfg.get("output") or {}).get("plots", True))
+    plots_wanted = (cfg.get("output") or {}).get("plots")
+    if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
+        plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
     tracking_glue.log_single(
         cfg, out, draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None
     )

@@ -59,7 +59,7 @@ def simulate_config(
     summary = run_summary(models, result)
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
-    make_plots = make_plots and output.get("plots", True)
+    make_plots = make_plots and output.get("plots") is not False
     kept = result.cropped(-float(output.get("record_before_m", 20.0)))
     files = write_run_dir(
         kept, run_dir, summary, dtype=str(output.get("timeseries_dtype", "float64"))

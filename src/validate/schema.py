@@ -182,7 +182,10 @@ class ScenarioConfig:
 class OutputConfig:
     """What a run directory keeps."""
 
-    plots: bool = True  # per-run plots of a single run (a case draws only its own figures)
+    # Per-run plots: null (default) draws them for a single run and not for the jobs of a
+    # multirun (-m), where they would cost more than the simulation; true/false forces it.
+    # A case's simulations never draw them (the case draws its own figures: case.plots).
+    plots: bool | None = None
     record_before_m: float = 20.0  # approach kept in timeseries.parquet before x = 0 [m]
     timeseries_dtype: str = "float64"  # channels of timeseries.parquet: float64 | float32
 
