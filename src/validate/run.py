@@ -53,10 +53,15 @@ def simulate_config(
     ``output.timeseries_dtype`` (``float64`` default, or ``float32``) sets the precision of
     the channels stored in ``timeseries.parquet``.
     """
+    from threadpoolctl import threadpool_limits
+
     t0 = time.perf_counter()
     models = models or build_models(cfg)
-    result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
-    summary = run_summary(models, result)
+    # One BLAS thread while simulating: the per-step algebra is far too small to share, and
+    # extra threads only contend with the tracking worker and with parallel jobs.
+    with threadpool_limits(limits=1, user_api="blas"):
+        result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
+        summary = run_summary(models, result)
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots") is not False
