@@ -133,15 +133,14 @@ class SimulationResult:
         return replace(self, **arrays)
 
     # -- export ----------------------------------------------------------------------------
-    def to_frame(self, dtype: str = "float64") -> pd.DataFrame:
-        """The time-series table of ``timeseries.parquet``.
+    def columns(self, dtype: str = "float64") -> dict[str, np.ndarray]:
+        """The channels of ``timeseries.parquet`` by column name, in file order.
 
         ``dtype`` (``float64`` or ``float32``) is the precision of every channel except the
         axes ``t_s`` and ``x_m``, which stay float64 (float32 keeps about 7 significant
         digits: ample for loads, motions and deflections, not for a time axis of 10^5 steps).
+        Columns are contiguous copies of the histories' columns.
         """
-        import pandas as pd
-
         if dtype not in ("float64", "float32"):
             raise ValueError(f"dtype must be float64 or float32, got {dtype!r}")
         cols: dict[str, np.ndarray] = {}
@@ -163,9 +162,15 @@ class SimulationResult:
                 continue
             for r, rid in enumerate(self.response_ids):
                 cols[name.format(rid)] = arr[:, r]
-        if dtype != "float64":
-            cols = {k: np.asarray(v, dtype=dtype) for k, v in cols.items()}
-        return pd.DataFrame({"t_s": self.t_s, "x_m": self.x_m, **cols}, copy=False)
+        cols = {k: np.ascontiguousarray(v, dtype=dtype) for k, v in cols.items()}
+        return {"t_s": np.asarray(self.t_s, float), "x_m": np.asarray(self.x_m, float), **cols}
+
+    def to_frame(self, dtype: str = "float64") -> pd.DataFrame:
+        """The time-series table of ``timeseries.parquet`` as a DataFrame (see
+        :meth:`columns` for ``dtype``)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.columns(dtype), copy=False)
 
 
 def summary_metrics(
@@ -255,7 +260,11 @@ def write_run_dir(
     ts = path / "timeseries.parquet"
     sm = path / "summary.json"
     tmp = path / ".timeseries.parquet.tmp"
-    result.to_frame(dtype).to_parquet(tmp, index=False)
+    # pyarrow directly: a run needs no pandas (a 0.4-0.7 s import) to write its table
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    pq.write_table(pa.table(result.columns(dtype)), tmp)
     tmp.replace(ts)
     tmp = path / ".summary.json.tmp"
     tmp.write_text(json.dumps(_jsonable(summary), indent=2, sort_keys=True))
