@@ -1,5 +1,9 @@
 """The Hydra application behind ``python -m validate``.
 
+Start-up cost: this module imports only Hydra, OmegaConf and the schemas, so ``--help``,
+``--cfg job`` and a refused input never load numba, scipy, pandas, matplotlib or MLflow; the
+simulation and tracking modules are imported inside the functions that need them.
+
 ``python -m validate [group=option ...] [key=value ...]`` runs one simulation into Hydra's run
 directory; ``python -m validate +case=NAME`` runs a validation case (a set of simulations and
 the suite that scores them). See README.md for the command line and docs/architecture.md
@@ -20,7 +24,6 @@ from omegaconf import DictConfig, OmegaConf
 
 from validate import schema
 from validate.errors import EXIT_BAD_INPUT, ConfigError
-from validate.run import simulate_config
 
 log = logging.getLogger("validate")
 
@@ -32,9 +35,14 @@ def _output_dir() -> Path:
 
 
 def run_single(cfg: dict, out_dir: Path) -> None:
-    """One simulation; logged as one run (a child of the sweep's parent in a multirun)."""
+    """One simulation; logged as one run (a child of the sweep's parent in a multirun).
+
+    The run directory and the metrics come first; the per-run plots (``output.plots``) are
+    drawn after the metrics are logged, and added to the same run.
+    """
     from validate import tracking_glue
     from validate.build import build_models
+    from validate.run import draw_run_plots, simulate_config
 
     models = build_models(cfg)
     advice = models.time_step
@@ -45,7 +53,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
                 log.info("%s", advice.message)
         elif advice.message:
             log.warning("%s", advice.message)
-    out = simulate_config(cfg, out_dir, models=models)
+    out = simulate_config(cfg, out_dir, make_plots=False, models=models)
     log.info("run directory %s (%.2f s)", out.run_dir, out.seconds)
     for wid in out.result.wheel_ids:
         log.info(
@@ -55,7 +63,12 @@ def run_single(cfg: dict, out_dir: Path) -> None:
             out.summary[f"rms_kN.{wid}"],
             out.summary[f"domfreq_hz.{wid}"],
         )
-    tracking_glue.log_single(cfg, out)
+    plots_wanted = (cfg.get("output") or {}).get("plots")
+    if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
+        plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
+    tracking_glue.log_single(
+        cfg, out, draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None
+    )
 
 
 @hydra.main(config_path="conf", config_name="config", version_base="1.3")

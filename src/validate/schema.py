@@ -183,10 +183,14 @@ class ScenarioConfig:
 class OutputConfig:
     """What a run directory keeps."""
 
-    plots: bool = True
+    # Per-run plots: null (default) draws them for a single run and not for the jobs of a
+    # multirun (-m), where they would cost more than the simulation; true/false forces it.
+    # A case's simulations never draw them (the case draws its own figures: case.plots).
+    plots: bool | None = None
     record_before_m: float = 20.0  # approach kept in timeseries.parquet before x = 0 [m]
     timeseries: bool = True  # write timeseries.parquet (false: summary and config only)
     psd: bool = False  # write psd.npz (wheel-load and girder PSDs up to 30 Hz)
+    timeseries_dtype: str = "float64"  # channels of timeseries.parquet: float64 | float32
 
 
 @dataclass
@@ -284,8 +288,16 @@ RULES: tuple[Rule, ...] = (
 )
 
 
+#: Keys that take one of a few words: key -> the allowed values.
+CHOICES: dict[str, tuple[str, ...]] = {
+    "output.timeseries_dtype": ("float64", "float32"),
+}
+
+
 def allowed_range(key: str) -> str | None:
     """The allowed-range text of the first rule matching ``key``."""
+    if key in CHOICES:
+        return " | ".join(CHOICES[key])
     for rule in RULES:
         if fnmatch.fnmatchcase(key, rule.pattern):
             return rule.allowed
@@ -310,6 +322,8 @@ def check_ranges(cfg: Mapping) -> None:
             if value.strip().lower() != "auto":
                 raise ConfigError(key, value, "auto, or 0 < dt_s <= 0.05 [s]")
             continue
+        if key in CHOICES and value not in CHOICES[key]:
+            raise ConfigError(key, value, " | ".join(CHOICES[key]))
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
         for rule in RULES:

@@ -18,11 +18,14 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from vbisim import signals
+
+if TYPE_CHECKING:  # pandas is imported where a table is made, not with the results
+    import pandas as pd
 
 
 @dataclass(eq=False)
@@ -132,9 +135,18 @@ class SimulationResult:
         return replace(self, **arrays)
 
     # -- export ----------------------------------------------------------------------------
-    def to_frame(self) -> pd.DataFrame:
-        """The ``timeseries.parquet`` table (docs/architecture.md, File contract)."""
-        cols: dict[str, np.ndarray] = {"t_s": self.t_s, "x_m": self.x_m}
+    def columns(self, dtype: str = "float64") -> dict[str, np.ndarray]:
+        """The channels of ``timeseries.parquet`` by column name, in file order (docs/architecture.md,
+        File contract).
+
+        ``dtype`` (``float64`` or ``float32``) is the precision of every channel except the
+        axes ``t_s`` and ``x_m``, which stay float64 (float32 keeps about 7 significant
+        digits: ample for loads, motions and deflections, not for a time axis of 10^5 steps).
+        Columns are contiguous copies of the histories' columns.
+        """
+        if dtype not in ("float64", "float32"):
+            raise ValueError(f"dtype must be float64 or float32, got {dtype!r}")
+        cols: dict[str, np.ndarray] = {}
         for w, wid in enumerate(self.wheel_ids):
             cols[f"P_{wid}_N"] = self.wheel_load_N[:, w]
         for w, wid in enumerate(self.wheel_ids):
@@ -153,7 +165,15 @@ class SimulationResult:
                 continue
             for r, rid in enumerate(self.response_ids):
                 cols[name.format(rid)] = arr[:, r]
-        return pd.DataFrame(cols)
+        cols = {k: np.ascontiguousarray(v, dtype=dtype) for k, v in cols.items()}
+        return {"t_s": np.asarray(self.t_s, float), "x_m": np.asarray(self.x_m, float), **cols}
+
+    def to_frame(self, dtype: str = "float64") -> pd.DataFrame:
+        """The time-series table of ``timeseries.parquet`` as a DataFrame (see
+        :meth:`columns` for ``dtype``)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.columns(dtype), copy=False)
 
 
 def summary_metrics(
@@ -232,11 +252,16 @@ def _jsonable(value):
 
 
 def write_run_dir(
-    result: SimulationResult, path, summary: dict, timeseries: bool = True
+    result: SimulationResult,
+    path,
+    summary: dict,
+    dtype: str = "float64",
+    timeseries: bool = True,
 ) -> dict[str, Path]:
     """Write ``timeseries.parquet`` (unless ``timeseries`` is False) and ``summary.json`` into
     ``path`` (created if needed).
 
+    ``dtype`` is the precision of the stored channels (:meth:`SimulationResult.to_frame`).
     Non-finite metric values are written as JSON ``null``. Files are written to a temporary
     name and renamed, so a crash never leaves a half-written file behind.
     """
@@ -246,7 +271,11 @@ def write_run_dir(
     if timeseries:
         ts = path / "timeseries.parquet"
         tmp = path / ".timeseries.parquet.tmp"
-        result.to_frame().to_parquet(tmp, index=False)
+        # pyarrow directly: a run needs no pandas (a 0.4-0.7 s import) to write its table
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        pq.write_table(pa.table(result.columns(dtype)), tmp)
         tmp.replace(ts)
         files["timeseries"] = ts
     sm = path / "summary.json"
