@@ -16,14 +16,14 @@ def main() -> None:
     # Let Hydra re-raise instead of printing a multi-line report; we print one line below.
     os.environ["HYDRA_FULL_ERROR"] = "1"
     from validate import app
-    from validate.errors import one_line
+    from validate.errors import Refused, one_line
 
     try:
         app.main()
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         sys.exit(130)
-    except Exception as exc:  # noqa: BLE001 - the command line's last resort
+    except (Exception, Refused) as exc:  # noqa: BLE001 - the command line's last resort
         if user_wants_traceback:
             raise
         code, line = one_line(exc)

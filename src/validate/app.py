@@ -9,8 +9,6 @@ config keys and output files.
 from __future__ import annotations
 
 import logging
-import os
-import sys
 from pathlib import Path
 
 import hydra
@@ -19,7 +17,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
 from validate import schema
-from validate.errors import EXIT_BAD_INPUT, ConfigError
+from validate.errors import ConfigError, Refused
 from validate.run import simulate_config
 
 log = logging.getLogger("validate")
@@ -50,13 +48,18 @@ def run_single(cfg: dict, out_dir: Path) -> None:
 
 @hydra.main(config_path="conf", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> None:
+    # Bad input found while the job runs: in a sweep the job is recorded FAILED and the others
+    # go on; a single run removes the run directory Hydra made for it and leaves by Refused,
+    # which Hydra does not catch, so ``python -m validate`` prints one line and exits 2.
     try:
         _main(cfg)
     except ConfigError as exc:
-        if HydraConfig.get().mode == RunMode.MULTIRUN or os.environ.get("VBISIM_TRACEBACK"):
-            raise  # the sweep records this job as FAILED and stops
-        print(f"error: {exc}", file=sys.stderr)
-        raise SystemExit(EXIT_BAD_INPUT) from None
+        if HydraConfig.get().mode == RunMode.MULTIRUN:
+            raise
+        from validate.callbacks import remove_run_dir
+
+        remove_run_dir()
+        raise Refused(exc) from None
 
 
 def _main(cfg: DictConfig) -> None:

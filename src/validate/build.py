@@ -54,9 +54,11 @@ def _bridge(cfg: Mapping):
         return None
     from vbisim.bridge import build_bridge
 
+    # Only the builder's own parameter checks (ValueError) are bad input; anything else
+    # (KeyError, IndexError ...) is a defect and reaches the command line as an internal error.
     try:
         return build_bridge(params)
-    except (ValueError, KeyError) as exc:
+    except ValueError as exc:
         raise ConfigError(
             "bridge", params.get("name", params.get("model")), "a valid bridge", str(exc)
         ) from None
@@ -109,10 +111,11 @@ def _road(cfg: Mapping, x_from: float, x_to: float, vehicle: Vehicle) -> RoadPro
             "road.path", params.get("path"), "a well-formed profile file", str(exc)
         ) from None
     except ValueError as exc:
-        key = "road.path" if params.get("type") == "file" else "road"
-        raise ConfigError(
-            key, params.get("path", params.get("type")), "a profile covering the run", str(exc)
-        ) from None
+        if params.get("type") == "file":
+            raise ConfigError(
+                "road.path", params.get("path"), "a profile covering the run", str(exc)
+            ) from None
+        raise ConfigError("road", params.get("type"), "a valid road", str(exc)) from None
 
 
 def vehicle_track_m(vehicle: Vehicle) -> float:

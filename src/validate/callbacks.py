@@ -1,11 +1,20 @@
-"""Hydra callback that gives a multirun sweep one MLflow parent run (DESIGN section 5).
+"""Hydra callbacks: input checks before anything exists, and one MLflow parent run per sweep.
 
-Registered under ``hydra.callbacks`` in ``conf/config.yaml``::
+Registered under ``hydra.callbacks`` in ``conf/config.yaml`` (in this order)::
 
     hydra:
       callbacks:
+        preflight:
+          _target_: validate.callbacks.PreflightCallback
         mlflow_sweep:
           _target_: validate.callbacks.MlflowSweepCallback
+
+:class:`PreflightCallback` checks the composed config (:func:`validate.schema.check_config`)
+in :meth:`~PreflightCallback.on_run_start`, before Hydra creates the run directory, and every
+job of a sweep in :meth:`~PreflightCallback.on_multirun_start`, before the sweep directory or
+any tracking record exists; so bad input exits 2 leaving nothing behind. Input found bad only
+while a single run runs (a malformed profile file, a bridge the generator refuses) still exits
+2, and the app removes the run directory Hydra made for it (:func:`remove_run_dir`).
 
 In the launching process, before any job starts, :meth:`MlflowSweepCallback.on_multirun_start`
 creates the store and the experiment once (:func:`validate.tracking.prepare`), opens the
@@ -28,6 +37,7 @@ of the sweep stays RUNNING.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import csv
 import json
 import math
@@ -44,6 +54,7 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 from validate import tracking
+from validate.errors import ConfigError, Refused
 
 SWEEP_FILE = ".mlflow_sweep.json"
 JOBS_DIR = ".sweep_jobs"
@@ -65,6 +76,106 @@ def _is_multirun(config: DictConfig) -> bool:
 
 def _task_overrides(config: DictConfig) -> list[str]:
     return [str(o) for o in OmegaConf.select(config, "hydra.overrides.task", default=[]) or []]
+
+
+def job_overrides(config: DictConfig) -> list[list[str]] | None:
+    """The task overrides of every job the basic sweeper will launch, or None when they cannot
+    be known here (another sweeper, a glob or range sweep, an override Hydra will refuse)."""
+    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    sweeper = OmegaConf.select(config, "hydra.sweeper._target_")
+    if sweeper not in (None, BASIC_SWEEPER):
+        return None
+    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
+    arguments = [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
+    try:
+        parsed = OverridesParser.create().parse_overrides(arguments)
+        batches = BasicSweeper.split_arguments(parsed, None)
+    except Exception:  # noqa: BLE001 - Hydra reports these itself when it sweeps
+        return None
+    return [list(job) for batch in batches for job in batch]
+
+
+# -------------------------------------------------------------------------- input checks
+
+_RUN_DIR: dict[str, Path | None] = {}
+
+
+def _note_run_dir(config: DictConfig) -> None:
+    """Remember the run directory and the first of its folders that does not exist yet."""
+    run_dir = Path(str(OmegaConf.select(config, "hydra.run.dir"))).absolute()
+    first_new, folder = None, run_dir
+    while not folder.exists() and folder != folder.parent:
+        first_new, folder = folder, folder.parent
+    _RUN_DIR.update(path=run_dir, first_new=first_new)
+
+
+def remove_run_dir() -> None:
+    """Remove what a single run that failed on bad input created in its run directory.
+
+    If the directory did not exist before the run, it goes entirely, with the parent folders
+    the run created while they are empty (never a folder another process has written to
+    meanwhile); if it existed, only Hydra's ``.hydra/`` files of this run are removed.
+    """
+    import logging
+    import shutil
+
+    run_dir, first_new = _RUN_DIR.get("path"), _RUN_DIR.get("first_new")
+    if run_dir is None or not run_dir.exists():
+        return
+    for handler in list(logging.getLogger().handlers):
+        filename = getattr(handler, "baseFilename", None)
+        if filename and Path(filename).is_relative_to(run_dir):
+            logging.getLogger().removeHandler(handler)
+            handler.close()
+    if first_new is None:
+        hydra_dir = run_dir / ".hydra"
+        for name in ("config.yaml", "hydra.yaml", "overrides.yaml"):
+            (hydra_dir / name).unlink(missing_ok=True)
+        with contextlib.suppress(OSError):
+            hydra_dir.rmdir()
+        return
+    shutil.rmtree(run_dir, ignore_errors=True)
+    folder = run_dir.parent
+    while folder.is_relative_to(first_new):
+        try:
+            folder.rmdir()
+        except OSError:
+            break
+        folder = folder.parent
+
+
+class PreflightCallback(Callback):
+    """Check every input before Hydra creates a directory or the sweep opens a run."""
+
+    def on_run_start(self, config: DictConfig, **kwargs: Any) -> None:
+        _note_run_dir(config)
+        from validate import schema
+
+        try:
+            schema.check_config(config)
+        except ConfigError as exc:
+            raise Refused(exc) from None
+
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        from hydra import compose
+
+        from validate import schema
+
+        jobs = job_overrides(config)
+        if jobs is None:
+            return
+        config_name = kwargs.get("config_name") or "config"
+        for num, overrides in enumerate(jobs):
+            try:
+                job_cfg = compose(config_name=config_name, overrides=overrides)
+            except Exception:  # noqa: BLE001 - Hydra reports composition errors itself
+                return
+            try:
+                schema.check_config(job_cfg, check_tracking=num == 0)
+            except ConfigError as exc:
+                raise Refused(exc) from None
 
 
 def count_jobs(config: DictConfig) -> int | None:

@@ -27,6 +27,49 @@ class ConfigError(ValueError):
             text += f" ({detail})"
         super().__init__(text)
 
+    # ``ValueError`` pickles its ``args`` (the message) and rebuilds with ``cls(*args)``, which
+    # this signature refuses; a joblib worker's error must travel back to the launcher intact.
+    def __reduce__(self):
+        return (type(self), (self.key, self.value, self.allowed, self.detail))
+
+
+class UnknownKeyError(ConfigError):
+    """A config key no schema knows (a typo, or a key of another option of the group).
+
+    The message is the same whether the key came as ``key=value`` (refused by Hydra when it
+    composes) or ``+key=value`` (refused by :func:`validate.schema.check_config`).
+    """
+
+    def __init__(self, key: str, allowed_keys):
+        self.allowed_keys = tuple(sorted(str(k) for k in allowed_keys))
+        parent = key.rsplit(".", 1)[0] if "." in key else "the root config"
+        allowed = f"a key of {parent}: {', '.join(self.allowed_keys)}"
+        super().__init__(key, None, allowed)
+        self.args = (f"{key} is not a config key; allowed: {allowed}",)
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+    def __reduce__(self):
+        return (type(self), (self.key, self.allowed_keys))
+
+
+class Refused(BaseException):  # noqa: N818 - not an error of its own: a carrier
+    """Carries a :class:`ConfigError` out of a Hydra callback.
+
+    Hydra's callback runner turns every ``Exception`` a callback raises into a warning and
+    goes on; input checks that run in a callback (before the run directory exists) must stop
+    the run, so they raise this ``BaseException``; ``python -m validate`` prints
+    ``error`` as one line and exits 2.
+    """
+
+    def __init__(self, error: ConfigError):
+        super().__init__(str(error))
+        self.error = error
+
+    def __reduce__(self):
+        return (type(self), (self.error,))
+
 
 def one_line(exc: BaseException) -> tuple[int, str]:
     """Exit code and a single-line message for an exception reaching the command line."""
@@ -36,8 +79,10 @@ def one_line(exc: BaseException) -> tuple[int, str]:
     def flat(text: str) -> str:
         return " ".join(str(text).split())
 
+    if isinstance(exc, Refused):
+        exc = exc.error
     if isinstance(exc, ConfigError):
-        return EXIT_BAD_INPUT, f"error: {exc}"
+        return EXIT_BAD_INPUT, f"error: {flat(str(exc))}"
     if isinstance(exc, MissingConfigException):
         first = str(exc).strip().splitlines()[0]
         options = getattr(exc, "options", None)
@@ -49,6 +94,9 @@ def one_line(exc: BaseException) -> tuple[int, str]:
         cause = exc
     if cause is not None:
         key = getattr(cause, "full_key", None) or ""
+        unknown = _unknown_key(cause, key)
+        if unknown is not None:
+            return EXIT_BAD_INPUT, f"error: {unknown}"
         msg = (getattr(cause, "msg", None) or str(cause)).strip().splitlines()[0]
         allowed = describe_allowed(key)
         text = f"error: {key}: {flat(msg)}" if key else f"error: {flat(msg)}"
@@ -68,3 +116,19 @@ def describe_allowed(key: str) -> str:
     from validate.schema import allowed_range
 
     return allowed_range(key) or ""
+
+
+def _unknown_key(cause, key: str):
+    """The :class:`UnknownKeyError` for OmegaConf's "Key 'x' not in 'Schema'", else None."""
+    from omegaconf.errors import ConfigAttributeError, ConfigKeyError
+
+    if not key or not isinstance(cause, ConfigAttributeError | ConfigKeyError):
+        return None
+    if " not in " not in str(cause):
+        return None
+    import dataclasses
+
+    schema = getattr(cause, "object_type", None)
+    if not (isinstance(schema, type) and dataclasses.is_dataclass(schema)):
+        return None
+    return UnknownKeyError(key, [f.name for f in dataclasses.fields(schema)])

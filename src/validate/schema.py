@@ -1,9 +1,13 @@
 """Structured config schemas (registered in Hydra's ConfigStore) and physical range checks.
 
 Types are enforced by the schemas at composition (``speed_kmh=abc`` is refused before anything
-runs); physical ranges by :func:`check_ranges`, which walks the composed config against
-:data:`RULES`. Both report one line naming the key, the value and the allowed range
-(:mod:`validate.errors`).
+runs); :func:`check_config` then refuses what composition lets through (keys added with
+``+key=``, instantiation keys, environment interpolations) and calls :func:`check_ranges`,
+which checks the resolved values: physical ranges (:data:`RULES`), NaN/Inf anywhere, the keys
+a road type takes, and the limits that protect memory and time (:func:`check_limits`). Every
+check reports one line naming the key, the value and the allowed range
+(:mod:`validate.errors`). The app runs :func:`check_config` from a Hydra callback before the
+run directory exists (:mod:`validate.callbacks`).
 
 Each config group option names its schema in its defaults list, e.g. ``vehicle/tno_7dof.yaml``
 starts with ``defaults: [truck_schema, _self_]``.
@@ -11,16 +15,19 @@ starts with ``defaults: [truck_schema, _self_]``.
 
 from __future__ import annotations
 
+import dataclasses
 import fnmatch
 import math
+import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING
+from omegaconf import MISSING, DictConfig, ListConfig, OmegaConf
 
-from validate.errors import ConfigError
+from validate.errors import ConfigError, UnknownKeyError
 
 # --------------------------------------------------------------------------------- schemas
 
@@ -248,9 +255,6 @@ RULES: tuple[Rule, ...] = (
     Rule("solver.beta", _between(0, 0.5, lo_open=True), "0 < beta <= 0.5"),
     Rule("solver.gamma", _between(0.5, 1.0), "0.5 <= gamma <= 1"),
     Rule("solver.min_steps_per_period", _between(0, 1000), "0 (no check) .. 1000"),
-    Rule("scenario.approach_m", _ge(0), ">= 0 [m]"),
-    Rule("scenario.run_m", _gt(0), "> 0 [m]"),
-    Rule("scenario.exit_m", _ge(0), ">= 0 [m]"),
     Rule("output.record_before_m", _ge(0), ">= 0 [m]"),
     Rule("vehicle.mass_kg*", _gt(0), "> 0 [kg]"),
     Rule("vehicle.*_mass_kg", _gt(0), "> 0 [kg]"),
@@ -272,11 +276,17 @@ RULES: tuple[Rule, ...] = (
     Rule("road.waviness", _between(0.5, 4.0), "0.5 <= waviness <= 4"),
     Rule("road.coherence", _between(0.0, 1.0), "0 <= coherence <= 1"),
     Rule("road.seed", _ge(0), "integer >= 0"),
-    Rule("bridge.span_m", _gt(0), "> 0 [m]"),
+    Rule("bridge.span_m", _between(0, 1000, lo_open=True), "0 < span_m <= 1000 [m]"),
     Rule("bridge.EI_Nm2", _gt(0), "> 0 [N m^2]"),
     Rule("bridge.mass_per_m_kg", _gt(0), "> 0 [kg/m]"),
     Rule("bridge.damping_ratio", _between(0, 1, hi_open=True), "0 <= damping_ratio < 1"),
     Rule("bridge.n_modes", _between(1, 500), "1 <= n_modes <= 500"),
+    Rule("bridge.n_elements", _between(2, 20000), "2 <= n_elements <= 20000"),
+    Rule("bridge.mesh.element_length_m", _between(0.05, 10), "0.05 <= element_length_m <= 10 [m]"),
+    Rule("scenario.lateral_offset_m", _between(-20, 20), "-20 <= lateral_offset_m <= 20 [m]"),
+    Rule("scenario.approach_m", _between(0, 20000), "0 <= approach_m <= 20000 [m]"),
+    Rule("scenario.run_m", _between(0, 20000, lo_open=True), "0 < run_m <= 20000 [m]"),
+    Rule("scenario.exit_m", _between(0, 20000), "0 <= exit_m <= 20000 [m]"),
 )
 
 
@@ -297,15 +307,325 @@ def _leaves(node: Any, prefix: str = ""):
 
 
 def check_ranges(cfg: Mapping) -> None:
-    """Raise :class:`ConfigError` for the first numeric value outside its allowed range.
+    """Raise :class:`ConfigError` for the first value of the resolved config that is refused.
 
-    ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``).
+    ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``). Checks,
+    in order: no number anywhere is NaN or infinite (the ``case`` node included); each
+    numeric value satisfies the first rule of :data:`RULES` matching its key; the road keys
+    that are set apply to ``road.type``; the memory and time the simulation needs are
+    within :data:`MAX_RESULT_BYTES` and :data:`MAX_STEPS` (:func:`check_limits`).
     """
+    for key, value in _leaves({k: v for k, v in cfg.items() if k != "hydra"}):
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            continue
+        if not math.isfinite(value):
+            raise ConfigError(key, value, allowed_range(key) or "a finite number")
     for key, value in _leaves({k: v for k, v in cfg.items() if k not in ("hydra", "case")}):
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
         for rule in RULES:
             if fnmatch.fnmatchcase(key, rule.pattern):
-                if not (math.isfinite(value) and rule.ok(value)):
+                if not rule.ok(value):
                     raise ConfigError(key, value, rule.allowed)
                 break
+    check_road_keys(cfg.get("road") or {})
+    check_limits(cfg)
+
+
+# ------------------------------------------------------------------- keys composition lets in
+
+#: Hydra's instantiation keys: a config of this app is data and never names code to run.
+INSTANTIATION_KEYS = ("_target_", "_args_", "_recursive_", "_convert_", "_partial_")
+#: Keys of the untyped groups (``tracking``, ``case``); ``case.n_jobs``, ``case.executor``,
+#: ``case.dask_address`` belong to the case runner.
+TRACKING_KEYS = ("enabled", "uri", "experiment")
+CASE_KEYS = (
+    "name",
+    "suite",
+    "description",
+    "speeds_kmh",
+    "seeds",
+    "plots",
+    "items",
+    "gates",
+    "weights",
+    "runs",
+    "run_groups",
+    "catalogue_dir",
+    "digitised_dir",
+    "n_jobs",
+    "executor",
+    "dask_address",
+)
+#: Groups where an interpolation may not read the environment (``${oc.env:...}``): the model
+#: and the case must be reproducible from the logged config alone.
+ENV_FREE = ("speed_kmh", "vehicle", "bridge", "road", "solver", "scenario", "output", "case")
+_ENV_INTERPOLATION = re.compile(r"\$\{\s*oc\.env\s*:")
+
+
+def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
+    """Every check of a composed config that needs no model; raise :class:`ConfigError`.
+
+    ``cfg`` is the config Hydra composed (with or without its ``hydra`` node). Refuses keys
+    that no schema declares (``+solver.dts=0.001``, ``+foo=1``: composition adds them), any
+    instantiation key (:data:`INSTANTIATION_KEYS`) outside ``hydra``, ``${oc.env:...}`` in
+    :data:`ENV_FREE` groups, then resolves and runs :func:`check_ranges` and
+    :func:`check_files`, and (``check_tracking``) :func:`check_tracking_uri`.
+    """
+    raw = {k: v for k, v in OmegaConf.to_container(cfg, resolve=False).items() if k != "hydra"}
+    for key, value in _leaves(raw):
+        if any(part in INSTANTIATION_KEYS for part in key.split(".")):
+            part = next(p for p in key.split(".") if p in INSTANTIATION_KEYS)
+            where = key[: key.index(part) + len(part)]
+            raise ConfigError(
+                where, value, "no instantiation keys", f"{part} would name code to run"
+            )
+        if key.split(".", 1)[0] in ENV_FREE and isinstance(value, str):
+            if _ENV_INTERPOLATION.search(value):
+                raise ConfigError(
+                    key,
+                    value,
+                    "a literal value",
+                    "${oc.env:...} reads the environment, so the logged config would not "
+                    "reproduce the run",
+                )
+    check_known_keys(cfg)
+    plain = {}
+    for key in cfg:
+        if key == "hydra":
+            continue
+        try:
+            node = cfg._get_node(key)
+            plain[key] = (
+                OmegaConf.to_container(node, resolve=True)
+                if isinstance(node, DictConfig | ListConfig)
+                else cfg[key]
+            )
+        except Exception as exc:  # noqa: BLE001 - an interpolation that cannot resolve
+            where = getattr(exc, "full_key", None) or str(key)
+            raise ConfigError(where, None, "a resolvable value", _first_line(exc)) from None
+    check_ranges(plain)
+    check_files(plain)
+    if check_tracking:
+        check_tracking_uri(plain)
+
+
+def check_tracking_uri(cfg: Mapping) -> None:
+    """Refuse an unusable ``tracking.uri`` when tracking is on (``validate.tracking.check_uri``:
+    scheme, in-memory or file stores, a server or database that does not answer)."""
+    node = cfg.get("tracking") or {}
+    if not node.get("enabled"):
+        return
+    from validate.tracking import TrackingURIError, check_uri
+
+    uri = node.get("uri")
+    try:
+        check_uri(uri)
+    except TrackingURIError as exc:
+        detail = re.sub(r"^tracking\.uri=.*?(: | is )", "", str(exc), count=1)
+        raise ConfigError(
+            "tracking.uri",
+            uri,
+            "sqlite:////abs/path/mlflow.db, an MLflow server http(s)://host:port, a database "
+            "URI, or unset (the embedded store)",
+            detail,
+        ) from None
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return " ".join(text[0].split()) if text else type(exc).__name__
+
+
+def check_known_keys(cfg: DictConfig) -> None:
+    """Refuse keys no schema declares: typed nodes against their dataclass's fields, the
+    ``tracking`` and ``case`` groups against :data:`TRACKING_KEYS` and :data:`CASE_KEYS`.
+    Free-form mappings inside a schema (``vehicle.mass_kg``, the girder sections) are checked
+    by the vbisim builders."""
+
+    def walk(node: Any, prefix: str) -> None:
+        if not isinstance(node, DictConfig):
+            return
+        schema = OmegaConf.get_type(node)
+        if isinstance(schema, type) and dataclasses.is_dataclass(schema):
+            allowed = [f.name for f in dataclasses.fields(schema)]
+            for key in node.keys():
+                if key == "hydra" and not prefix:
+                    continue
+                if key not in allowed:
+                    raise UnknownKeyError(f"{prefix}{key}", allowed)
+            for f in dataclasses.fields(schema):
+                if f.name in node and not (f.name == "hydra" and not prefix):
+                    walk(node._get_node(f.name), f"{prefix}{f.name}.")
+
+    walk(cfg, "")
+    for group, allowed in (("tracking", TRACKING_KEYS), ("case", CASE_KEYS)):
+        node = cfg.get(group) if isinstance(cfg, DictConfig) else None
+        if isinstance(node, DictConfig):
+            for key in node.keys():
+                if key not in allowed:
+                    raise UnknownKeyError(f"{group}.{key}", allowed)
+
+
+def check_road_keys(road: Mapping) -> None:
+    """Refuse a road key that is set but does not apply to ``road.type`` (``road.seed`` on the
+    smooth road), naming the key and the road types that take it."""
+    from vbisim.road.dispatch import COMMON_KEYS, IGNORED_KEYS, ROAD_TYPES, road_keys
+
+    kind = road.get("type")
+    if kind not in ROAD_TYPES:
+        raise ConfigError("road.type", kind, f"one of {', '.join(ROAD_TYPES)}")
+    required, optional = road_keys(kind)
+    takes = set(COMMON_KEYS) | set(IGNORED_KEYS) | set(required) | set(optional)
+    for key, value in road.items():
+        if value is None or key in takes or key == "defaults":
+            continue
+        others = [t for t in ROAD_TYPES if key in sum(road_keys(t), ())]
+        hint = f"road={'|'.join(others)} takes it" if others else "no road type takes it"
+        raise ConfigError(
+            f"road.{key}",
+            value,
+            f"unset for road={road.get('name') or kind}",
+            f"road type {kind!r} takes {', '.join(sorted(takes - {'type'})) or 'no keys'}; {hint}",
+        )
+    missing = [k for k in required if road.get(k) is None]
+    if missing:
+        raise ConfigError(f"road.{missing[0]}", None, f"a value (road type {kind!r} needs it)")
+
+
+# ---------------------------------------------------------------------- memory and time limits
+
+MAX_RESULT_BYTES = 4 * 2**30
+"""Largest estimated memory of one simulation's arrays [bytes] (see :func:`estimate_memory`)."""
+MAX_STEPS = 20_000_000
+"""Most time steps one simulation may take (about ten minutes of the coupled kernel)."""
+_VEHICLE_SIZE = {  # (DOFs, wheels) of each vehicle model
+    ("truck", "single"): (7, 4),
+    ("truck", "tandem"): (8, 6),
+    ("quarter_car", None): (2, 1),
+    ("sprung_mass", None): (1, 1),
+    ("moving_force", None): (0, 1),
+}
+
+
+def estimate_steps(cfg: Mapping) -> int:
+    """Time steps of the slowest crossing the config asks for (``case.speeds_kmh`` included).
+
+    Distance = approach + window (the span on a bridge) + exit + vehicle length [m].
+    """
+    sc = cfg.get("scenario") or {}
+    bridge = cfg.get("bridge") or {}
+    vehicle = cfg.get("vehicle") or {}
+    geom = vehicle.get("geometry_m") or {}
+    length = sum(float(geom.get(k) or 0.0) for k in ("lambda_x1", "lambda_x2", "lambda_x3"))
+    run = bridge.get("span_m") if bridge.get("model", "rigid") != "rigid" else sc.get("run_m")
+    distance = (
+        float(sc.get("approach_m", 0.0)) + float(run or 0.0) + float(sc.get("exit_m", 0.0)) + length
+    )
+    speeds = [cfg.get("speed_kmh", 60.0)]
+    case = cfg.get("case") or {}
+    if isinstance(case, Mapping) and case.get("speeds_kmh"):
+        speeds = list(case["speeds_kmh"])
+    speed = min(float(v) for v in speeds) / 3.6
+    dt = float((cfg.get("solver") or {}).get("dt_s", 1e-3))
+    if not (speed > 0 and dt > 0):
+        return 0
+    return int(math.ceil(distance / (speed * dt))) + 1
+
+
+def estimate_memory(cfg: Mapping, steps: int | None = None) -> tuple[int, int]:
+    """``(bytes, channels)``: memory of one simulation's time histories [bytes].
+
+    Channels per step: the vehicle's DOFs (displacement, velocity, acceleration), the bridge's
+    modal coordinates (the same three), every wheel's road input and slope, wheel load and
+    modal vectors along its path (2 x wheels x modes, the coupled solver's largest array),
+    and the girders' midspan responses. Doubled for the copies made by post-processing.
+    """
+    steps = estimate_steps(cfg) if steps is None else steps
+    vehicle = cfg.get("vehicle") or {}
+    model = vehicle.get("model")
+    rear = vehicle.get("rear_axle", "single") if model == "truck" else None
+    n_dof, n_wheels = _VEHICLE_SIZE.get((model, rear), (8, 6))
+    bridge = cfg.get("bridge") or {}
+    n_modes = 0 if bridge.get("model", "rigid") == "rigid" else int(bridge.get("n_modes") or 0)
+    girders = bridge.get("girders") if isinstance(bridge.get("girders"), Mapping) else {}
+    n_girders = int(girders.get("count", 1) or 1) if n_modes else 0
+    channels = 3 * n_dof + 3 * n_modes + 4 * n_wheels + 2 * n_wheels * n_modes + 4 * n_girders + 2
+    return 2 * 8 * steps * channels, channels
+
+
+def check_limits(cfg: Mapping) -> None:
+    """Refuse a simulation whose steps or memory exceed :data:`MAX_STEPS` /
+    :data:`MAX_RESULT_BYTES`, before anything runs; the message gives the estimate."""
+    steps = estimate_steps(cfg)
+    nbytes, channels = estimate_memory(cfg, steps)
+    if steps <= MAX_STEPS and nbytes <= MAX_RESULT_BYTES:
+        return
+    dt = (cfg.get("solver") or {}).get("dt_s")
+    raise ConfigError(
+        "solver.dt_s",
+        dt,
+        f"a step giving <= {MAX_STEPS:.3g} steps and <= {MAX_RESULT_BYTES / 2**30:g} GiB",
+        f"this crossing needs {steps:.3g} steps x {channels} channels, about "
+        f"{nbytes / 2**30:.3g} GiB; use a coarser solver.dt_s or a shorter "
+        "scenario.approach_m / exit_m",
+    )
+
+
+# ------------------------------------------------------------------------------ input files
+
+
+def check_files(cfg: Mapping) -> None:
+    """Refuse input files that are missing, not UTF-8 text, or binary, naming the key and file
+    (the road profile of ``road=file``, the reference directories of a case)."""
+    road = cfg.get("road") or {}
+    if road.get("type") == "file":
+        path = road.get("path")
+        if not path:
+            raise ConfigError("road.path", path, "an existing CSV or ERD profile file")
+        p = Path(str(path)).expanduser()
+        if not p.is_file():
+            why = "is a directory" if p.is_dir() else "file not found"
+            raise ConfigError("road.path", str(path), "an existing CSV or ERD profile file", why)
+        check_text_file("road.path", p)
+    case = cfg.get("case") or {}
+    if isinstance(case, Mapping):
+        for key in ("catalogue_dir", "digitised_dir"):
+            folder = case.get(key)
+            if folder in (None, ""):
+                continue
+            p = Path(str(folder)).expanduser()
+            if not p.is_absolute() and key == "catalogue_dir":
+                from validate.reference import catalogue_dir
+
+                p = catalogue_dir() / p
+            if not p.is_dir():
+                raise ConfigError(f"case.{key}", str(folder), "an existing directory")
+            for f in sorted(p.rglob("*")):
+                if f.is_file() and f.suffix.lower() in (".yaml", ".yml", ".csv", ".md", ".txt"):
+                    check_text_file(f"case.{key}", f)
+
+
+MAX_TEXT_FILE_BYTES = 512 * 2**20
+"""Largest input text file read [bytes]."""
+
+
+def check_text_file(key: str, path: Path) -> None:
+    """Refuse ``path`` unless it is UTF-8 text (see ``vbisim.road.profile_io.decode_text``);
+    the message names the key and the file and never echoes its bytes."""
+    from vbisim.road.profile_io import ProfileFileError, decode_text
+
+    try:
+        size = path.stat().st_size
+        if size > MAX_TEXT_FILE_BYTES:
+            raise ConfigError(
+                key,
+                str(path),
+                f"a text file <= {MAX_TEXT_FILE_BYTES / 2**20:g} MiB",
+                f"{size / 2**20:.1f} MiB",
+            )
+        decode_text(path, path.read_bytes())
+    except ProfileFileError as exc:
+        raise ConfigError(key, str(path), "a UTF-8 text file", exc.problem) from None
+    except OSError as exc:
+        raise ConfigError(key, str(path), "a readable file", exc.strerror or str(exc)) from None

@@ -50,6 +50,9 @@ METRICS_PER_BATCH = 1000
 PARENT_ID_FILE = ".mlflow_parent_run_id"
 
 RUN_STATUSES = ("FINISHED", "FAILED", "KILLED")
+#: Tags naming the process that opened a run, so that a later invocation can tell a run left
+#: RUNNING by a process that died (SIGKILL, power loss) from one still in progress.
+HOST_TAG, PID_TAG, PID_START_TAG = "host", "pid", "pid_start"
 SKIPPED_METRICS_TAG = "skipped_nonfinite_metrics"
 PROJECT_NAME = "vbisim"
 ROOT_ENV = "VBISIM_ROOT"
@@ -146,7 +149,13 @@ def resolve_store(uri: str | None, root: Path | None = None) -> Store:
             "for the embedded store under <project root>/mlruns/."
         )
     if scheme == "sqlite":
-        if not uri.startswith("sqlite:///") or uri.split("?", 1)[0] == "sqlite:///":
+        bare = uri.split("?", 1)[0]
+        if (
+            not uri.startswith("sqlite:///")
+            or bare == "sqlite:///"
+            or bare.removeprefix("sqlite:///").strip() in (":memory:", "/:memory:")
+            or "mode=memory" in uri
+        ):
             raise ValueError(
                 f"tracking.uri={uri!r}: an in-memory SQLite database cannot be shared between "
                 "jobs; give a file, e.g. sqlite:////abs/path/mlflow.db"
@@ -157,6 +166,119 @@ def resolve_store(uri: str | None, root: Path | None = None) -> Store:
         uri = f"sqlite:///{db.as_posix()}" + (f"?{query}" if query else "")
         return Store(uri, db.parent / "artifacts")
     return Store(uri, None)
+
+
+#: URI schemes the app accepts: SQLite files, tracking servers, and the database back ends
+#: MLflow's SQLAlchemy store supports (``postgresql+psycopg2://`` etc. by their base name).
+SUPPORTED_SCHEMES = ("sqlite", "http", "https", "postgresql", "mysql", "mssql")
+_DB_DRIVERS = {
+    "postgresql": ("psycopg2", "psycopg"),
+    "mysql": ("pymysql", "MySQLdb"),
+    "mssql": ("pyodbc", "pymssql"),
+}
+_DB_PORTS = {"postgresql": 5432, "mysql": 3306, "mssql": 1433}
+#: Seconds a tracking server or database gets to answer the check before anything runs.
+CHECK_TIMEOUT_S = 5.0
+
+
+class TrackingURIError(ValueError):
+    """``tracking.uri`` names a store this app cannot use (checked before anything runs)."""
+
+
+def check_uri(uri: str | None, timeout_s: float = CHECK_TIMEOUT_S) -> Store:
+    """The :class:`Store` of ``uri`` if it can be used, else :class:`TrackingURIError` (one line).
+
+    Refused: a file path or ``file:`` URI, an in-memory SQLite database, a scheme outside
+    :data:`SUPPORTED_SCHEMES`; a SQLite file that is not a database or whose directory cannot
+    be created or written; a database URI whose driver is not installed or whose host does
+    not accept a connection within ``timeout_s``; a server that does not answer MLflow's
+    ``/health`` within ``timeout_s`` [s]. Nothing is created.
+    """
+    try:
+        store = resolve_store(uri)
+    except ValueError as exc:
+        raise TrackingURIError(str(exc)) from None
+    text = store.tracking_uri
+    scheme = text.split(":", 1)[0].lower()
+    base = scheme.split("+", 1)[0]
+    if base not in SUPPORTED_SCHEMES:
+        raise TrackingURIError(
+            f"tracking.uri={uri!r}: scheme {scheme!r} is not supported; use sqlite:////abs/path/"
+            f"mlflow.db, http(s)://host:port of an MLflow server, or {', '.join(_DB_PORTS)}://"
+        )
+    if base == "sqlite":
+        _check_sqlite(uri, store)
+    elif base in ("http", "https"):
+        _check_server(uri, text, timeout_s)
+    else:
+        _check_database(uri, text, base, timeout_s)
+    return store
+
+
+def _check_sqlite(uri, store: Store) -> None:
+    db = store.sqlite_path
+    assert db is not None
+    if db.exists():
+        if not db.is_file():
+            raise TrackingURIError(f"tracking.uri={uri!r}: {db} is not a file")
+        with open(db, "rb") as handle:
+            head = handle.read(16)
+        if head and head != b"SQLite format 3\x00":
+            raise TrackingURIError(f"tracking.uri={uri!r}: {db} is not a SQLite database")
+        return
+    folder = db.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
+        raise TrackingURIError(
+            f"tracking.uri={uri!r}: cannot create {db} ({folder} is not a writable directory)"
+        )
+
+
+def _check_server(uri, text: str, timeout_s: float) -> None:
+    import urllib.error
+    import urllib.request
+
+    url = text.rstrip("/") + "/health"
+    try:
+        with urllib.request.urlopen(url, timeout=timeout_s) as response:  # noqa: S310
+            ok = response.status == 200
+    except urllib.error.HTTPError as exc:
+        raise TrackingURIError(
+            f"tracking.uri={uri!r}: {url} answered HTTP {exc.code}; is it an MLflow server?"
+        ) from None
+    except (urllib.error.URLError, OSError, ValueError) as exc:
+        reason = getattr(exc, "reason", exc)
+        raise TrackingURIError(
+            f"tracking.uri={uri!r}: no MLflow server answers there within {timeout_s:g} s "
+            f"({reason}); start one (mlflow server --host 127.0.0.1 --port 5000) or use the "
+            "embedded store (leave tracking.uri unset)"
+        ) from None
+    if not ok:
+        raise TrackingURIError(f"tracking.uri={uri!r}: {url} did not answer OK")
+
+
+def _check_database(uri, text: str, base: str, timeout_s: float) -> None:
+    import importlib.util
+    import socket
+    from urllib.parse import urlsplit
+
+    if not any(importlib.util.find_spec(m) for m in _DB_DRIVERS[base]):
+        raise TrackingURIError(
+            f"tracking.uri={uri!r}: the {base} driver is not installed "
+            f"(pip install {_DB_DRIVERS[base][0]})"
+        )
+    parts = urlsplit(text)
+    host, port = parts.hostname, parts.port or _DB_PORTS[base]
+    if not host:
+        return  # a local socket: the database itself will answer or fail
+    try:
+        socket.create_connection((host, port), timeout=timeout_s).close()
+    except OSError as exc:
+        raise TrackingURIError(
+            f"tracking.uri={uri!r}: no database answers at {host}:{port} within "
+            f"{timeout_s:g} s ({exc.strerror or exc})"
+        ) from None
 
 
 def experiment_name(cfg: Mapping | Any) -> str:
@@ -441,6 +563,7 @@ class Tracker:
         it with :meth:`finish`; :meth:`parent_run` does that automatically.
         """
         experiment_id = prepare(self.store, experiment)
+        self.close_abandoned_runs()
         run_id = self._create(experiment_id, run_name, tags)
         try:
             self.log_params(run_id, params or {})
@@ -631,6 +754,56 @@ class Tracker:
             if not token:
                 return runs
 
+    def close_abandoned_runs(self, announce: bool = True) -> int:
+        """Mark KILLED every RUNNING run that a process of this host opened and that process
+        no longer exists (tags :data:`HOST_TAG`, :data:`PID_TAG`, :data:`PID_START_TAG`);
+        return how many. Runs of other hosts, and runs without these tags, are left alone.
+        Prints one line to stderr when it closes any. Done once per process and store.
+        """
+        key = (self.store.tracking_uri, os.getpid())
+        if key in _REAPED:
+            return 0
+        _REAPED.add(key)
+        from mlflow.entities import ViewType
+
+        host = socket_hostname()
+        experiments = [e.experiment_id for e in self.client.search_experiments()]
+        closed: dict[str, int] = {}
+        for chunk in _chunks(experiments, 100):
+            token = None
+            while True:
+                page = self.client.search_runs(
+                    chunk,
+                    filter_string=f"attributes.status = 'RUNNING' and tags.{HOST_TAG} = '{host}'",
+                    run_view_type=ViewType.ALL,
+                    max_results=1000,
+                    page_token=token,
+                )
+                for run in page:
+                    tags = run.data.tags
+                    if process_alive(tags.get(PID_TAG), tags.get(PID_START_TAG)):
+                        continue
+                    self.client.set_terminated(run.info.run_id, "KILLED")
+                    self.client.set_tag(
+                        run.info.run_id, "killed_by", "abandoned: its process no longer exists"
+                    )
+                    closed[tags.get(PID_TAG, "?")] = closed.get(tags.get(PID_TAG, "?"), 0) + 1
+                token = page.token
+                if not token:
+                    break
+        if closed and announce:
+            import sys
+
+            n = sum(closed.values())
+            pids = ", ".join(sorted(closed))
+            print(
+                f"note: marked {n} run(s) KILLED that were left RUNNING by process(es) {pids} "
+                f"on {host}, which no longer exist",
+                file=sys.stderr,
+                flush=True,
+            )
+        return sum(closed.values())
+
     # -- internals
 
     def _tag_texts(self, tags: Mapping[str, Any] | None) -> dict[str, str]:
@@ -645,7 +818,7 @@ class Tracker:
         return out
 
     def _create(self, experiment_id: str, run_name: str, tags: Mapping[str, Any] | None) -> str:
-        texts = {"git_commit": git_commit(self.root), **self._tag_texts(tags)}
+        texts = {"git_commit": git_commit(self.root), **process_tags(), **self._tag_texts(tags)}
         texts.pop("mlflow.runName", None)
         run = self.client.create_run(experiment_id, tags=texts, run_name=run_name)
         return run.info.run_id
@@ -661,6 +834,57 @@ class Tracker:
             self._terminate(run_id, status, only_if_running)
         except Exception as exc:  # noqa: BLE001 - the original exception matters more
             warnings.warn(f"could not mark MLflow run {run_id} {status}: {exc}", stacklevel=3)
+
+
+_REAPED: set[tuple[str, int]] = set()
+
+
+def socket_hostname() -> str:
+    import socket
+
+    return socket.gethostname()
+
+
+def _process_start(pid: int) -> str | None:
+    """Start time of process ``pid`` in clock ticks since boot (Linux), else None."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    # the command name (field 2) may hold spaces and parentheses: split after its last ")"
+    fields = stat.rsplit(")", 1)[-1].split()
+    return fields[19] if len(fields) > 19 else None
+
+
+def process_tags() -> dict[str, str]:
+    """``host``, ``pid`` and (on Linux) ``pid_start`` of this process, as run tags."""
+    tags = {HOST_TAG: socket_hostname(), PID_TAG: str(os.getpid())}
+    start = _process_start(os.getpid())
+    if start is not None:
+        tags[PID_START_TAG] = start
+    return tags
+
+
+def process_alive(pid: str | None, start: str | None = None) -> bool:
+    """Whether process ``pid`` of this host still runs (and, if ``start`` is given and
+    known here, is the same process, not a later one that reused the id). Unknown -> True."""
+    try:
+        number = int(str(pid))
+    except (TypeError, ValueError):
+        return True  # no usable pid tag: leave the run alone
+    if number <= 0:
+        return True
+    try:
+        os.kill(number, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass  # exists, owned by someone else
+    if start:
+        now = _process_start(number)
+        if now is not None and now != str(start):
+            return False
+    return True
 
 
 # ------------------------------------------------------------------------ multirun glue

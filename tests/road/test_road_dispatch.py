@@ -82,9 +82,12 @@ def test_bad_parameters_are_refused(params, match):
         make_profile(params, 0.0, 10.0)
 
 
-def test_descriptive_keys_are_ignored():
-    p = make_profile({"type": "smooth", "description": "flat", "_target_": "x"}, 0.0, 1.0)
+def test_descriptive_keys_are_ignored_and_instantiation_keys_refused():
+    p = make_profile({"type": "smooth", "description": "flat", "notes": "n"}, 0.0, 1.0)
     assert np.all(p.left == 0)
+    for key in ("_target_", "_args_", "_partial_"):
+        with pytest.raises(ValueError, match=key):
+            make_profile({"type": "smooth", key: "os.system"}, 0.0, 1.0)
 
 
 def test_command_line_strings_are_understood(tmp_path):
@@ -96,13 +99,13 @@ def test_command_line_strings_are_understood(tmp_path):
     erd = tmp_path / "three.erd"
     erd.write_text(
         "ERDFILEV2.00\n3, 2, -1, 1, 5, 1.0, 0,\nUNITSNAMm       m       m\nXUNITS  m\nEND\n"
-        "1 2 3\n4 5 6\n"
+        "0.1 0.2 0.3\n0.4 0.5 0.6\n"
     )
     q = make_profile(
         {"type": "file", "path": str(erd), "left_channel": "0", "right_channel": "2"}, 0.0, 1.0
     )
-    np.testing.assert_array_equal(q.left, [1.0, 4.0])
-    np.testing.assert_array_equal(q.right, [3.0, 6.0])
+    np.testing.assert_array_equal(q.left, [0.1, 0.4])
+    np.testing.assert_array_equal(q.right, [0.3, 0.6])
 
 
 def test_file_resampled_to_dx_m_when_given(tmp_path):

@@ -16,6 +16,9 @@ hydra:
   job:
     chdir: false
   callbacks:
+    # every input checked before the run directory, sweep directory or any run exists
+    preflight:
+      _target_: validate.callbacks.PreflightCallback
     # parent run per multirun sweep, progress line per finished job (validate/callbacks.py)
     mlflow_sweep:
       _target_: validate.callbacks.MlflowSweepCallback

@@ -7,6 +7,7 @@ instead of silently falling back to a default.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -35,8 +36,14 @@ class ParamReader:
         return default
 
     def float(self, key: str, default=_REQUIRED, minimum: float | None = None) -> float:
-        """Float value of ``key`` (optionally checked ``> minimum``)."""
-        value = float(self.get(key, default))
+        """Finite float value of ``key`` (optionally checked ``> minimum``)."""
+        raw = self.get(key, default)
+        try:
+            value = float(raw)
+        except (TypeError, ValueError):
+            raise ValueError(f"{self.where}.{key} must be a number, got {raw!r}") from None
+        if not math.isfinite(value):
+            raise ValueError(f"{self.where}.{key} must be finite, got {value}")
         if minimum is not None and not value > minimum:
             raise ValueError(f"{self.where}.{key} must be > {minimum}, got {value}")
         return value
@@ -44,7 +51,12 @@ class ParamReader:
     def int(self, key: str, default=_REQUIRED, minimum: int = 0) -> int:
         """Integer value of ``key`` (checked ``>= minimum``)."""
         raw = self.get(key, default)
-        value = int(raw)
+        try:
+            value = int(raw)
+        except (TypeError, ValueError, OverflowError):
+            raise ValueError(
+                f"{self.where}.{key} must be an integer >= {minimum}, got {raw!r}"
+            ) from None
         if value != raw or value < minimum:
             raise ValueError(f"{self.where}.{key} must be an integer >= {minimum}, got {raw!r}")
         return value

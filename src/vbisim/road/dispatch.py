@@ -18,8 +18,13 @@ file       ``path``, ``format`` (csv/erd, default by extension), ``offset_m`` = 
            file's x), ``left_channel``, ``right_channel`` (ERD)
 ========== ===================================================================================
 
-Keys whose value is ``None`` count as absent; ``description``, ``notes``, ``source`` and keys
-starting with ``_`` are ignored; any other unknown key is an error (it is most likely a typo).
+Keys whose value is ``None`` count as absent; ``description``, ``notes`` and ``source`` are
+ignored; any other key is an error naming it (most likely a typo), including Hydra's
+instantiation keys (``_target_``, ``_args_`` ...): a road is data, never a recipe for code.
+
+Every profile, whatever its source, is refused if an elevation is not finite or exceeds
+:data:`MAX_ELEVATION_M` in magnitude: such a road is a unit or format mistake (mm read as m,
+an absolute level instead of a profile), and would otherwise give infinite wheel loads.
 """
 
 from __future__ import annotations
@@ -27,12 +32,16 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
+import numpy as np
+
 from vbisim.road import shapes
 from vbisim.road.profile import RoadProfile
 from vbisim.road.profile_io import ProfileFileError, read_profile
 from vbisim.road.roughness import DEFAULT_DX_M, iso8608
 
 COMMON_KEYS = ("type", "name", "dx_m")
+MAX_ELEVATION_M = 1.0
+"""Largest road elevation magnitude accepted [m] (a profile is measured about its datum)."""
 IGNORED_KEYS = ("description", "notes", "source")
 
 _REQUIRED = {
@@ -85,12 +94,16 @@ _NUMERIC = {
 }
 
 
+def road_keys(kind: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """``(required, optional)`` keys of road type ``kind`` (the module table; the common keys
+    ``type``, ``name``, ``dx_m`` and the ignored descriptive keys are in neither)."""
+    if kind not in _REQUIRED:
+        raise ValueError(f"road type must be one of {ROAD_TYPES}, got {kind!r}")
+    return tuple(_REQUIRED[kind]), tuple(_OPTIONAL[kind])
+
+
 def _arguments(kind: str, params: Mapping) -> dict:
-    given = {
-        k: v
-        for k, v in params.items()
-        if v is not None and not str(k).startswith("_") and k not in IGNORED_KEYS
-    }
+    given = {k: v for k, v in params.items() if v is not None and k not in IGNORED_KEYS}
     allowed = set(COMMON_KEYS) | set(_REQUIRED[kind]) | set(_OPTIONAL[kind])
     unknown = sorted(set(given) - allowed)
     if unknown:
@@ -123,13 +136,29 @@ def make_profile(params: Mapping, x_start: float, x_end: float) -> RoadProfile:
 
     if kind == "file":
         profile = _from_file(args, x_start, x_end, name)
-        return profile if dx_given is None else profile.resampled(dx)
+        return check_elevations(profile if dx_given is None else profile.resampled(dx))
     if kind == "iso8608":
         if "seed" in args:
             args["seed"] = int(args["seed"])
-        return iso8608(x_start, x_end, dx=dx, name=name, **args)
+        return check_elevations(iso8608(x_start, x_end, dx=dx, name=name, **args))
     generator = getattr(shapes, kind)
-    return generator(x_start, x_end, dx=dx, name=name, **args)
+    return check_elevations(generator(x_start, x_end, dx=dx, name=name, **args))
+
+
+def check_elevations(profile: RoadProfile, limit_m: float = MAX_ELEVATION_M) -> RoadProfile:
+    """Return ``profile`` if every elevation is finite and ``|r| <= limit_m`` [m], else raise
+    ``ValueError`` naming the first offending sample (a file's own lines are checked, with
+    line numbers, when it is read: :mod:`vbisim.road.profile_io`)."""
+    for side in ("left", "right"):
+        r = getattr(profile, side)
+        bad = np.flatnonzero(~(np.abs(r) <= limit_m))
+        if bad.size:
+            i = int(bad[0])
+            raise ValueError(
+                f"road elevation {float(r[i]):.6g} m on the {side} track at x = "
+                f"{float(profile.x[i]):.6g} m is outside +-{limit_m:g} m"
+            )
+    return profile
 
 
 def _from_file(args: dict, x_start: float, x_end: float, name: str | None) -> RoadProfile:

@@ -37,7 +37,10 @@ ERD (``.erd``, the text variant of the UMTRI ERD format read by RoadRuf and ProV
     ``feet``, ``inches`` ...).
 
 Malformed files raise :class:`ProfileFileError` (a ``ValueError``) whose message names the
-file, the line and the problem.
+file, the line and the problem. A file that is not UTF-8 text (binary content, another
+encoding) is refused before it is parsed, and no message ever echoes bytes of it that are
+not printable text. Elevations must be finite and within +-``MAX_ELEVATION_M`` (1 m) after
+unit conversion.
 """
 
 from __future__ import annotations
@@ -51,6 +54,8 @@ import numpy as np
 from vbisim.road.profile import RoadProfile
 
 CSV_HEADER = ("x_m", "left_m", "right_m")
+MAX_ELEVATION_M = 1.0
+"""Largest elevation magnitude accepted [m] (as ``vbisim.road.dispatch.MAX_ELEVATION_M``)."""
 
 LENGTH_UNITS_M = {
     "m": 1.0,
@@ -90,12 +95,57 @@ class ProfileFileError(ValueError):
 
 def _read_lines(path: Path) -> list[str]:
     try:
-        text = path.read_text(encoding="utf-8-sig", errors="replace")
+        data = path.read_bytes()
     except FileNotFoundError:
         raise ProfileFileError(path, "file not found") from None
+    except IsADirectoryError:
+        raise ProfileFileError(path, "is a directory, not a profile file") from None
     except OSError as err:
         raise ProfileFileError(path, f"cannot be read ({err.strerror or err})") from None
-    return text.splitlines()
+    return decode_text(path, data).splitlines()
+
+
+def decode_text(path, data: bytes) -> str:
+    """``data`` as UTF-8 text (an optional BOM dropped), else :class:`ProfileFileError`
+    saying where the first non-text byte is, without echoing it."""
+    nul = data.find(b"\x00")
+    if nul >= 0:
+        raise ProfileFileError(path, f"is not a text file (NUL byte at offset {nul})")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        raise ProfileFileError(
+            path, f"is not UTF-8 text (undecodable byte at offset {err.start}); save it as UTF-8"
+        ) from None
+    bad = next((i for i, ch in enumerate(text) if _is_control(ch)), None)
+    if bad is not None:
+        raise ProfileFileError(
+            path, f"is not a text file (control character U+{ord(text[bad]):04X} at char {bad})"
+        )
+    return text
+
+
+def _is_control(ch: str) -> bool:
+    code = ord(ch)
+    return (code < 32 and ch not in "\t\n\r\f\v") or 0x7F <= code < 0xA0
+
+
+def _printable(raw: str, limit: int = 80) -> str:
+    """A data line for an error message: stripped, cut to ``limit`` characters."""
+    text = raw.strip()
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _check_elevations(path, values, lines, side: str) -> None:
+    bad = np.flatnonzero(~(np.abs(np.asarray(values, float)) <= MAX_ELEVATION_M))
+    if bad.size:
+        i = int(bad[0])
+        raise ProfileFileError(
+            path,
+            f"{side} elevation {float(values[i]):.6g} m is outside +-{MAX_ELEVATION_M:g} m "
+            "(wrong unit, or an absolute level instead of a profile?)",
+            lines[i] if lines is not None else None,
+        )
 
 
 def _checked_profile(path, x, left, right, lines, name, meta) -> RoadProfile:
@@ -112,6 +162,8 @@ def _checked_profile(path, x, left, right, lines, name, meta) -> RoadProfile:
             f"{lines[i - 1]})",
             lines[i],
         )
+    _check_elevations(path, left, lines, "left")
+    _check_elevations(path, right, lines, "right")
     return RoadProfile(x, np.asarray(left, float), np.asarray(right, float), name, meta)
 
 
@@ -119,7 +171,7 @@ def _parse_numbers(path, fields: list[str], line_no: int, what: str, raw: str) -
     try:
         values = [float(f) for f in fields]
     except ValueError:
-        raise ProfileFileError(path, f"expected {what}, got {raw.strip()!r}", line_no) from None
+        raise ProfileFileError(path, f"expected {what}, got {_printable(raw)!r}", line_no) from None
     for f, v in zip(fields, values, strict=True):
         if not math.isfinite(v):
             raise ProfileFileError(path, f"non-finite value {f.strip()!r}", line_no)
@@ -147,14 +199,14 @@ def read_csv(path, name: str | None = None) -> RoadProfile:
             if tuple(f.lower() for f in fields) != CSV_HEADER:
                 raise ProfileFileError(
                     path,
-                    f"expected the header line {','.join(CSV_HEADER)!r}, got {stripped!r}",
+                    f"expected the header line {','.join(CSV_HEADER)!r}, got {_printable(raw)!r}",
                     line_no,
                 )
             header_seen = True
             continue
         what = f"3 numeric columns {','.join(CSV_HEADER)}"
         if len(fields) != 3:
-            raise ProfileFileError(path, f"expected {what}, got {stripped!r}", line_no)
+            raise ProfileFileError(path, f"expected {what}, got {_printable(raw)!r}", line_no)
         rows.append(_parse_numbers(path, fields, line_no, what, raw))
         row_lines.append(line_no)
     if not header_seen:
@@ -246,7 +298,7 @@ def read_erd(
         raise ProfileFileError(path, "empty file: no ERDFILEV2 identification line", 1)
     if not lines[0].strip().upper().startswith("ERDFILEV2"):
         raise ProfileFileError(
-            path, f"expected the ERD identification 'ERDFILEV2.00', got {lines[0].strip()!r}", 1
+            path, f"expected the ERD identification 'ERDFILEV2.00', got {_printable(lines[0])!r}", 1
         )
     if len(lines) < 2:
         raise ProfileFileError(path, "missing the format line (line 2)", 2)
@@ -256,7 +308,7 @@ def read_erd(
         raise ProfileFileError(
             path,
             "the format line needs at least 6 comma-separated numbers (channels, samples, "
-            f"3 storage codes, sample interval), got {lines[1].strip()!r}",
+            f"3 storage codes, sample interval), got {_printable(lines[1])!r}",
             2,
         )
     fmt = _parse_numbers(path, fields, 2, "numbers in the format line", lines[1])
@@ -307,13 +359,15 @@ def read_erd(
     i_right = _pick_channel(path, right_channel, names, nchan, "right")
 
     rows: list[list[float]] = []
+    row_lines: list[int] = []
     for line_no, raw in enumerate(lines[end_line:], start=end_line + 1):
         if not raw.strip():
             continue
+        row_lines.append(line_no)
         tokens = raw.replace(",", " ").split()
         what = f"{nchan} numeric value(s), one per channel"
         if len(tokens) != nchan:
-            raise ProfileFileError(path, f"expected {what}, got {raw.strip()!r}", line_no)
+            raise ProfileFileError(path, f"expected {what}, got {_printable(raw)!r}", line_no)
         rows.append(_parse_numbers(path, tokens, line_no, what, raw))
     if not rows:
         raise ProfileFileError(path, "no data after the END line")
@@ -325,6 +379,8 @@ def read_erd(
     x = (x_first + interval * np.arange(len(rows))) * x_scale
     left = data[:, i_left] * scales[i_left]
     right = data[:, i_right] * scales[i_right]
+    _check_elevations(path, left, row_lines, "left")
+    _check_elevations(path, right, row_lines, "right")
     meta = {
         "source": str(path),
         "format": "erd",

@@ -24,6 +24,7 @@ Eq. 7 and Eq. 10 have it), so the sum is taken over m = 2, 3.
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Mapping
 
 from vbisim.units import G
@@ -34,6 +35,21 @@ WHEELS_SINGLE = ("FL", "FR", "RL", "RR")
 WHEELS_TANDEM = ("FL", "FR", "RFL", "RFR", "RRL", "RRR")
 SIDE = {"L": "left", "R": "right"}
 SIGN = {"left": 1.0, "right": -1.0}
+MASS_KEYS = ("body", "front_axle", "rear_axle")
+GEOMETRY_KEYS = ("lambda_x1", "lambda_x2", "lambda_y1", "lambda_y2", "lambda_y3", "lambda_x3")
+
+
+def _check_keys(name: str, mapping, required, allowed) -> None:
+    """Refuse a parameter mapping with missing or unknown keys (a typo must not fall back)."""
+    if not isinstance(mapping, Mapping):
+        raise ValueError(f"{name} must be a mapping with keys {list(required)}, got {mapping!r}")
+    missing = [k for k in required if k not in mapping]
+    unknown = [k for k in mapping if k not in allowed]
+    if missing or unknown:
+        raise ValueError(
+            f"{name} needs keys {list(required)} (allowed {list(allowed)}); "
+            f"missing {missing}, unknown {unknown}"
+        )
 
 
 def truck(
@@ -47,7 +63,6 @@ def truck(
     tyre_stiffness_N_m: Mapping[str, float] | float,
     tyre_damping_Ns_m: Mapping[str, float] | float = 0.0,
     g: float = G,
-    **_ignored,
 ) -> Vehicle:
     """Two-axle (``rear_axle="single"``, 7 DOF) or tandem (``"tandem"``, 8 DOF) truck.
 
@@ -64,6 +79,10 @@ def truck(
     if rear_axle not in ("single", "tandem"):
         raise ValueError(f"rear_axle must be 'single' or 'tandem', got {rear_axle!r}")
     tandem = rear_axle == "tandem"
+    _check_keys("mass_kg", mass_kg, MASS_KEYS, MASS_KEYS)
+    geometry_keys = GEOMETRY_KEYS if tandem else GEOMETRY_KEYS[:-1]
+    # lambda_x3 (tandem half spacing) may be given as 0 for a single rear axle
+    _check_keys("geometry_m", geometry_m, geometry_keys, GEOMETRY_KEYS)
     m_body = check_positive("mass_kg.body", mass_kg["body"])
     m_front = check_positive("mass_kg.front_axle", mass_kg["front_axle"])
     m_rear = check_positive("mass_kg.rear_axle", mass_kg["rear_axle"])
@@ -164,7 +183,6 @@ def quarter_car(
     tyre_stiffness_N_m: float,
     tyre_damping_Ns_m: float = 0.0,
     g: float = G,
-    **_ignored,
 ) -> Vehicle:
     """Quarter car: body (``bounce``) on a suspension over a wheel (``hop``) on a tyre."""
     body = Part("body", check_positive("body_mass_kg", body_mass_kg), {"z": "bounce"})
@@ -193,7 +211,6 @@ def sprung_mass(
     stiffness_N_m: float,
     damping_Ns_m: float = 0.0,
     g: float = G,
-    **_ignored,
 ) -> Vehicle:
     """Single sprung mass (``bounce``) on one spring-dashpot to the road (VBI-2D's vehicle)."""
     body = Part("body", check_positive("mass_kg", mass_kg), {"z": "bounce"})
@@ -207,7 +224,7 @@ def sprung_mass(
     return Vehicle(name, (body,), (), (tyre,), g=g, meta={"model": "sprung_mass"})
 
 
-def moving_force(*, name: str = "moving_force", force_N: float, **_ignored) -> Vehicle:
+def moving_force(*, name: str = "moving_force", force_N: float) -> Vehicle:
     """A constant downward force moving with the vehicle speed (no DOF)."""
     tyre = Tyre("W", None, "left", fixed_load_N=check_positive("force_N", force_N))
     return Vehicle(name, (), (), (tyre,), meta={"model": "moving_force"})
@@ -221,15 +238,33 @@ BUILDERS = {
 }
 
 
+def builder_keywords(model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """``(required, optional)`` keyword names of the builder of ``model`` (``BUILDERS``)."""
+    params = inspect.signature(BUILDERS[model]).parameters.values()
+    required = tuple(p.name for p in params if p.default is inspect.Parameter.empty)
+    optional = tuple(p.name for p in params if p.default is not inspect.Parameter.empty)
+    return required, optional
+
+
 def build_vehicle(params: Mapping) -> Vehicle:
-    """Build a vehicle from a parameter mapping with a ``model`` key (see ``BUILDERS``)."""
+    """Build a vehicle from a parameter mapping with a ``model`` key (see ``BUILDERS``).
+
+    Every other key must be a keyword of that model's builder: an unknown key (most likely a
+    typo, e.g. ``tyre_dampng_Ns_m``) or a missing required one raises ``ValueError`` naming
+    it, instead of leaving a parameter at its default.
+    """
     params = dict(params)
     model = params.pop("model", None)
     if model not in BUILDERS:
         raise ValueError(f"vehicle.model must be one of {sorted(BUILDERS)}, got {model!r}")
-    try:
-        return BUILDERS[model](**params)
-    except KeyError as exc:
-        raise ValueError(f"vehicle ({model}) is missing parameter {exc.args[0]!r}") from None
-    except TypeError as exc:
-        raise ValueError(f"vehicle ({model}): {exc}") from None
+    required, optional = builder_keywords(model)
+    unknown = sorted(k for k in params if k not in required + optional)
+    if unknown:
+        raise ValueError(
+            f"vehicle model {model!r} does not take {unknown}; it takes "
+            f"{sorted(required + optional)}"
+        )
+    missing = [k for k in required if k not in params]
+    if missing:
+        raise ValueError(f"vehicle model {model!r} needs {missing}")
+    return BUILDERS[model](**params)
