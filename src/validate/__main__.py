@@ -1,6 +1,7 @@
 """``python -m validate``: run the Hydra app and turn failures into one-line errors.
 
-Exit codes: 0 success, 1 an acceptance gate failed, 2 bad input, 3 internal error.
+Exit codes: 0 success, 1 an acceptance gate failed, 2 bad input, 3 internal error, 130
+interrupted (SIGINT or SIGTERM; the invocation's runs end KILLED).
 ``HYDRA_FULL_ERROR=1`` shows the full traceback instead.
 """
 
@@ -15,6 +16,9 @@ def main() -> None:
     os.environ["VBISIM_TRACEBACK"] = "1" if user_wants_traceback else ""
     # Let Hydra re-raise instead of printing a multi-line report; we print one line below.
     os.environ["HYDRA_FULL_ERROR"] = "1"
+    from validate import interrupts
+
+    interrupts.install()  # SIGINT/SIGTERM: runs end KILLED, exit 130 (validate/interrupts.py)
     from validate import app
     from validate.errors import Refused, one_line
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import yaml
 
-from validate import plots
+from validate import interrupts, plots
 from validate.build import Models, build_models
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
@@ -47,8 +47,9 @@ def simulate_config(
     """Run the simulation described by the resolved config ``cfg`` into ``run_dir``."""
     t0 = time.perf_counter()
     models = models or build_models(cfg)
-    result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
-    summary = run_summary(models, result)
+    with interrupts.deferred():  # no KeyboardInterrupt inside a compiled kernel
+        result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
+        summary = run_summary(models, result)
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots", True)

@@ -59,7 +59,11 @@ def log_single(cfg: Mapping, out) -> str | None:
     run_id = tracker.start_parent(
         tracking.experiment_name(cfg), name, tags=case_tags(cfg), params=cfg
     )
-    tracker.finish(
-        run_id, "FINISHED", metrics=out.summary, artifacts=out.artifacts, base_dir=out.run_dir
-    )
+    try:
+        tracker.finish(
+            run_id, "FINISHED", metrics=out.summary, artifacts=out.artifacts, base_dir=out.run_dir
+        )
+    except BaseException as exc:  # an interrupt between the two calls must not leave it RUNNING
+        tracker._terminate_quietly(run_id, tracking._status_for(exc), only_if_running=True)
+        raise
     return run_id
