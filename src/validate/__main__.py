@@ -23,6 +23,9 @@ def main() -> None:
     from validate.errors import Refused, one_line
 
     try:
+        from validate.schema import check_command_line
+
+        check_command_line(sys.argv[1:])
         app.main()
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -298,10 +298,15 @@ def allowed_range(key: str) -> str | None:
     return None
 
 
-def _leaves(node: Any, prefix: str = ""):
+def _leaves(node: Any, prefix: str = "", lists: bool = False):
+    """``(dotted key, value)`` of every leaf; with ``lists`` also inside lists (the key of an
+    element is its list's key)."""
     if isinstance(node, Mapping):
         for k, v in node.items():
-            yield from _leaves(v, f"{prefix}.{k}" if prefix else str(k))
+            yield from _leaves(v, f"{prefix}.{k}" if prefix else str(k), lists)
+    elif lists and isinstance(node, list | tuple):
+        for v in node:
+            yield from _leaves(v, prefix, lists)
     else:
         yield prefix, node
 
@@ -315,7 +320,7 @@ def check_ranges(cfg: Mapping) -> None:
     that are set apply to ``road.type``; the memory and time the simulation needs are
     within :data:`MAX_RESULT_BYTES` and :data:`MAX_STEPS` (:func:`check_limits`).
     """
-    for key, value in _leaves({k: v for k, v in cfg.items() if k != "hydra"}):
+    for key, value in _leaves({k: v for k, v in cfg.items() if k != "hydra"}, lists=True):
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
         if not math.isfinite(value):
@@ -435,6 +440,42 @@ def check_tracking_uri(cfg: Mapping) -> None:
 def _first_line(exc: BaseException) -> str:
     text = str(exc).strip().splitlines()
     return " ".join(text[0].split()) if text else type(exc).__name__
+
+
+def check_command_line(args: list[str]) -> None:
+    """Checks of the raw command line that must come before Hydra composes anything.
+
+    Refuses any override whose key or value holds an instantiation key (Hydra instantiates
+    ``hydra.callbacks`` and launchers before any check of the app can run, so
+    ``+hydra.callbacks.x._target_=os.system`` must be stopped here), and config files under
+    ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra would fail with a
+    bare ``UnicodeDecodeError`` naming no file). Arguments Hydra itself will refuse pass.
+    """
+    from hydra._internal.utils import get_args_parser
+
+    try:
+        ns = get_args_parser().parse_args(args)
+    except SystemExit:
+        return
+    folders = [ns.config_dir] if ns.config_dir else []
+    for override in ns.overrides or []:
+        key, _, value = override.partition("=")
+        key = key.lstrip("+~")
+        for name in INSTANTIATION_KEYS:
+            if name in re.split(r"[./@]", key) or name in value:
+                raise ConfigError(
+                    key, value, "no instantiation keys", f"{name} would name code to run"
+                )
+        if key == "hydra.searchpath":
+            for entry in value.strip("[]").split(","):
+                entry = entry.strip().strip("'\"")
+                if entry.startswith("file://"):
+                    folders.append(entry.removeprefix("file://"))
+    for folder in folders:
+        root = Path(folder).expanduser()
+        if root.is_dir():
+            for f in sorted(root.rglob("*.yaml")):
+                check_text_file("--config-dir" if folder == ns.config_dir else key, f)
 
 
 def check_known_keys(cfg: DictConfig) -> None:
