@@ -68,6 +68,8 @@ def truck(
 
     Parameters
     ----------
+    name : label of the vehicle.
+    rear_axle : ``"single"`` or ``"tandem"``.
     mass_kg : mapping with ``body``, ``front_axle``, ``rear_axle`` [kg] (m_v11, m_v12, m_v22).
     geometry_m : mapping with ``lambda_x1, lambda_x2, lambda_y1, lambda_y2, lambda_y3``
         (and ``lambda_x3`` for a tandem) [m].
@@ -75,6 +77,10 @@ def truck(
         (front left/right, rear left/right) or one value [N/m], [N s/m] (K_vs1u, C_vs1u).
     tyre_stiffness_N_m, tyre_damping_Ns_m : per wheel (``FL FR RL RR`` or
         ``FL FR RFL RFR RRL RRR``) or one value [N/m], [N s/m] (K_vm2u, C_vm2u).
+    g : gravitational acceleration [m/s^2] (static loads, Eqs. 18-19).
+
+    Any other keyword is refused (``TypeError``; :func:`build_vehicle` says ``ValueError``),
+    and so are unknown keys in the mappings: a typo never falls back to a default.
     """
     if rear_axle not in ("single", "tandem"):
         raise ValueError(f"rear_axle must be 'single' or 'tandem', got {rear_axle!r}")
@@ -184,7 +190,16 @@ def quarter_car(
     tyre_damping_Ns_m: float = 0.0,
     g: float = G,
 ) -> Vehicle:
-    """Quarter car: body (``bounce``) on a suspension over a wheel (``hop``) on a tyre."""
+    """Quarter car: body (``bounce``) on a suspension over a wheel (``hop``) on a tyre.
+
+    Parameters
+    ----------
+    name : label.
+    body_mass_kg, wheel_mass_kg : sprung and unsprung mass [kg].
+    suspension_stiffness_N_m, suspension_damping_Ns_m : body to wheel [N/m], [N s/m].
+    tyre_stiffness_N_m, tyre_damping_Ns_m : wheel to road [N/m], [N s/m].
+    g : gravitational acceleration [m/s^2].
+    """
     body = Part("body", check_positive("body_mass_kg", body_mass_kg), {"z": "bounce"})
     wheel = Part("wheel", check_positive("wheel_mass_kg", wheel_mass_kg), {"z": "hop"})
     susp = Suspension(
@@ -212,7 +227,15 @@ def sprung_mass(
     damping_Ns_m: float = 0.0,
     g: float = G,
 ) -> Vehicle:
-    """Single sprung mass (``bounce``) on one spring-dashpot to the road (VBI-2D's vehicle)."""
+    """Single sprung mass (``bounce``) on one spring-dashpot to the road (VBI-2D's vehicle).
+
+    Parameters
+    ----------
+    name : label.
+    mass_kg : the mass [kg].
+    stiffness_N_m, damping_Ns_m : spring and dashpot to the road [N/m], [N s/m].
+    g : gravitational acceleration [m/s^2].
+    """
     body = Part("body", check_positive("mass_kg", mass_kg), {"z": "bounce"})
     tyre = Tyre(
         "W",
@@ -225,7 +248,13 @@ def sprung_mass(
 
 
 def moving_force(*, name: str = "moving_force", force_N: float) -> Vehicle:
-    """A constant downward force moving with the vehicle speed (no DOF)."""
+    """A constant downward force moving with the vehicle speed (no DOF).
+
+    Parameters
+    ----------
+    name : label.
+    force_N : the force [N], > 0.
+    """
     tyre = Tyre("W", None, "left", fixed_load_N=check_positive("force_N", force_N))
     return Vehicle(name, (), (), (tyre,), meta={"model": "moving_force"})
 
