@@ -2,8 +2,8 @@
 
 ``python -m validate [group=option ...] [key=value ...]`` runs one simulation into Hydra's run
 directory; ``python -m validate +case=NAME`` runs a validation case (a set of simulations and
-the suite that scores them). See README.md for the command line and DESIGN section 5 for the
-config keys and output files.
+the suite that scores them). See README.md for the command line and docs/architecture.md for
+the config keys and output files.
 """
 
 from __future__ import annotations

@@ -59,7 +59,7 @@ from validate.errors import ConfigError, Refused
 SWEEP_FILE = ".mlflow_sweep.json"
 JOBS_DIR = ".sweep_jobs"
 SUMMARY_FILE = "sweep_summary.csv"
-#: Metric families summarised over a sweep (DESIGN section 5 metric keys).
+#: Metric families summarised over a sweep (the metric keys of docs/architecture.md).
 DEFAULT_SUMMARY_PREFIXES = ("rms_kN.", "static_kN.", "dif.", "domfreq_hz.", "score.")
 BASIC_SWEEPER = "hydra._internal.core_plugins.basic_sweeper.BasicSweeper"
 

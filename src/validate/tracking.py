@@ -1,4 +1,4 @@
-"""MLflow experiment tracking for the validation app (DESIGN section 5, "MLflow").
+"""MLflow experiment tracking for the validation app (docs/tracking.md).
 
 Store: by default an embedded SQLite database ``<project root>/mlruns/mlflow.db`` with the
 artifacts under ``<project root>/mlruns/artifacts/<experiment>/``. ``tracking.uri`` names
