@@ -578,9 +578,11 @@ def estimate_memory(cfg: Mapping, steps: int | None = None) -> tuple[int, int]:
     """``(bytes, channels)``: memory of one simulation's time histories [bytes].
 
     Channels per step: the vehicle's DOFs (displacement, velocity, acceleration), the bridge's
-    modal coordinates (the same three), every wheel's road input and slope, wheel load and
-    modal vectors along its path (2 x wheels x modes, the coupled solver's largest array),
-    and the girders' midspan responses. Doubled for the copies made by post-processing.
+    modal coordinates (the same three), per wheel its road input, slope, contact force and
+    load with their copies (12), modal vectors along every wheel's path (2 x wheels x modes,
+    the coupled solver's largest array), the girders' midspan responses. Doubled for the
+    copies made by post-processing. ``benchmarks/bench_memory_estimate.py`` compares it with
+    the peak a simulation allocates (estimate/peak 0.8-1.9 on the configurations it runs).
     """
     steps = estimate_steps(cfg) if steps is None else steps
     vehicle = cfg.get("vehicle") or {}
@@ -591,7 +593,7 @@ def estimate_memory(cfg: Mapping, steps: int | None = None) -> tuple[int, int]:
     n_modes = 0 if bridge.get("model", "rigid") == "rigid" else int(bridge.get("n_modes") or 0)
     girders = bridge.get("girders") if isinstance(bridge.get("girders"), Mapping) else {}
     n_girders = int(girders.get("count", 1) or 1) if n_modes else 0
-    channels = 3 * n_dof + 3 * n_modes + 4 * n_wheels + 2 * n_wheels * n_modes + 4 * n_girders + 2
+    channels = 3 * n_dof + 3 * n_modes + 12 * n_wheels + 2 * n_wheels * n_modes + 4 * n_girders + 8
     return 2 * 8 * steps * channels, channels
 
 
