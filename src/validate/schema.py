@@ -333,8 +333,23 @@ def check_ranges(cfg: Mapping) -> None:
                 if not rule.ok(value):
                     raise ConfigError(key, value, rule.allowed)
                 break
+    case = cfg.get("case")
+    if isinstance(case, Mapping):
+        _check_case_lists(case)
     check_road_keys(cfg.get("road") or {})
     check_limits(cfg)
+
+
+def _check_case_lists(case: Mapping) -> None:
+    """``case.speeds_kmh`` within the range of ``speed_kmh``; ``case.seeds`` integers >= 0."""
+    speeds = case.get("speeds_kmh")
+    for value in speeds if isinstance(speeds, list | tuple) else []:
+        if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value <= 300:
+            raise ConfigError("case.speeds_kmh", speeds, "speeds 0 < v <= 300 [km/h]")
+    seeds = case.get("seeds")
+    for value in seeds if isinstance(seeds, list | tuple) else []:
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise ConfigError("case.seeds", seeds, "integers >= 0")
 
 
 # ------------------------------------------------------------------- keys composition lets in

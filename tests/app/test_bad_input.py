@@ -206,7 +206,9 @@ CASES = [
     (["tracking=no_such_tracking"], "tracking/no_such_tracking"),
     # case
     (["+case=no_such_case"], "case/no_such_case"),
-    (["+case=tno", "case.speeds_kmh=[64.96,-3]"], "speed_kmh"),
+    (["+case=tno", "case.speeds_kmh=[64.96,-3]"], "case.speeds_kmh"),
+    (["+case=tno", "case.seeds=[1,-2]"], "case.seeds"),
+    (["+case=tno", "case.seeds=[1.5]"], "case.seeds"),
     (["+case=tno", "case.speeds_kmh=[nan]"], "case.speeds_kmh"),
     (["+case=tno", "+case.foo=1"], "case.foo"),
     (["+case=tno", "+case.catalogue_dir=/nonexistent/items"], "case.catalogue_dir"),
