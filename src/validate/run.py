@@ -16,6 +16,7 @@ from pathlib import Path
 
 import yaml
 
+from validate import interrupts
 from validate.build import Models, build_models
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
@@ -61,9 +62,10 @@ def simulate_config(
 
     t0 = time.perf_counter()
     models = models or build_models(cfg)
-    # One BLAS thread while simulating: the per-step algebra is far too small to share, and
-    # extra threads only contend with the tracking worker and with parallel jobs.
-    with threadpool_limits(limits=1, user_api="blas"):
+    # One BLAS thread while simulating (the per-step algebra is far too small to share, and
+    # extra threads only contend with the tracking worker and parallel jobs); an interrupt is
+    # deferred to the end of the simulation: no KeyboardInterrupt inside a compiled kernel.
+    with threadpool_limits(limits=1, user_api="blas"), interrupts.deferred():
         result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
         summary = run_summary(models, result)
     run_dir = Path(run_dir)
