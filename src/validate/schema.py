@@ -378,8 +378,9 @@ def _check_case_lists(case: Mapping) -> None:
 
 #: Hydra's instantiation keys: a config of this app is data and never names code to run.
 INSTANTIATION_KEYS = ("_target_", "_args_", "_recursive_", "_convert_", "_partial_")
-#: Keys of the untyped groups (``tracking``, ``case``); ``case.n_jobs``, ``case.executor``,
-#: ``case.dask_address`` belong to the case runner.
+#: Keys of the untyped groups (``tracking``, ``case``); ``case.n_jobs``, ``resume``,
+#: ``cache_dir``, ``keep_results``, ``executor``, ``dask_address`` belong to the case runner
+#: (validate/cases/runner.py); ``study``, ``rigid_twins``, ``approach_s`` to the planner.
 TRACKING_KEYS = ("enabled", "uri", "experiment")
 CASE_KEYS = (
     "name",
@@ -396,8 +397,14 @@ CASE_KEYS = (
     "catalogue_dir",
     "digitised_dir",
     "n_jobs",
+    "resume",
+    "cache_dir",
+    "keep_results",
     "executor",
     "dask_address",
+    "study",
+    "rigid_twins",
+    "approach_s",
 )
 #: Groups where an interpolation may not read the environment (``${oc.env:...}``): the model
 #: and the case must be reproducible from the logged config alone.
