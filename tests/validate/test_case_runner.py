@@ -212,3 +212,26 @@ def test_interrupted_case_resumes_with_the_same_scorecard(tmp_path):
         else:
             assert a == b
     assert Path(tmp_path / "second" / "scorecard.txt").is_file()
+
+
+def test_dask_executor_gives_the_same_summaries(tmp_path, small_sims):
+    """case.executor=dask on a local distributed cluster: the same entries as the local runner."""
+    distributed = pytest.importorskip("distributed")
+    local = run_sweep(
+        small_sims, tmp_path / "local", case={"n_jobs": 1, "cache_dir": str(tmp_path / "a")}
+    )
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        remote = run_sweep(
+            small_sims,
+            tmp_path / "dask",
+            case={
+                "executor": "dask",
+                "dask_address": cluster.scheduler_address,
+                "cache_dir": str(tmp_path / "b"),
+            },
+        )
+    assert not any(o.reused for o in remote.outputs)
+    for a, b in zip(local.outputs, remote.outputs, strict=True):
+        assert json.dumps(a.summary, sort_keys=True) == json.dumps(b.summary, sort_keys=True)
