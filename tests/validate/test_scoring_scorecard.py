@@ -234,13 +234,18 @@ def test_whole_catalogue_scores_an_offset_as_documented():
     assert len(values) > 100  # the catalogue's scalar items, not a handful
     card = Scorecard.build(catalogue, values)
     scored = {r.item_id: r for r in card.results if r.item_id in values}
+    calibration = {i for i in expected if catalogue[i].role == "calibration"}
+    assert calibration  # the catalogue's calibration targets are among them
     for item_id, score in expected.items():
-        assert scored[item_id].status == "scored", item_id
+        status = "calibration" if item_id in calibration else "scored"
+        assert scored[item_id].status == status, item_id
         assert scored[item_id].score == pytest.approx(score, abs=1e-12), item_id
-    total = sum(weights[i] * expected[i] for i in expected) / sum(weights.values())
+    counted = [i for i in expected if i not in calibration]  # calibration is never counted
+    total = sum(weights[i] * expected[i] for i in counted) / sum(weights[i] for i in counted)
     metrics = card.metrics()
     assert metrics["score.total"] == pytest.approx(total, rel=1e-12)
-    assert len(metrics) == len(values) + 1
+    n_claims = sum(1 for i in counted if catalogue[i].kind == "CLAIM")  # also score.claim.*
+    assert len(metrics) == len(counted) + n_claims + 1
     assert all(MLFLOW_KEY.match(key) for key in metrics)
     # figure items without data say so; no value was invented for them
     figure = [r for r in card.results if r.item_id.startswith("F")]

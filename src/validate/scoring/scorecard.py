@@ -254,12 +254,20 @@ def _match_channels(references: Mapping[str, Curve], simulated: Any):
 
 
 def _mean_over_seeds(value: Any, score_one) -> tuple[float, dict[str, Any]]:
+    """Score each seed and average; the detail keeps the seeds' mean of each numeric detail
+    (a trend's statistic, a comparison's operands) and the first seed's text details."""
     if isinstance(value, Seeds):
-        scores = [score_one(v)[0] for v in value.values]
-        return float(np.mean(scores)), {
-            "n_seeds": len(scores),
-            "seed_scores_min": float(np.min(scores)),
-        }
+        results = [score_one(v) for v in value.values]
+        scores = [r[0] for r in results]
+        detail: dict[str, Any] = {}
+        for key, first in results[0][1].items():
+            values = [r[1].get(key) for r in results]
+            if all(isinstance(v, int | float) and not isinstance(v, bool) for v in values):
+                detail[key] = float(np.mean(values))
+            elif isinstance(first, str):
+                detail[key] = first
+        detail.update({"n_seeds": len(scores), "seed_scores_min": float(np.min(scores))})
+        return float(np.mean(scores)), detail
     return score_one(value)
 
 

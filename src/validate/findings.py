@@ -1,0 +1,304 @@
+"""``docs/findings.md``: where vbisim agrees with the paper and where it does not.
+
+Generated from the parametric case's results, never written by hand:
+
+    python -m validate +case=parametric                 # the study, logged to the store
+    python -m validate.findings                         # latest FINISHED parametric parent run
+    python -m validate.findings --from-dir outputs/parametric/<date_time>
+
+The command copies the run's ``scorecard.csv``, ``table3.csv``, ``table4.csv`` and
+``section5_1.csv`` into ``docs/findings/`` (the evidence, with the run id and commit in
+``docs/findings/source.json``) and renders ``docs/findings.md`` from those files alone, so a
+test can re-render it and check that the page still matches its numbers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from validate.text import markdown_table
+
+FILES = ("scorecard.csv", "table3.csv", "table4.csv", "section5_1.csv")
+EXPERIMENT = "parametric"
+
+#: One sentence on why, for the disagreements whose cause is established (by item-id
+#: prefix; longest prefix wins). Others say "cause not established".
+DIF_WHY = (
+    "with the road levels fitted to Table 3's own RMS values, the girders' dynamic increment "
+    "stays at a few per cent: the paper's increments are not reproduced at the paper's RMS "
+    "levels, so its RMS values and DIFs imply different roughness (or a different RMS unit)"
+)
+RMS_WHY = (
+    "each road's level is fitted to its pooled rear-axle RMS only; how that level splits "
+    "between trucks, axles and spans is the model's own (Table 2 as printed)"
+)
+REASONS = {
+    "T3.scr.front.rms_mean_kN": RMS_WHY,
+    "T3.uer.front.rms_mean_kN": RMS_WHY,
+    "T3.7dof.front.rms_mean_kN": RMS_WHY,
+    "T3.7dof.rear.rms_mean_kN": RMS_WHY,
+    "T3.8dof.front.rms_mean_kN": RMS_WHY,
+    "T3.8dof.rear.rms_mean_kN": RMS_WHY,
+    "T3.short.front.rms_mean_kN": RMS_WHY,
+    "T3.short.rear.rms_mean_kN": RMS_WHY,
+    "T3.medium.front.rms_mean_kN": RMS_WHY,
+    "T3.medium.rear.rms_mean_kN": RMS_WHY,
+    **{f"T3.{c}.dif_mean": DIF_WHY for c in ("scr", "uer", "7dof", "8dof", "short", "medium")},
+}
+UNKNOWN = "cause not established"
+
+
+def _reason(item_id: str) -> str:
+    for prefix in sorted(REASONS, key=len, reverse=True):
+        if item_id.startswith(prefix):
+            return REASONS[prefix]
+    return UNKNOWN
+
+
+# ----------------------------------------------------------------------------- sources
+
+
+def from_store(uri: str | None, dest: Path, experiment: str = EXPERIMENT) -> dict:
+    """Download the files of the latest FINISHED parent run of ``experiment`` into ``dest``."""
+    from validate import tracking
+
+    store = tracking.resolve_store(uri)
+    tracker = tracking.Tracker(store)
+    client = tracker.client
+    exp = client.get_experiment_by_name(experiment)
+    if exp is None:
+        raise SystemExit(f"error: no experiment {experiment!r} in {store.tracking_uri}")
+    runs = client.search_runs(
+        [exp.experiment_id],
+        filter_string="attributes.status = 'FINISHED'",
+        order_by=["attributes.start_time DESC"],
+        max_results=200,
+    )
+    parents = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
+    if not parents:
+        raise SystemExit(f"error: no FINISHED parent run in experiment {experiment!r}")
+    run = parents[0]
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in FILES:
+        local = client.download_artifacts(run.info.run_id, name, str(dest / ".download"))
+        shutil.copyfile(local, dest / name)
+    shutil.rmtree(dest / ".download", ignore_errors=True)
+    return {
+        "run_id": run.info.run_id,
+        "experiment": experiment,
+        "git_commit": run.data.tags.get("git_commit", "unknown"),
+        "score_total": run.data.metrics.get("score.total"),
+    }
+
+
+def from_dir(src: Path, dest: Path) -> dict:
+    """Copy the files of a case's output directory into ``dest``."""
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in FILES:
+        shutil.copyfile(Path(src) / name, dest / name)
+    return {"run_dir": str(Path(src).resolve())}
+
+
+# ----------------------------------------------------------------------------- rendering
+
+
+def _fmt(x, digits: int = 3) -> str:
+    try:
+        value = float(x)
+    except (TypeError, ValueError):
+        return str(x)
+    return "-" if pd.isna(value) else f"{value:.{digits}g}"
+
+
+def _table3_section(t3: pd.DataFrame) -> list[str]:
+    rows = []
+    for _, r in t3.iterrows():
+        verdict = (
+            "calibration target"
+            if r["role"] == "calibration"
+            else ("agrees" if r["score"] >= 0.75 else "partly" if r["score"] >= 0.25 else "disagrees")
+            if not pd.isna(r["score"])
+            else r["status"]
+        )
+        why = _reason(r["item"]) if verdict in ("disagrees", "partly") else ""
+        rows.append(
+            [
+                r["column"],
+                r["quantity"],
+                _fmt(r["paper"]),
+                f"{_fmt(r['ours_mean'])} [{_fmt(r['ours_min'])}, {_fmt(r['ours_max'])}]",
+                _fmt(r["score"], 2),
+                verdict,
+                why,
+            ]
+        )
+    dif = t3[t3["quantity"] == "mean DIF"]
+    from validate.cases.parametric.tables import DIF_READINGS, dif_reading_scores
+
+    scores = {k: v for k, v in dif_reading_scores(t3).items() if k in DIF_READINGS}
+    best = max(scores, key=scores.get)
+    return [
+        "## Table 3: correlation between RMS values and DIF",
+        "",
+        markdown_table(
+            ["column", "quantity", "paper", "ours [seed range]", "score", "verdict", "why"], rows
+        ),
+        "",
+        f"**Reading of the DIF row.** Reading A scores {scores['A']:.3f}, reading B "
+        f"{scores['B']:.3f} (mean over the six DIF cells, tolerance 0.03): the simulation "
+        f"supports reading {best}"
+        + (", but every DIF cell is far off under both, so the support is weak." if max(scores.values()) < 0.5 else "."),
+        "",
+    ]
+
+
+def _table4_section(t4: pd.DataFrame) -> list[str]:
+    rows = []
+    for _, r in t4.iterrows():
+        paper = r["paper_hz"]
+        ours = r["psd_median_hz"]
+        rel = "" if pd.isna(paper) else f"{100 * (ours - paper) / paper:+.0f} %"
+        rows.append(
+            [
+                r["vehicle"],
+                r["motion"],
+                _fmt(paper),
+                f"{ours:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
+                f"{r['eigen_hz']:.2f}",
+                rel,
+            ]
+        )
+    return [
+        "## Table 4: typical dominant frequencies of vehicle motion [Hz]",
+        "",
+        "Ours: the PSD peak of each motion's acceleration (median [quartiles] over the truck's"
+        " runs), beside the eigen-analysis of Table 2. Where the paper and the eigen-analysis"
+        " differ, the response follows the model's own modes: Table 2 does not give Table 4.",
+        "",
+        markdown_table(
+            ["vehicle", "motion", "paper", "ours: response PSD", "ours: eigen", "PSD vs paper"],
+            rows,
+        ),
+        "",
+    ]
+
+
+def _s51_section(s51: pd.DataFrame, card: pd.DataFrame) -> list[str]:
+    rows = [
+        [
+            r["vehicle"],
+            r["surface"],
+            _fmt(r["paper_kN"]),
+            f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]",
+        ]
+        for _, r in s51.iterrows()
+    ]
+    claims = card[card["id"].str.startswith("S5.1.claim.rigid_rms_gt_bridge")]
+    lines = [
+        "## Section 5.1: rigid surface vs bridge",
+        "",
+        markdown_table(["vehicle", "surface", "paper [kN]", "ours [kN]"], rows),
+        "",
+        "The paper prints bridge > rigid and concludes rigid > bridge. Scored separately:",
+        "",
+    ]
+    for _, c in claims.iterrows():
+        lines.append(f"- `{c['id']}`: {c['status']}, score {_fmt(c['score'], 2)}")
+    lines.append("")
+    return lines
+
+
+def _claim_numbers(row) -> str:
+    """What a claim's score rests on: a vs b for a comparison, the trend statistic, or the
+    simulated value."""
+    try:
+        detail = json.loads(row["detail"]) if isinstance(row["detail"], str) else {}
+    except ValueError:
+        detail = {}
+    if "a" in detail and "b" in detail:
+        return f"a = {_fmt(detail['a'])}, b = {_fmt(detail['b'])}"
+    if "statistic" in detail and "value" in detail:
+        return f"{detail['statistic']} {_fmt(detail['value'])} (n = {detail.get('n', '?')})"
+    return str(row["simulated"])
+
+
+def _claims_section(card: pd.DataFrame) -> list[str]:
+    claims = card[card["kind"] == "CLAIM"]
+    rows = []
+    for _, c in claims.iterrows():
+        score = c["score"]
+        verdict = (
+            c["status"]
+            if c["status"] != "scored"
+            else ("holds" if score >= 0.75 else "partly" if score >= 0.25 else "does not hold")
+        )
+        rows.append([f"`{c['id']}`", _fmt(score, 2), verdict, _claim_numbers(c)])
+    return [
+        "## The paper's stated trends (claims)",
+        "",
+        markdown_table(["claim", "score", "verdict", "ours"], rows),
+        "",
+    ]
+
+
+def render(folder: Path, source: dict) -> str:
+    """``docs/findings.md`` from the files in ``folder`` (see :data:`FILES`)."""
+    folder = Path(folder)
+    card = pd.read_csv(folder / "scorecard.csv")
+    t3 = pd.read_csv(folder / "table3.csv")
+    t4 = pd.read_csv(folder / "table4.csv")
+    s51 = pd.read_csv(folder / "section5_1.csv")
+    counted = card[card["status"].isin(["scored", "invalid"])]
+    total = float((counted["score"] * counted["weight"]).sum() / counted["weight"].sum())
+    counts = card["status"].value_counts().to_dict()
+    where = source.get("run_id") or source.get("run_dir") or "?"
+    lines = [
+        "# Findings: the parametric study against the paper",
+        "",
+        "Generated by `python -m validate.findings` from the parametric case's results"
+        f" (`{where}`, commit `{source.get('git_commit', 'unknown')}`); the numbers are in"
+        " `docs/findings/`. Do not edit by hand.",
+        "",
+        f"Total score {total:.3f} over {len(counted)} counted items; statuses: "
+        + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
+        + ". `inconclusive` items (seed spread wider than their tolerance) and `calibration`"
+        " items are shown but not counted; figure items wait for digitised curves.",
+        "",
+        *_table3_section(t3),
+        *_table4_section(t4),
+        *_s51_section(s51, card),
+        *_claims_section(card),
+    ]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m validate.findings", description=__doc__)
+    parser.add_argument("--uri", help="tracking store (default: the embedded store)")
+    parser.add_argument("--from-dir", help="a parametric case's output directory instead")
+    parser.add_argument("--docs", default="docs", help="docs folder to write (default docs/)")
+    parser.add_argument("--render-only", action="store_true", help="re-render from docs/findings/")
+    args = parser.parse_args(argv)
+    docs = Path(args.docs)
+    data = docs / "findings"
+    if args.render_only:
+        source = json.loads((data / "source.json").read_text())
+    elif args.from_dir:
+        source = from_dir(Path(args.from_dir), data)
+    else:
+        source = from_store(args.uri, data)
+    if not args.render_only:
+        (data / "source.json").write_text(json.dumps(source, indent=2, sort_keys=True) + "\n")
+    (docs / "findings.md").write_text(render(data, source) + "\n")
+    print(f"wrote {docs / 'findings.md'}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
