@@ -1,0 +1,1 @@
+"""The parametric study (placeholder of this branch; main has the package)."""
