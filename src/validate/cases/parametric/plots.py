@@ -727,6 +727,7 @@ def _psd_panel(ax, curve, colour, ylabel, what: str, marks: Sequence[tuple[str, 
     ax.fill_between(
         f, np.maximum(lo, 1e-300), hi, color=colour, alpha=0.18, lw=0, label="range over seeds"
     )
+    # the 0 Hz bin (what is left of the mean) does not set the scale
     top = np.nanmax(hi[f > 0]) if np.any(f > 0) else np.nanmax(hi)
     if np.isfinite(top) and top > 0:
         ax.set_ylim(top * 10.0**-PSD_DECADES, top * 2.0)
