@@ -347,7 +347,7 @@ def fig14(cv: _Canvas, table) -> None:
         zip(roads, ("tab:blue", "tab:red", "tab:green", "tab:purple"), strict=False)
     )
     span_markers = dict(zip(span_names.values(), "os^D", strict=False))
-    fig, axes = cv.subplots(1, len(trucks) + 1, 4.4, 4.4)
+    fig, axes = cv.subplots(1, len(trucks) + 1, 4.4, 3.9)  # square log-log panels
     letters = "abcdefgh"
     for ax, truck, letter in zip(axes[0], trucks, letters, strict=False):
         rows = joined[joined["vehicle"] == truck]
@@ -759,7 +759,12 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
     speeds = np.round(bridge["speed_kmh"].to_numpy(float), 6)
     for truck in _trucks(bridge):
         tl = _label(TRUCK_LABELS, truck)
-        f_bounce = _unique_value(bridge[bridge["vehicle"] == truck], "vehicle_freq_hz.bounce")
+        of_truck = bridge[bridge["vehicle"] == truck]
+        f_bounce = _unique_value(of_truck, "vehicle_freq_hz.bounce")
+        hops = [
+            (f"{axle} hop eigenfreq.", _unique_value(of_truck, f"vehicle_freq_hz.{axle}_hop"), "-.")
+            for axle in ("front", "rear")
+        ]
         for road in _roads(bridge):
             for speed in PSD_SPEEDS_KMH:
                 sel = bridge[
@@ -788,7 +793,7 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
                                 wheel,
                                 "PSD of wheel load [kN$^2$/Hz]",
                                 "wheels",
-                                [("bounce eigenfreq.", f_bounce, "--")],
+                                [("bounce eigenfreq.", f_bounce, "--"), *hops],
                             ),
                             (
                                 girder,
@@ -808,16 +813,19 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
                 for ax in axes[-1]:
                     ax.set_xlabel("frequency [Hz]")
                 number = PSD_FIGURES.get((road, speed)) if truck == "tno_7dof" else None
-                caption = (
-                    f"PSD curves; {tl} vehicle running on {_label(ROAD_LABELS, road)} "
-                    f"profile at v = {speed:g} km/h (mean over wheels, over girders "
-                    f"and over seeds)"
-                )
+                rl = _label(ROAD_LABELS, road)
+                means = "mean over wheels, over girders and over seeds"
                 if number is None and (road, speed) in PSD_FIGURES:
-                    caption = f"as Fig. {PSD_FIGURES[road, speed]} for the {caption}"
-                    title = f"(omitted in the paper) {caption}"
+                    title = (
+                        f"As Fig. {PSD_FIGURES[road, speed]} for the {tl} vehicle (omitted in the "
+                        f"paper): PSD curves, {rl} profile, v = {speed:g} km/h ({means})"
+                    )
                 else:
-                    title = _fig_title(number, caption)
+                    title = _fig_title(
+                        number,
+                        f"PSD curves; {tl} vehicle running on {rl} profile at v = {speed:g} "
+                        f"km/h ({means})",
+                    )
                 name = (
                     f"fig{number}_psd_{truck}_{road}_v{speed:g}.png"
                     if number is not None
