@@ -403,6 +403,7 @@ CASE_KEYS = (
     "executor",
     "dask_address",
     "study",
+    "study_plots",
     "rigid_twins",
     "approach_s",
 )

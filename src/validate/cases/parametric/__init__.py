@@ -7,8 +7,8 @@ sweep and several roughness seeds (``conf/case/parametric.yaml``). The runs are 
 
 From the sweep table this package forms the value of every Section 5 item of the catalogue
 (:mod:`.quantities`, item source ``from: catalogue``), recomputes Table 3, Table 4 and the
-Section 5.1 means beside the paper's (:mod:`.tables`) and logs every correlation coefficient
-as a ``corr.*`` metric.
+Section 5.1 means beside the paper's (:mod:`.tables`), logs every correlation coefficient as a
+``corr.*`` metric and draws one figure family per figure of Section 5 (:mod:`.plots`).
 """
 
 from __future__ import annotations
@@ -39,6 +39,7 @@ def sources(items) -> dict:
 
 def report(cfg: Mapping, sweep, items, card, out_dir: Path) -> tuple[list[Path], dict]:
     """Tables, correlation metrics and figures of the study; return (files, metrics)."""
+    from validate.cases.parametric import plots
     from validate.cases.parametric.tables import write_tables
 
     catalogue = {item.id: item for item in items}
@@ -48,4 +49,10 @@ def report(cfg: Mapping, sweep, items, card, out_dir: Path) -> tuple[list[Path],
         catalogue.setdefault(item.id, item)
     table = sweep.table
     files, metrics = write_tables(catalogue, table, card, out_dir)
+    if cfg["case"].get("study_plots", True):
+        psd_files = {
+            s.key: Path(o.run_dir) / "psd.npz"
+            for s, o in zip(sweep.sims, sweep.outputs, strict=True)
+        }
+        files += plots.study_plots(table, psd_files, out_dir / "plots")
     return files, metrics

@@ -41,7 +41,8 @@ case:
   seeds: [1, 2, 3, 4, 5]     # the seeds the stand-ins' calibration pooled
   rigid_twins: true
   keep_results: false        # the study uses summaries and PSDs only
-  plots: false               # no per-run figures: the study draws its own (plots/)
+  plots: false               # no per-run figures (the runs keep no time series) ...
+  study_plots: true          # ... the study draws its own: one family per figure (plots/)
   runs:
     - {name: 7SS, presets: {vehicle: tno_7dof, road: scr, bridge: pc_18m}, labels: {vehicle: tno_7dof, road: scr}}
     - {name: 7SM, presets: {vehicle: tno_7dof, road: scr, bridge: umeda_steel_40m}, labels: {vehicle: tno_7dof, road: scr}}
