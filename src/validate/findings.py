@@ -74,13 +74,20 @@ def from_store(uri: str | None, dest: Path, experiment: str = EXPERIMENT) -> dic
     exp = client.get_experiment_by_name(experiment)
     if exp is None:
         raise SystemExit(f"error: no experiment {experiment!r} in {store.tracking_uri}")
-    runs = client.search_runs(
-        [exp.experiment_id],
-        filter_string="attributes.status = 'FINISHED'",
-        order_by=["attributes.start_time DESC"],
-        max_results=200,
-    )
-    parents = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
+    parents, token = [], None
+    while True:  # every FINISHED run: a case's children outnumber its parents
+        page = client.search_runs(
+            [exp.experiment_id],
+            filter_string="attributes.status = 'FINISHED'",
+            order_by=["attributes.start_time DESC"],
+            max_results=1000,
+            page_token=token,
+        )
+        parents += [r for r in page if "mlflow.parentRunId" not in r.data.tags]
+        token = page.token
+        if not token:
+            break
+    parents.sort(key=lambda r: r.info.start_time, reverse=True)
     if not parents:
         raise SystemExit(f"error: no FINISHED parent run in experiment {experiment!r}")
     run = parents[0]
@@ -122,7 +129,9 @@ def _table3_section(t3: pd.DataFrame) -> list[str]:
         verdict = (
             "calibration target"
             if r["role"] == "calibration"
-            else ("agrees" if r["score"] >= 0.75 else "partly" if r["score"] >= 0.25 else "disagrees")
+            else (
+                "agrees" if r["score"] >= 0.75 else "partly" if r["score"] >= 0.25 else "disagrees"
+            )
             if not pd.isna(r["score"])
             else r["status"]
         )
@@ -138,7 +147,6 @@ def _table3_section(t3: pd.DataFrame) -> list[str]:
                 why,
             ]
         )
-    dif = t3[t3["quantity"] == "mean DIF"]
     from validate.cases.parametric.tables import DIF_READINGS, dif_reading_scores
 
     scores = {k: v for k, v in dif_reading_scores(t3).items() if k in DIF_READINGS}
@@ -153,7 +161,11 @@ def _table3_section(t3: pd.DataFrame) -> list[str]:
         f"**Reading of the DIF row.** Reading A scores {scores['A']:.3f}, reading B "
         f"{scores['B']:.3f} (mean over the six DIF cells, tolerance 0.03): the simulation "
         f"supports reading {best}"
-        + (", but every DIF cell is far off under both, so the support is weak." if max(scores.values()) < 0.5 else "."),
+        + (
+            ", but every DIF cell is far off under both, so the support is weak."
+            if max(scores.values()) < 0.5
+            else "."
+        ),
         "",
     ]
 

@@ -513,6 +513,13 @@ def git_commit(root: Path) -> str:
     return commit if done.returncode == 0 and commit else "unknown"
 
 
+def source_commit(root: Path) -> str:
+    """The commit of the code that runs: the repository holding this package (an editable
+    install), else the one at ``root`` (the project root), else "unknown"."""
+    commit = git_commit(Path(__file__).resolve().parent)
+    return commit if commit != "unknown" else git_commit(root)
+
+
 def standard_tags(
     case: str | None = None, suite: str | None = None, gate: bool | str | None = None
 ) -> dict[str, str]:
@@ -895,7 +902,7 @@ class Tracker:
         return cached
 
     def _create(self, experiment_id: str, run_name: str, tags: Mapping[str, Any] | None) -> str:
-        texts = {"git_commit": git_commit(self.root), **process_tags(), **self._tag_texts(tags)}
+        texts = {"git_commit": source_commit(self.root), **process_tags(), **self._tag_texts(tags)}
         texts.pop("mlflow.runName", None)
         run = self.client.create_run(experiment_id, tags=texts, run_name=run_name)
         return run.info.run_id

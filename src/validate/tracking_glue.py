@@ -58,7 +58,9 @@ def log_single(cfg: Mapping, out, draw_plots=None) -> str | None:
     parent = tracking.multirun_parent_id()
     data_files = list(out.artifacts)
     if parent:
-        run_id = tracker.start_child(parent, name, params=cfg, tags=case_tags(cfg, models=out.models))
+        run_id = tracker.start_child(
+            parent, name, params=cfg, tags=case_tags(cfg, models=out.models)
+        )
     else:
         run_id = tracker.start_parent(
             tracking.experiment_name(cfg), name, tags=case_tags(cfg, models=out.models), params=cfg

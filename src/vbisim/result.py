@@ -136,8 +136,8 @@ class SimulationResult:
 
     # -- export ----------------------------------------------------------------------------
     def columns(self, dtype: str = "float64") -> dict[str, np.ndarray]:
-        """The channels of ``timeseries.parquet`` by column name, in file order (docs/architecture.md,
-        File contract).
+        """The channels of ``timeseries.parquet`` by column name, in file order
+        (docs/architecture.md, File contract).
 
         ``dtype`` (``float64`` or ``float32``) is the precision of every channel except the
         axes ``t_s`` and ``x_m``, which stay float64 (float32 keeps about 7 significant

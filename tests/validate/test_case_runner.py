@@ -100,7 +100,9 @@ def test_second_run_reuses_everything_and_gives_the_same_summaries(tmp_path, sma
     cache = tmp_path / "cache"
     case = {"n_jobs": n_jobs, "cache_dir": str(cache), "keep_results": True}
     seen = []
-    first = run_sweep(small_sims, tmp_path / "a", case=case, on_done=lambda s, o: seen.append(s.key))
+    first = run_sweep(
+        small_sims, tmp_path / "a", case=case, on_done=lambda s, o: seen.append(s.key)
+    )
     assert sorted(seen) == sorted(s.key for s in small_sims)
     assert not any(o.reused for o in first.outputs)
     second = run_sweep(small_sims, tmp_path / "b", case=case)
@@ -173,8 +175,15 @@ def test_interrupted_case_resumes_with_the_same_scorecard(tmp_path):
     env.pop("HYDRA_FULL_ERROR", None)
 
     def cmd(out):
-        return [sys.executable, "-m", "validate", "+case=tno", "tracking=off", "case.n_jobs=2",
-                f"hydra.run.dir={out}"]
+        return [
+            sys.executable,
+            "-m",
+            "validate",
+            "+case=tno",
+            "tracking=off",
+            "case.n_jobs=2",
+            f"hydra.run.dir={out}",
+        ]
 
     proc = subprocess.Popen(
         cmd(tmp_path / "first"), cwd=tmp_path, env=env, stderr=subprocess.PIPE, text=True
@@ -197,7 +206,11 @@ def test_interrupted_case_resumes_with_the_same_scorecard(tmp_path):
     assert reused >= 6
     fresh = subprocess.run(
         [*cmd(tmp_path / "third")[:-1], "case.resume=false", f"hydra.run.dir={tmp_path / 'third'}"],
-        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=900,
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=900,
     )
     assert fresh.returncode == 0
     for name in ("scorecard.csv", "sweep_summary.csv"):
