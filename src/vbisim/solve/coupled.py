@@ -99,7 +99,7 @@ RESYNC_STEPS = 256
 exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
 
 
-@njit(inline="always", **KERNEL)
+@njit(**KERNEL)
 def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP):
     """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
     first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
@@ -182,7 +182,7 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr,
                 dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
 
 
-@njit(inline="always", **KERNEL)
+@njit(**KERNEL)
 def _angles(span, offset, xf, cth, sth):  # pragma: no cover
     """``cos``, ``sin`` of every wheel's angle ``pi x_w / L`` (sine modes)."""
     for w in range(offset.size):
@@ -191,7 +191,7 @@ def _angles(span, offset, xf, cth, sth):  # pragma: no cover
         sth[w] = np.sin(th)
 
 
-@njit(inline="always", **KERNEL)
+@njit(**KERNEL)
 def _solve_in_place(A, b):  # pragma: no cover
     """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
     whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
