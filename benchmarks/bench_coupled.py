@@ -94,25 +94,36 @@ def rough_road(sc, length_m, seed=1):
     return RoadProfile(x, 1e-3 * rng.standard_normal(x.size), 1e-3 * rng.standard_normal(x.size))
 
 
+CLOCK = time.process_time
+"""CPU time of this process: on a shared machine the wall clock also counts the time other
+processes hold the core (``--wall`` switches to it)."""
+
+
 def best_of(fn, repeats, setup=None):
     best = np.inf
     for _ in range(repeats):
         arg = setup() if setup else None
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         fn(arg) if setup else fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, CLOCK() - t0)
     return best
 
 
-def kernel_time(veh, road, sc, bridge, repeats):
-    """Best time of the kernel alone (inputs prepared outside the timer) and its step count."""
+def kernel_time(veh, road, sc, bridge, repeats, touch=True):
+    """Best time of the kernel alone (inputs prepared outside the timer) and its step count.
+    ``touch``: the output arrays' pages are written once before the timer starts (first-touch
+    page faults are then not counted; they are part of the ``simulate()`` figure)."""
     args, out = cpl.kernel_setup(veh, road, sc, bridge)
     cpl._coupled_kernel(*args)  # compiled or loaded from the cache
-    t = best_of(
-        lambda a: cpl._coupled_kernel(*a[0]),
-        repeats,
-        setup=lambda: cpl.kernel_setup(veh, road, sc, bridge),
-    )
+
+    def setup():
+        a, o = cpl.kernel_setup(veh, road, sc, bridge)
+        if touch:
+            for name in ("q", "qd", "qdd", "a", "wc", "load", "racc", "rstat"):
+                o[name][1:] = 0.0
+        return a, o
+
+    t = best_of(lambda a: cpl._coupled_kernel(*a[0]), repeats, setup=setup)
     return t, out["x"].size
 
 
@@ -170,7 +181,11 @@ def main():
     ap.add_argument("--steps", type=int, default=200_000)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--scaling", action="store_true", help="modes, wheels and run-length tables")
+    ap.add_argument("--wall", action="store_true", help="time by the wall clock, not CPU time")
     args = ap.parse_args()
+    global CLOCK
+    if args.wall:
+        CLOCK = time.perf_counter
     veh = build_vehicle(load_preset("vehicle", "dump_8dof"))
     girder = build_bridge(load_preset("bridge", "umeda_steel_40m"))
     speed, dt = 20.0, 1e-3
@@ -183,17 +198,20 @@ def main():
     ]
     print(
         f"8-DOF truck ({veh.n_wheels} wheels) + 30 bridge modes, {args.steps:,} steps, dt = 1 ms, "
-        f"every wheel on the deck; best of {args.repeats}; 1 BLAS thread, 1 numba thread"
+        f"every wheel on the deck; best of {args.repeats}; 1 BLAS thread, 1 numba thread; "
+        f"{'wall' if args.wall else 'CPU'} time"
     )
     with threadpool_limits(1):
         for label, bridge in cases:
             t_k, n = kernel_time(veh, road, sc, bridge, args.repeats)
+            t_kf, _ = kernel_time(veh, road, sc, bridge, args.repeats, touch=False)
             t_sim = best_of(lambda b=bridge: simulate(veh, road, sc, bridge=b), args.repeats)
             ref = dense_rate(veh, bridge, sc, road)
             kind = cpl.wheel_line_tables(bridge, veh, 0.0)[0].kind
             fl = flops_per_step(veh.n_dof, veh.n_wheels, 30, len(bridge.girder_ids), kind)
             print(f"  {label} ({kind} wheel-line tables)")
             print(f"    kernel          : {n / t_k:>12,.0f} steps/s ({t_k:.3f} s)")
+            print(f"    kernel, 1st touch: {n / t_kf:>11,.0f} steps/s (output pages faulted in)")
             print(f"    whole simulate  : {n / t_sim:>12,.0f} steps/s ({t_sim:.3f} s)")
             print(f"    dense reference : {ref:>12,.0f} steps/s")
             print(f"    kernel / dense  : {(n / t_k) / ref:>12,.0f} x   (target >= 250 x)")
