@@ -215,9 +215,7 @@ def main():
             print(f"    whole simulate  : {n / t_sim:>12,.0f} steps/s ({t_sim:.3f} s)")
             print(f"    dense reference : {ref:>12,.0f} steps/s")
             print(f"    kernel / dense  : {(n / t_k) / ref:>12,.0f} x   (target >= 250 x)")
-            print(
-                f"    work            : {fl:,} flop/step -> {fl * n / t_k / 1e9:.2f} GFlop/s"
-            )
+            print(f"    work            : {fl:,} flop/step -> {fl * n / t_k / 1e9:.2f} GFlop/s")
         print("  requirement: kernel >= 1,000,000 steps/s")
         if args.scaling:
             scaling(veh, args.repeats)

@@ -104,9 +104,7 @@ def main():
     print(f"  newmark()             : {rate(n, t_newmark)}")
     print(f"  whole simulate()      : {rate(n_sim, t_sim)}")
     print(f"  dense per-step loop   : {rate(m, t_dense)}")
-    print(
-        f"  kernel / dense        : {(n / t_kernel[1]) / (m / t_dense[1]):>12,.0f} x (CPU time)"
-    )
+    print(f"  kernel / dense        : {(n / t_kernel[1]) / (m / t_dense[1]):>12,.0f} x (CPU time)")
     print("  requirement           : kernel >= 5,000,000 steps/s")
 
 

@@ -222,9 +222,7 @@ def sampled_wheel_lines(bridge, line_y_m, rtol: float = DEFAULT_RTOL) -> WheelLi
                     e = np.abs(hv - exact).max(axis=0) / vscale
                 err = max(err, float(e.max()))
         if err <= rtol:
-            return WheelLines(
-                "hermite", span, ys, x, values, slopes, n_modes, max_rel_error=err
-            )
+            return WheelLines("hermite", span, ys, x, values, slopes, n_modes, max_rel_error=err)
         n_seg *= 2
         if n_seg > MAX_SAMPLED_KNOTS:
             raise ValueError(

@@ -23,7 +23,14 @@ constant (its inverse is precomputed), the bridge block is diagonal plus a rank-
 coupling, so eliminating through the contact variables ``z_w = h_w . a`` leaves an
 ``n_w x n_w`` system per step (``h_w = (k_w + a1 c_w) phi_w + v c_w phi'_w``). The dense
 reference :func:`coupled_matrices` with :func:`vbisim.solve.newmark_varying` gives the same
-answer (tested), at a hundredth of the speed.
+answer (tested), 80-300 times slower (``benchmarks/bench_coupled.py``, docs/performance.md).
+
+Memory is flat in the run length: the kernel evaluates ``phi_w`` and ``phi'_w`` at each step
+from the mode shapes along the wheel lines (:mod:`vbisim.bridge.wheel_lines`: exact tables
+of the bridge's own interpolation, or the closed-form sines), and computes the wheel loads,
+contact displacements, girder accelerations and static deflections as it goes, so a run holds
+only its output histories. :func:`wheel_paths` (the precomputed ``n_w x n_t x n_modes`` arrays)
+remains as the reference for tests.
 """
 
 from __future__ import annotations
@@ -40,7 +47,8 @@ from vbisim.vehicle.model import Vehicle
 
 
 def wheel_paths(bridge, vehicle: Vehicle, x_front: np.ndarray, lateral_offset_m: float):
-    """Modal vectors of every contact along the run and their x-derivatives.
+    """Modal vectors of every contact along the run and their x-derivatives (reference for
+    tests and the dense path; the solver itself evaluates them step by step).
 
     Returns ``phi, dphi`` of shape (n_w, n_t, n_modes) [1/sqrt(kg)], [1/(m sqrt(kg))].
     """
