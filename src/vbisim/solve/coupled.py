@@ -23,7 +23,14 @@ constant (its inverse is precomputed), the bridge block is diagonal plus a rank-
 coupling, so eliminating through the contact variables ``z_w = h_w . a`` leaves an
 ``n_w x n_w`` system per step (``h_w = (k_w + a1 c_w) phi_w + v c_w phi'_w``). The dense
 reference :func:`coupled_matrices` with :func:`vbisim.solve.newmark_varying` gives the same
-answer (tested), at a hundredth of the speed.
+answer (tested), 80-300 times slower (``benchmarks/bench_coupled.py``, docs/performance.md).
+
+Memory is flat in the run length: the kernel evaluates ``phi_w`` and ``phi'_w`` at each step
+from the mode shapes along the wheel lines (:mod:`vbisim.bridge.wheel_lines`: exact tables
+of the bridge's own interpolation, or the closed-form sines), and computes the wheel loads,
+contact displacements, girder accelerations and static deflections as it goes, so a run holds
+only its output histories. :func:`wheel_paths` (the precomputed ``n_w x n_t x n_modes`` arrays)
+remains as the reference for tests.
 """
 
 from __future__ import annotations
@@ -40,7 +47,8 @@ from vbisim.vehicle.model import Vehicle
 
 
 def wheel_paths(bridge, vehicle: Vehicle, x_front: np.ndarray, lateral_offset_m: float):
-    """Modal vectors of every contact along the run and their x-derivatives.
+    """Modal vectors of every contact along the run and their x-derivatives (reference for
+    tests and the dense path; the solver itself evaluates them step by step).
 
     Returns ``phi, dphi`` of shape (n_w, n_t, n_modes) [1/sqrt(kg)], [1/(m sqrt(kg))].
     """
@@ -99,7 +107,7 @@ RESYNC_STEPS = 256
 exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
 
 
-@njit(inline="always", **KERNEL)
+@njit(**KERNEL)
 def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP):
     """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
     first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
@@ -182,7 +190,7 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr,
                 dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
 
 
-@njit(inline="always", **KERNEL)
+@njit(**KERNEL)
 def _angles(span, offset, xf, cth, sth):  # pragma: no cover
     """``cos``, ``sin`` of every wheel's angle ``pi x_w / L`` (sine modes)."""
     for w in range(offset.size):
@@ -191,7 +199,7 @@ def _angles(span, offset, xf, cth, sth):  # pragma: no cover
         sth[w] = np.sin(th)
 
 
-@njit(inline="always", **KERNEL)
+@njit(**KERNEL)
 def _solve_in_place(A, b):  # pragma: no cover
     """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
     whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
