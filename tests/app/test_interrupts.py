@@ -74,13 +74,7 @@ def test_sigint_during_a_case_ends_killed_with_exit_130_every_time(tmp_path):
 def test_sigkilled_run_is_closed_by_the_next_invocation(tmp_path):
     """SIGKILL leaves the case's parent RUNNING (nothing can run in the killed process); the
     next tracked invocation marks it KILLED and says so in one line."""
-    proc = _start(
-        tmp_path,
-        "+case=tno",
-        "case.seeds=[1]",
-        "scenario.approach_m=1500",
-        f"hydra.run.dir={tmp_path / 'run1'}",
-    )
+    proc = _start(tmp_path, "+case=tno", "case.seeds=[1,2]", f"hydra.run.dir={tmp_path / 'run1'}")
     _wait_for_line(proc, "[1/")
     proc.kill()
     proc.communicate(timeout=60)
