@@ -582,8 +582,12 @@ def estimate_steps(cfg: Mapping) -> int:
     case = cfg.get("case") or {}
     if isinstance(case, Mapping) and case.get("speeds_kmh"):
         speeds = list(case["speeds_kmh"])
-    speed = min(float(v) for v in speeds) / 3.6
-    dt = float((cfg.get("solver") or {}).get("dt_s", 1e-3))
+    dt = (cfg.get("solver") or {}).get("dt_s", 1e-3)
+    try:
+        speed = min(float(v) for v in speeds) / 3.6
+        dt = float(dt)
+    except (TypeError, ValueError):
+        return 0  # a step chosen later (e.g. solver.dt_s=auto): checked when it is known
     if not (speed > 0 and dt > 0):
         return 0
     return int(math.ceil(distance / (speed * dt))) + 1
