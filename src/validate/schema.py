@@ -612,8 +612,11 @@ def estimate_steps(cfg: Mapping) -> int:
     case = cfg.get("case") or {}
     if isinstance(case, Mapping) and case.get("speeds_kmh"):
         speeds = list(case["speeds_kmh"])
-    speed = min(float(v) for v in speeds) / 3.6
-    dt = _step_estimate(cfg, speed)
+    try:
+        speed = min(float(v) for v in speeds) / 3.6
+        dt = _step_estimate(cfg, speed)
+    except (TypeError, ValueError):
+        return 0  # not numbers: the range checks name the key
     if not (speed > 0 and dt > 0):
         return 0
     return int(math.ceil(distance / (speed * dt))) + 1
