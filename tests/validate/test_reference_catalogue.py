@@ -229,7 +229,7 @@ def test_readme_check_detects_drift(tmp_path, catalogue):
     drifted = render_readme_catalogue(load_catalogue(tmp_path), {})
     readme = (root / "README.md").read_text()
     assert readme_generated_block(readme) != drifted
-    assert "`X.extra`" in drifted and "**228 items.**" in drifted
+    assert "`X.extra`" in drifted and f"**{len(catalogue) + 1} items.**" in drifted
 
 
 _ITEM_YAML = textwrap.dedent(

@@ -264,6 +264,26 @@ def _median_rel_girder_vs_wheel(rows, ch):
     return float(np.nanmedian(np.abs(fg - fw) / fw))
 
 
+def _left_right_trend_decorrelation(rows) -> float:
+    """Mean over axles and (vehicle, road, span) groups of 1 - Pearson r between the left and
+    the right wheel's RMS-vs-speed curves [-]: 0 when both sides follow the same tendency."""
+    values = []
+    for _, group in rows.groupby(["vehicle", "road", "bridge"]):
+        by_speed = group.groupby("speed_kmh")
+        if by_speed.ngroups < 3:
+            continue
+        for left, right in LR_PAIRS:
+            a, b = f"rms_kN.{left}", f"rms_kN.{right}"
+            if a not in group or group[a].isna().all():
+                continue
+            r = pearson(by_speed[a].mean().to_numpy(float), by_speed[b].mean().to_numpy(float))
+            if np.isfinite(r):
+                values.append(1.0 - r)
+    if not values:
+        raise QuantityError("no left/right RMS curves over three or more speeds")
+    return float(np.mean(values))
+
+
 def pooled_quantity(name: str, table, rows, ch):
     """A quantity over the selected runs that is not a mean of per-run values, or None."""
     if name == "corr_rms_dif.front_axle":
@@ -289,6 +309,8 @@ def pooled_quantity(name: str, table, rows, ch):
         return float(np.mean(np.abs(fb - fr) / fr))
     if name == "corr.rms_kN.rigid_vs_bridge":
         return pearson(*paired_values(table, rows, ch, "rms_kN"))
+    if name == "rms_kN.left_right_trend_decorrelation":
+        return _left_right_trend_decorrelation(rows)
     if name.startswith("domfreq_hz.median."):  # a vehicle motion's response-PSD peak
         col = "domfreq_hz." + name.split(".", 2)[2]
         if col not in rows:
@@ -392,6 +414,10 @@ def trend_xy(name: str, x_name: str, table, rows, ch) -> tuple[np.ndarray, np.nd
     """(x, y) for a trend of ``name`` against ``x_name`` (per run, or per bridge/rigid pair)."""
     if (name, x_name) == ("rms_kN.bridge", "rms_kN.rigid"):
         return paired_values(table, rows, ch, "rms_kN")
+    if name.endswith("@speed") and x_name.endswith("@speed"):  # two curves over speed
+        _, y = trend_vs_speed(name[: -len("@speed")], table, rows, ch)
+        _, x = trend_vs_speed(x_name[: -len("@speed")], table, rows, ch)
+        return x, y
     if name in ROW and x_name in ROW:
         return ROW[x_name](rows, ch).to_numpy(float), ROW[name](rows, ch).to_numpy(float)
     raise QuantityError(f"no trend of {name!r} against {x_name!r}")

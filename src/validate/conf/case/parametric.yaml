@@ -191,6 +191,13 @@ case:
     F28.7dof.scr.v70.girder_psd: {from: catalogue}
     F29.7dof.uer.v70.wheel_psd: {from: catalogue}
     F29.7dof.uer.v70.girder_psd: {from: catalogue}
+    S5.2.claim.dif_speed_trend_follows_rms_trend: {from: catalogue}
+    S5.2.claim.rms_left_right_trend_differ: {from: catalogue}
+    S5.4.claim.8dof_tendencies_similar.power_increases_with_speed: {from: catalogue}
+    S5.4.claim.8dof_tendencies_similar.power_uer_gt_scr: {from: catalogue}
+    S5.4.claim.vehicle_dominates_rough_fast.rough_fast_vs_smooth_slow: {from: catalogue}
+    S5.4.claim.vehicle_dominates_rough_fast.rough_vs_smooth: {from: catalogue}
+    S5.4.claim.vehicle_dominates_rough_fast.fast_vs_slow: {from: catalogue}
   gates:
     # Regression floor, not a claim of agreement (docs/validation_cases.md).
     min_total: 0.2

@@ -675,6 +675,38 @@ items:
       margin: 0.25
       reason: "as the RMS claim (Table 3 derived reading: 3.4 vs at most 1.39)"
     tags: [derived_reading]
+  - id: S5.2.claim.dif_speed_trend_follows_rms_trend
+    source: {ref: Section 5.2, quote: "The tendency of DIF variation with respect to vehicle speeds (Figs. 15c-18c) is similar to that of RMS values of wheel load (Figs. 15a and b-Figs. 18a and b)."}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: [tno_7dof, dump_8dof], road: [scr, uer], bridge: [pc_18m, umeda_steel_40m], speeds_kmh: sweep}
+    quantity: dif.mean@speed
+    x_quantity: rms_kN.mean_all_wheels@speed
+    expected: increasing
+    unit: "1"
+    tags: [reading]
+    scoring:
+      rule: trend
+      statistic: pearson
+      full_strength: 0.8
+      reason: "'the tendency ... is similar': the speed curve of the mean DIF against the speed curve of the mean RMS (one point per speed, means over the bridge runs), Pearson r >= 0.8 scores 1, falling linearly to 0 at r = 0"
+    notes: "unlike S5.2.claim.dif_tracks_rms (one point per run), this compares the two curves over speed, which is what the sentence says."
+  - id: S5.2.claim.rms_left_right_trend_differ
+    source: {ref: "Section 5.2; Conclusion (2)", quote: "But RMS values at the left and right wheels have a little different tendency due to rolling and parallel hop motions."}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: [tno_7dof, dump_8dof], road: [scr, uer], bridge: [pc_18m, umeda_steel_40m], speeds_kmh: sweep}
+    quantity: rms_kN.left_right_trend_decorrelation
+    range: [0.005, 0.5]
+    unit: "1"
+    tags: [reading]
+    scoring:
+      rule: range
+      decay_width: 0.005
+      reason: >-
+        'a little different tendency', read as a difference in the speed trend, not only in
+        level: 1 - Pearson r between the left and the right wheel's RMS-vs-speed curves (each
+        axle, vehicle, road and span; mean), between 0.005 (different) and 0.5 (still 'a
+        little'); the bounds are a reading, not printed
+    notes: "S5.2.claim.rms_left_right_differ scores the difference in level; this one the difference in tendency."
   # ------------------------------------------------------------------ Figs. 15-18 (lost)
   - id: F15a.7dof.scr.rms_vs_speed
     source: {ref: "Fig. 15; Section 5.2", quote: "Fig. 15 RMS and DIF variation according to vehicle speed (7 DOF, SCR profile) ... RMS values ... as shown in Figs. 15a and b to Figs. 18a and b"}

@@ -218,6 +218,76 @@ items:
       full_strength: 1.0
       reason: "'become apparent with increasing speed': the share of the power between 11 and 16 Hz rises monotonically over 30, 50, 70 km/h for full score"
     notes: "the 11-16 Hz band covers Table 4's 7-DOF axle modes (11.8-14.5 Hz); an eigen-analysis of Table 2 puts the rear-axle modes near 12 Hz and the front-axle ones near 22 Hz (see 06_section5_3_frequencies.yaml), outside the band."
+  - id: S5.4.claim.8dof_tendencies_similar.power_increases_with_speed
+    source: {ref: Section 5.4, quote: "In the case of 8 DOF vehicle system, the tendencies are similar with 7 DOF, so that those PSD curves for"}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: dump_8dof, road: [scr, uer], bridge: [pc_18m, umeda_steel_40m], speeds_kmh: [30, 50, 70]}
+    quantity: power.P_dyn_kN2
+    x_quantity: speed_kmh
+    expected: increasing
+    unit: kN^2
+    scoring:
+      rule: trend
+      statistic: spearman
+      full_strength: 1.0
+      reason: "the 7-DOF PSD claims hold for the 8-DOF truck too: its wheel-load power increases monotonically over 30, 50, 70 km/h (rho = 1 scores 1)"
+    notes: "the sentence is cut off in the surviving text; the tendencies it refers to are those of Figs. 24-29 (power growing with speed and with roughness)."
+  - id: S5.4.claim.8dof_tendencies_similar.power_uer_gt_scr
+    source: {ref: Section 5.4, quote: "In the case of 8 DOF vehicle system, the tendencies are similar with 7 DOF"}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: dump_8dof, road: [scr, uer], bridge: [pc_18m, umeda_steel_40m], speeds_kmh: [30, 50, 70]}
+    quantity: power.P_dyn_kN2
+    expected: "wheel-load power of the 8-DOF truck on UER > on SCR"
+    operands:
+      a: {quantity: power.P_dyn_kN2, conditions: {road: uer}}
+      b: {quantity: power.P_dyn_kN2, conditions: {road: scr}}
+    unit: kN^2
+    scoring:
+      rule: comparison
+      op: ">"
+      margin: 0.25
+      reason: "as S5.4.claim.psd_power_uer_gt_scr.wheel, for the 8-DOF truck"
+  - id: S5.4.claim.vehicle_dominates_rough_fast.rough_fast_vs_smooth_slow
+    source: {ref: "Section 5.4", quote: "it is possible to conclude that the dynamic features of bridge responses can be more easily dominated by dynamic characteristics of vehicle system while vehicle running on rough roadway with high speed than running on smooth roadway with low speed."}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: [tno_7dof, dump_8dof], bridge: [pc_18m, umeda_steel_40m]}
+    quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel
+    expected: "girder and wheel-load dominant frequencies closer on UER at 70-100 km/h than on SCR at 10-30 km/h"
+    operands:
+      a: {quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel, conditions: {road: scr, speeds_kmh: [10, 20, 30]}}
+      b: {quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel, conditions: {road: uer, speeds_kmh: [70, 80, 90, 100]}}
+    unit: "1"
+    tags: [reading]
+    scoring:
+      rule: comparison
+      op: ">"
+      margin: 0.1
+      scale: abs
+      reason: "'more easily dominated by the vehicle': the relative distance between the girders' and the wheel loads' dominant frequencies is smaller (by 0.1 for full score) for rough and fast than for smooth and slow; 'rough' = UER, 'smooth' = SCR, 'high' = 70-100 km/h, 'low' = 10-30 km/h (the bounds are a reading)"
+  - id: S5.4.claim.vehicle_dominates_rough_fast.rough_vs_smooth
+    source: {ref: "Section 5.4", quote: "more easily dominated by dynamic characteristics of vehicle system while vehicle running on rough roadway ... than running on smooth roadway"}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: [tno_7dof, dump_8dof], bridge: [pc_18m, umeda_steel_40m], speeds_kmh: sweep}
+    quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel
+    expected: "girder and wheel-load dominant frequencies closer on UER than on SCR (all speeds)"
+    operands:
+      a: {quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel, conditions: {road: scr}}
+      b: {quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel, conditions: {road: uer}}
+    unit: "1"
+    tags: [reading]
+    scoring: {rule: comparison, op: ">", margin: 0.1, scale: abs, reason: "the roughness half of the statement alone"}
+  - id: S5.4.claim.vehicle_dominates_rough_fast.fast_vs_slow
+    source: {ref: "Section 5.4", quote: "more easily dominated by dynamic characteristics of vehicle system while vehicle running ... with high speed than ... with low speed"}
+    kind: CLAIM
+    conditions: {study: parametric, vehicle: [tno_7dof, dump_8dof], road: [scr, uer], bridge: [pc_18m, umeda_steel_40m]}
+    quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel
+    expected: "girder and wheel-load dominant frequencies closer at 70-100 km/h than at 10-30 km/h (both roads)"
+    operands:
+      a: {quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel, conditions: {speeds_kmh: [10, 20, 30]}}
+      b: {quantity: domfreq_hz.median_abs_rel_diff_girder_vs_wheel, conditions: {speeds_kmh: [70, 80, 90, 100]}}
+    unit: "1"
+    tags: [reading]
+    scoring: {rule: comparison, op: ">", margin: 0.1, scale: abs, reason: "the speed half of the statement alone"}
   - id: F24.7dof.scr.v30.wheel_psd
     source: {ref: "Fig. 24; Section 5.4", quote: "(caption of Fig. 24 lost) Figs. 24-29 which show PSD curves of dynamic wheel load and bridge response while 7 DOF vehicle running on SCR and UER profile with different speeds of v=30 km/hr, v=50 km/hr and 70 km/hr"}
     kind: ANAL
