@@ -277,6 +277,72 @@ def table4_markdown(frame: pd.DataFrame) -> str:
     )
 
 
+#: The two readings of the 8-DOF body mass: Table 2 as printed, and the text's weight.
+MASS_READINGS = {"table2": "dump_8dof", "text": "dump_8dof_text_mass"}
+
+
+def mass_reading_table() -> pd.DataFrame:
+    """The 8-DOF truck's damped natural frequencies under each body-mass reading beside
+    Table 4, and each reading's mean |relative error| against Table 4's values [-]."""
+    from validate.presets import load_preset
+    from vbisim.vehicle import build_vehicle, vehicle_modes
+
+    rows = []
+    for reading, preset in MASS_READINGS.items():
+        vehicle = build_vehicle(load_preset("vehicle", preset))
+        modes = vehicle_modes(vehicle)
+        freq = dict(zip(modes.labels, modes.damped_freq_hz, strict=True))
+        for label, dof in TABLE4_MOTIONS:
+            paper = TABLE4_PAPER["dump_8dof"].get(dof)
+            if paper is None or dof not in freq:
+                continue
+            rows.append(
+                {
+                    "reading": reading,
+                    "preset": preset,
+                    "gross_weight_kN": vehicle.gross_weight_N / 1e3,
+                    "motion": label,
+                    "paper_hz": paper,
+                    "eigen_hz": float(freq[dof]),
+                    "rel_error": abs(float(freq[dof]) - paper) / paper,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def mass_reading_markdown(frame: pd.DataFrame) -> str:
+    summary = frame.groupby("reading").agg(
+        weight=("gross_weight_kN", "first"), error=("rel_error", "mean")
+    )
+    body = frame[frame["motion"].str.startswith("body")].groupby("reading")["rel_error"].mean()
+    best = summary["error"].idxmin()
+    rows = [
+        [
+            r,
+            MASS_READINGS[r],
+            f"{summary.loc[r, 'weight']:.1f}",
+            f"{100 * body[r]:.1f} %",
+            f"{100 * summary.loc[r, 'error']:.1f} %",
+        ]
+        for r in summary.index
+    ]
+    return "\n".join(
+        [
+            "## The 8-DOF body mass: Table 2's 18 500 kg or the text's weight (17 500 kg)",
+            "",
+            "Eigen-analysis of each reading against Table 4's 8-DOF column (mean |relative"
+            " error|; the axle modes do not depend on the body mass, so they differ only"
+            " through the body modes).",
+            "",
+            markdown_table(["reading", "preset", "weight [kN]", "body modes", "all modes"], rows),
+            "",
+            f"Table 4 agrees better with the {best!r} reading. Table 3's 8-DOF cells under"
+            " the text's mass are not run by this case (they need 200 more simulations).",
+            "",
+        ]
+    )
+
+
 S51_CELLS = (
     ("7 DOF", "rigid surface", "S5.1.rms_mean_7dof_rigid_kN"),
     ("7 DOF", "bridge", "S5.1.rms_mean_7dof_bridge_kN"),
@@ -373,8 +439,12 @@ def write_tables(catalogue, table, card, out_dir: Path) -> tuple[list[Path], dic
         metrics[f"reading.table3_dif.{name}"] = score
     f4 = table4(table)
     f4.to_csv(out_dir / "table4.csv", index=False)
-    (out_dir / "table4.md").write_text(table4_markdown(f4))
-    files += [out_dir / "table4.csv", out_dir / "table4.md"]
+    masses = mass_reading_table()
+    masses.to_csv(out_dir / "table4_mass_readings.csv", index=False)
+    (out_dir / "table4.md").write_text(table4_markdown(f4) + "\n" + mass_reading_markdown(masses))
+    files += [out_dir / "table4.csv", out_dir / "table4.md", out_dir / "table4_mass_readings.csv"]
+    for reading, error in masses.groupby("reading")["rel_error"].mean().items():
+        metrics[f"reading.8dof_mass.{reading}.table4_mean_rel_error"] = float(error)
     s51 = section51(catalogue, table)
     s51.to_csv(out_dir / "section5_1.csv", index=False)
     (out_dir / "section5_1.md").write_text(section51_markdown(s51))
