@@ -159,15 +159,32 @@ def _table3_section(t3: pd.DataFrame) -> list[str]:
         ),
         "",
         f"**Reading of the DIF row.** Reading A scores {scores['A']:.3f}, reading B "
-        f"{scores['B']:.3f} (mean over the six DIF cells, tolerance 0.03): the simulation "
-        f"supports reading {best}"
+        f"{scores['B']:.3f} (mean over the six DIF cells, tolerance 0.03). "
         + (
-            ", but every DIF cell is far off under both, so the support is weak."
-            if max(scores.values()) < 0.5
-            else "."
-        ),
+            "The scores are equal: the simulation cannot tell the readings apart."
+            if scores["A"] == scores["B"]
+            else f"The simulation leans to reading {best}"
+            + (
+                ", but every DIF cell is far off under both, so the support is weak."
+                if max(scores.values()) < 0.5
+                else "."
+            )
+        )
+        + " The two readings differ by at most 0.016 per cell, inside the items' tolerance,"
+        " so even a simulation that matched one of them exactly would score both alike; the"
+        " rest of the paper does not decide between them either (both satisfy every stated"
+        " inequality).",
         "",
+        *_mass_reading_lines(),
     ]
+
+
+def _mass_reading_lines() -> list[str]:
+    """The 8-DOF body-mass reading against Table 4 (a model property: no run needed)."""
+    from validate.cases.parametric.tables import mass_reading_markdown, mass_reading_table
+
+    text = mass_reading_markdown(mass_reading_table())
+    return ["#" + line if line.startswith("## ") else line for line in text.splitlines()] + [""]
 
 
 def _table4_section(t4: pd.DataFrame) -> list[str]:

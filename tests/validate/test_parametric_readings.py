@@ -19,18 +19,28 @@ def test_the_text_mass_reading_reproduces_the_texts_weight():
     assert (frame["rel_error"] >= 0).all()
 
 
-def test_dif_readings_score_the_reading_the_values_follow():
-    """A simulation that reproduced reading B exactly scores 1 under B and less under A."""
+def test_dif_readings_differ_by_less_than_the_items_tolerance():
+    """The two readings of Table 3's DIF row differ by at most 0.016 per cell, inside the
+    items' 0.03 tolerance: a simulation that reproduced either exactly scores 1 under both,
+    and the table says the readings cannot be told apart; one 0.05 off one reading's 7-DOF
+    cell (and on the other side of the other's) separates them."""
     stems = ["scr", "uer", "7dof", "8dof", "short", "medium"]
-    frame = pd.DataFrame(
-        {
-            "quantity": ["mean DIF"] * 6,
-            "ours_mean": [DIF_READINGS["B"][s] for s in stems],
-            "paper_reading_A": [DIF_READINGS["A"][s] for s in stems],
-            "paper_reading_B": [DIF_READINGS["B"][s] for s in stems],
-        }
-    )
-    scores = dif_reading_scores(frame)
-    assert scores["B"] == 1.0 and scores["A"] < 1.0
-    # the readings differ only in the four vehicle and span cells, not the road pair
-    assert all(DIF_READINGS["A"][s] == DIF_READINGS["B"][s] for s in ("scr", "uer"))
+
+    def frame(values):
+        return pd.DataFrame(
+            {
+                "quantity": ["mean DIF"] * 6,
+                "ours_mean": values,
+                "paper_reading_A": [DIF_READINGS["A"][s] for s in stems],
+                "paper_reading_B": [DIF_READINGS["B"][s] for s in stems],
+            }
+        )
+
+    gaps = [abs(DIF_READINGS["A"][s] - DIF_READINGS["B"][s]) for s in stems]
+    assert max(gaps) == pytest.approx(0.016) and min(gaps) == 0.0
+    exact_b = dif_reading_scores(frame([DIF_READINGS["B"][s] for s in stems]))
+    assert exact_b == {"A": 1.0, "B": 1.0}
+    values = [DIF_READINGS["B"][s] for s in stems]
+    values[2] = DIF_READINGS["B"]["7dof"] - 0.05  # 1.086: 0.05 below B, 0.064 below A
+    split = dif_reading_scores(frame(values))
+    assert split["B"] > split["A"]

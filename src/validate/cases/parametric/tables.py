@@ -203,6 +203,8 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
             [[name, f"{score:.3f}"] for name, score in readings.items()],
         ),
         "",
+        "The readings differ by at most 0.016 per cell, inside the items' 0.03 tolerance, so"
+        " the scores separate them only where the simulation is already off. "
         f"The simulation agrees better with reading {best}"
         + (
             " (the scores are equal: the simulation cannot tell them apart)."
