@@ -175,7 +175,87 @@ def _table3_section(t3: pd.DataFrame) -> list[str]:
         " rest of the paper does not decide between them either (both satisfy every stated"
         " inequality).",
         "",
+        *_unit_reading_lines(t3),
         *_mass_reading_lines(),
+    ]
+
+
+#: A tonne-force in kN (the other reading of Table 3's and Section 5.1's RMS unit).
+TONNE_FORCE_KN = 9.80665
+
+
+def _unit_reading_lines(t3: pd.DataFrame) -> list[str]:
+    """Table 3's RMS in kN (as printed) or in tonne-force: what each reading implies.
+
+    The model is linear in the roughness amplitude (linear vehicle, bridge and contact; no
+    lift-off in the kN runs), so a road level calibrated to RMS values 9.807 times larger is
+    9.807^2 times the kN level, every RMS and dynamic load coefficient scales by 9.807 exactly,
+    and a DIF's dynamic increment by about 9.807 (a ratio of maxima, so not exactly)."""
+    from validate.presets import load_preset
+    from vbisim.road.roughness import iso8608_class
+    from vbisim.vehicle import build_vehicle
+
+    statics = []
+    for preset in ("tno_7dof", "dump_8dof"):
+        v = build_vehicle(load_preset("vehicle", preset))
+        statics += [p for w, p in zip(v.wheel_ids, v.static_load_N, strict=True) if w[0] == "R"]
+    rear_static_kN = float(sum(statics) / len(statics)) / 1e3
+
+    def cell(column, quantity):
+        row = t3[(t3["column"] == column) & (t3["quantity"] == quantity)].iloc[0]
+        return float(row["ours_mean"])
+
+    rows = []
+    expected = {"SCR": "A", "UER": "B"}  # the catalogue's reading of 'very smooth or smooth'
+    for reading, factor in (("kN (as printed)", 1.0), ("tonne-force", TONNE_FORCE_KN)):
+        for road, key in (("SCR", "scr"), ("UER", "uer")):
+            gd = float(load_preset("road", key)["gd_n0_m3"]) * factor**2
+            rms = cell(road, "rear axle: mean RMS [kN]") * factor
+            dif = 1.0 + (cell(road, "mean DIF") - 1.0) * factor
+            paper_dif = float(
+                t3[(t3["column"] == road) & (t3["quantity"] == "mean DIF")]["paper"].iloc[0]
+            )
+            rows.append(
+                [
+                    reading,
+                    road,
+                    f"{gd:.3g}",
+                    iso8608_class(gd)
+                    + (" (as read)" if iso8608_class(gd) == expected[road] else ""),
+                    f"{100 * rms / rear_static_kN:.1f} %",
+                    f"{dif:.3f}" + (" (about)" if factor != 1.0 else ""),
+                    f"{paper_dif:g}",
+                ]
+            )
+    return [
+        "### The unit of the RMS values: kN as printed, or tonne-force",
+        "",
+        "Both readings calibrate the stand-in roads to the same Table 3 cells; the tonne-force"
+        " reading needs roads 96 times rougher. Rear-axle dynamic load coefficient = mean RMS /"
+        f" mean static rear-wheel load of the two trucks ({rear_static_kN:.1f} kN).",
+        "",
+        markdown_table(
+            [
+                "reading",
+                "road",
+                "Gd(n0) [m^3]",
+                "ISO 8608 class",
+                "rear DLC",
+                "mean DIF",
+                "paper's DIF",
+            ],
+            rows,
+        ),
+        "",
+        "Section 3 calls the profiles 'very smooth or smooth' with UER the worse: read as class"
+        " A and B, only the tonne-force reading agrees. Table 3's mean DIFs lie between the two"
+        " readings (kN: too small, tonne-force: too large), and the tonne-force reading's"
+        " dynamic load coefficients are high for a smooth road. The evidence is split; the"
+        " kN reading is kept (it is what the paper prints), and the parametric case has not"
+        " been run under the other: its figures above follow from the model's linearity, which"
+        " a rear DLC near 30 % strains (some wheels would come close to lift-off, where the"
+        " linear contact no longer holds).",
+        "",
     ]
 
 
