@@ -80,10 +80,12 @@ def test_config_only_commands_do_not_import_the_heavy_stack(tmp_path, args, code
 
 
 def test_the_probe_sees_heavy_imports_when_a_run_needs_them(tmp_path):
-    """Control: a refusal that needs the models (a time step too coarse for the truck's axle
-    modes is found from its eigenvalues) does import numpy/scipy, and the probe reports it."""
-    proc, modules = imported_by(tmp_path, "solver.dt_s=0.01", "tracking=off")
+    """Control: a refusal that needs the models (wheels off the deck are found from the
+    bridge model) does import numpy/scipy, and the probe reports it."""
+    proc, modules = imported_by(
+        tmp_path, "bridge=umeda_steel_40m", "scenario.lateral_offset_m=4", "tracking=off"
+    )
     assert proc.returncode == 2, proc.stderr
-    assert "solver.dt_s" in proc.stderr
+    assert "scenario.lateral_offset_m" in proc.stderr
     assert "numpy" in modules
     assert "mlflow" not in modules and "matplotlib" not in modules

@@ -250,10 +250,12 @@ def test_dominant_frequency_band_edges_and_slow_signals():
     x = sine(1.0, 2.2) + sine(4.0, 7.5, phase=0.9)
     # fmax below the stronger peak: the weaker one is the answer
     assert abs(signals.dominant_frequency(x, FS, fmax_hz=5.0) - 2.2) <= 1.0 / T
-    # fmax exactly at the peak's grid frequency keeps it (the band is closed above)
+    # fmax exactly at the PSD grid's peak keeps that peak (the band is closed above): the
+    # refined frequency (0.01 Hz grid) stays within the band and finds the 7.5 Hz sine
     spec = signals.psd(x, FS)
     peak = spec.freq_hz[np.argmax(spec.psd)]
-    assert signals.dominant_frequency(x, FS, fmax_hz=peak) == peak
+    found = signals.dominant_frequency(x, FS, fmax_hz=peak)
+    assert found <= peak and abs(found - 7.5) <= 0.01
     # 1.2 periods in the record: the peak is the sine's, never the excluded 0 Hz bin
     slow = sine(1.0, 0.12)
     assert signals.dominant_frequency(slow, FS) > 0.0

@@ -270,7 +270,7 @@ def test_child_run_finished_with_params_metrics_tags(tracker, parent):
     assert tags["mlflow.parentRunId"] == parent
     assert tags["mlflow.runName"] == "speed 75.68"
     assert (tags["case"], tags["suite"], tags["gate"]) == ("tno", "tno", "pass")
-    assert tags["git_commit"] == tracking.git_commit(tracker.root)
+    assert tags["git_commit"] == tracking.source_commit(tracker.root)  # the running code's commit
     assert [c.info.run_id for c in tracker.children(parent)] == [child]
 
 

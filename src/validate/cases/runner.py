@@ -178,13 +178,38 @@ def simulate_entry(cfg: Mapping, entry: str, keep_result: bool) -> dict:
     return meta
 
 
-def _worker_init() -> None:
-    """Workers leave Ctrl-C to the parent (which ends them) and use one BLAS thread."""
+def _worker_init(parent_pid: int | None = None) -> None:
+    """Workers leave Ctrl-C to the parent (which ends them), use one BLAS thread, and exit
+    when the parent is gone (a SIGKILLed parent cannot end them: without this they would
+    wait on the task queue for ever, holding its terminal and pipes)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     with contextlib.suppress(Exception):
         from threadpoolctl import threadpool_limits
 
         threadpool_limits(1)
+    if parent_pid:
+        import threading
+
+        def watch() -> None:
+            while _alive(parent_pid):
+                time.sleep(0.5)
+            os._exit(1)
+
+        threading.Thread(target=watch, name="vbisim-parent-watch", daemon=True).start()
+
+
+def _alive(pid: int) -> bool:
+    """True while process ``pid`` exists and is not a zombie (a killed parent stays a zombie
+    until its own parent reaps it, which may wait for these workers' pipes to close)."""
+    try:
+        os.kill(pid, 0)
+    except (ProcessLookupError, PermissionError):
+        return False
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return True  # no /proc (not Linux): existence is all we can tell
+    return stat.rsplit(")", 1)[-1].split()[0] != "Z"
 
 
 def available_cores() -> int:
@@ -370,7 +395,12 @@ def _pool(n_workers: int):
     ctx.set_forkserver_preload(["validate.run", "validate.cases.runner"])
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
-    return ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_worker_init)
+    return ProcessPoolExecutor(
+        max_workers=n_workers,
+        mp_context=ctx,
+        initializer=_worker_init,
+        initargs=(os.getpid(),),
+    )
 
 
 def _terminate(executor) -> None:
