@@ -46,9 +46,12 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
     # so that the two imports run side by side; it opens no run until the input is checked.
     tracker = None
     if tracking_glue.enabled(cfg):
+        from validate import tracking
         from validate.tracking_worker import BackgroundTracker
 
-        tracker = BackgroundTracker((cfg.get("tracking") or {}).get("uri"))
+        uri = (cfg.get("tracking") or {}).get("uri")
+        tracking.resolve_store(uri)  # a malformed tracking.uri is refused here, before any work
+        tracker = BackgroundTracker(uri)
     try:
         return _run_case(cfg, out_dir, tracker)
     except BaseException as exc:
