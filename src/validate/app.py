@@ -41,9 +41,16 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     drawn after the metrics are logged, and added to the same run.
     """
     from validate import tracking_glue
-    from validate.run import draw_run_plots, simulate_config
 
-    out = simulate_config(cfg, out_dir, make_plots=False)
+    background = tracking_glue.start_background(cfg)  # MLflow's import beside ours
+    try:
+        from validate.run import draw_run_plots, simulate_config
+
+        out = simulate_config(cfg, out_dir, make_plots=False)
+    except BaseException:
+        if background is not None:
+            background.finish("FAILED")  # no run was opened: this only stops the worker
+        raise
     log.info("run directory %s (%.2f s)", out.run_dir, out.seconds)
     for wid in out.result.wheel_ids:
         log.info(
@@ -57,7 +64,10 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
         plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
     tracking_glue.log_single(
-        cfg, out, draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None
+        cfg,
+        out,
+        draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None,
+        background=background,
     )
 
 

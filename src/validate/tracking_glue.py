@@ -39,20 +39,48 @@ def case_tags(cfg: Mapping, gate=None, models=None) -> dict:
     return tags
 
 
-def log_single(cfg: Mapping, out, draw_plots=None) -> str | None:
+def start_background(cfg: Mapping):
+    """A :class:`~validate.tracking_worker.BackgroundTracker` for a single run outside a
+    multirun (its worker imports MLflow while the app imports the simulation), else None.
+    A multirun job logs in its own process: its (loky) worker imports MLflow once for all
+    its jobs."""
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    multirun = HydraConfig.initialized() and HydraConfig.get().mode == RunMode.MULTIRUN
+    if not enabled(cfg) or multirun:
+        return None
+    from validate.tracking_worker import BackgroundTracker
+
+    uri = (cfg.get("tracking") or {}).get("uri")
+    tracking.resolve_store(uri)  # a malformed tracking.uri is refused before any work
+    return BackgroundTracker(uri)
+
+
+def log_single(cfg: Mapping, out, draw_plots=None, background=None) -> str | None:
     """Log one simulation: a child of the sweep's parent in a multirun, else a run of its own.
 
     ``draw_plots`` (optional) draws the run's plots and returns their files: it is called
     after the params and metrics are logged (with tracking off, right away), and the plots
-    are added to the same run.
+    are added to the same run. ``background`` (from :func:`start_background`) does the
+    logging in its worker process: params and metrics are queued before the plots are drawn.
     """
     if not enabled(cfg):
         if draw_plots is not None:
             draw_plots()
         return None
-    tracker = tracker_for(cfg)
     name = simulation_name(cfg)
     parent = tracking.multirun_parent_id()
+    if background is not None and not parent:
+        background.start_parent(tracking.experiment_name(cfg), name, case_tags(cfg), cfg)
+        background.log_parent(out.summary, list(out.artifacts), base_dir=out.run_dir)
+        try:
+            plot_files = draw_plots() if draw_plots is not None else []
+        except BaseException as exc:
+            background.finish(tracking.status_for(exc))
+            raise
+        return background.finish("FINISHED", artifacts=plot_files, base_dir=out.run_dir)
+    tracker = tracker_for(cfg)
     data_files = list(out.artifacts)
     if parent:
         run_id = tracker.start_child(parent, name, params=cfg, tags=case_tags(cfg))

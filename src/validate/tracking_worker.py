@@ -1,4 +1,5 @@
-"""A case's MLflow logging in a second process, off the simulations' critical path.
+"""MLflow logging in a second process, off the simulations' critical path (a case, and a
+single run outside a multirun).
 
 Importing MLflow takes 2-3 s and each child run costs a few SQLite transactions; a case logs
 one child per simulation. :class:`BackgroundTracker` starts one worker process (``spawn``:
@@ -21,6 +22,7 @@ this process, one after the other, as before.
 
 from __future__ import annotations
 
+import atexit
 import multiprocessing
 import os
 import queue
@@ -59,6 +61,13 @@ class _Session:
         try:
             if op == "start_parent":
                 self.parent_id = self.tracker.start_parent(**kwargs)
+            elif op == "log_parent":
+                self.tracker.log_metrics(self.parent_id, kwargs.get("metrics") or {})
+                paths = [Path(p) for p in kwargs.get("artifacts", ())]
+                base = kwargs.get("base_dir")
+                self.tracker.log_artifacts(
+                    self.parent_id, paths, base_dir=Path(base) if base else None
+                )
             elif op == "log_child":
                 kwargs["artifacts"] = [Path(p) for p in kwargs.get("artifacts", ())]
                 self.tracker.log_child(self.parent_id, **kwargs)
@@ -155,6 +164,9 @@ class BackgroundTracker:
                     daemon=False,
                 )
                 self._process.start()
+                # Never exit with the worker waiting for messages (multiprocessing would join
+                # it forever): an unfinished tracker ends its parent FAILED at exit.
+                atexit.register(self._finish_at_exit)
             except (OSError, AssertionError, ValueError, RuntimeError):
                 self._process = None  # e.g. a daemonic parent may not have children
         if self._process is None:
@@ -184,6 +196,20 @@ class BackgroundTracker:
             run_name=run_name,
             tags=dict(tags or {}),
             params=params,
+        )
+
+    def log_parent(
+        self,
+        metrics: Mapping | None = None,
+        artifacts: Sequence[Path] = (),
+        base_dir: Path | None = None,
+    ) -> None:
+        """Queue metrics and artifacts for the parent run itself (a single simulation)."""
+        self._send(
+            "log_parent",
+            metrics=dict(metrics or {}),
+            artifacts=_paths(artifacts),
+            base_dir=str(base_dir) if base_dir is not None else None,
         )
 
     def log_child(
@@ -223,6 +249,7 @@ class BackgroundTracker:
         if self._finished:
             return self.parent_id
         self._finished = True
+        atexit.unregister(self._finish_at_exit)
         if not self._started:
             if self._process is not None:
                 self._process.terminate()
@@ -243,6 +270,12 @@ class BackgroundTracker:
         if error:
             raise TrackingError(f"MLflow tracking failed: {error}")
         return self.parent_id
+
+    def _finish_at_exit(self) -> None:
+        try:
+            self.finish("FAILED")
+        except Exception as exc:  # noqa: BLE001 - nothing can be raised at interpreter exit
+            print(f"warning: {exc}", file=sys.stderr)
 
     def _wait(self) -> tuple[str | None, str | None]:
         reply: tuple = ("error", None, "the tracking worker ended without a reply")
