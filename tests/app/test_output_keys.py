@@ -56,3 +56,24 @@ def test_float32_timeseries_keeps_the_columns_and_the_axes_in_float64(project):
         np.testing.assert_allclose(narrow[col], full[col], rtol=0, atol=1e-6 * scale)
     size = {k: (v[1] / "timeseries.parquet").stat().st_size for k, v in runs.items()}
     assert size["float32"] < 0.75 * size["float64"]
+
+
+def test_a_tracked_single_run_lands_finished_with_metrics_then_plots(project):
+    """A single run logs through the tracking worker: one FINISHED run holding the params,
+    the metrics, the run directory's files and the plots drawn after the metrics."""
+    from app_helpers import store_runs
+
+    out = project / "tracked"
+    proc = run_validate(project, *RUN[:-1], f"hydra.run.dir={out}")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    (run,) = store_runs(project)
+    assert run.info.status == "FINISHED"
+    assert run.data.params["speed_kmh"] == "60.0"
+    assert "rms_kN.FL" in run.data.metrics and "domfreq_hz.FL" in run.data.metrics
+    from mlflow import MlflowClient
+
+    client = MlflowClient(f"sqlite:///{project / 'mlruns' / 'mlflow.db'}")
+    top = {a.path for a in client.list_artifacts(run.info.run_id)}
+    assert {"timeseries.parquet", "summary.json", "config_resolved.yaml", "plots"} <= top
+    plots = {a.path for a in client.list_artifacts(run.info.run_id, "plots")}
+    assert plots == {"plots/wheel_loads.png", "plots/wheel_load_psd.png"}
