@@ -13,8 +13,9 @@ The order of work is unchanged: every run directory is complete before its child
 so a tracking failure loses no result. A failure in the worker stops its logging, ends the
 parent FAILED, and :meth:`~BackgroundTracker.finish` raises :class:`TrackingError` with the
 worker's message after the case's files are written. The worker ignores SIGINT (the app
-decides and sends KILLED); if the app dies without a word, the worker notices that its
-parent process is gone and ends the parent run FAILED, so no run of the case stays RUNNING.
+decides and sends KILLED) and ends the parent KILLED on SIGTERM; if the app dies without a
+word, the worker notices that its parent process is gone and ends the parent run FAILED, so
+no run of the case stays RUNNING.
 
 Where a worker cannot be started (e.g. inside a daemonic process), the same calls run in
 this process, one after the other, as before.
@@ -110,11 +111,24 @@ class _Session:
 def _worker(tracking_uri: str | None, inbox, outbox, app_pid: int) -> None:
     """Worker process: apply the app's messages in order until ``finish``."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _terminated)
     try:
         session = _Session(tracking_uri)
     except Exception as exc:  # noqa: BLE001 - reported to the app at finish
         outbox.put(("error", None, f"{type(exc).__name__}: {exc}"))
         return
+    try:
+        _serve(session, inbox, outbox, app_pid)
+    except SystemExit:  # SIGTERM: end the parent KILLED rather than leave it RUNNING
+        session.close("KILLED")
+        raise
+
+
+def _terminated(signum, frame) -> None:
+    raise SystemExit(128 + signum)
+
+
+def _serve(session: _Session, inbox, outbox, app_pid: int) -> None:
     while True:
         try:
             op, kwargs = inbox.get(timeout=1.0)
