@@ -1,0 +1,119 @@
+"""A multirun sweep through Hydra's submitit launcher (issue 10, "Scale out on existing engines").
+
+``hydra/launcher=submitit_local`` is the Hydra-maintained launcher's local executor: each job
+is pickled by submitit and run in a process of its own, exactly as ``submitit_slurm`` runs it
+on a cluster node, so the app's sweep callback must work across processes (the parent run is
+opened in the launching process and found by every job through the shared sweep directory).
+
+The same two jobs run through the basic launcher into another store; the children's metrics
+must agree, so the launcher changes where a simulation runs and nothing else.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip(
+    "hydra_plugins.hydra_submitit_launcher",
+    reason="hydra-submitit-launcher is not installed (pip install '.[test]')",
+)
+
+SPEEDS_KMH = (40.0, 60.0)
+JOBS = ("speed_kmh=40,60", "road=iso8608", "road.seed=1")
+
+
+def start(root: Path, name: str, *launcher: str) -> tuple[subprocess.Popen, Path]:
+    """Start ``python -m validate -m <JOBS> tracking.uri=sqlite:////root/name/mlflow.db``."""
+    db = root / name / "mlflow.db"
+    env = {**os.environ, "VBISIM_ROOT": str(root)}
+    env.pop("HYDRA_FULL_ERROR", None)
+    proc = subprocess.Popen(
+        [
+            sys.executable, "-m", "validate", "-m", *launcher, *JOBS,
+            f"tracking.uri=sqlite:///{db}",
+            f"hydra.sweep.dir={root / name / 'sweep'}",
+        ],
+        cwd=root,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )  # fmt: skip
+    return proc, db
+
+
+def finish(proc: subprocess.Popen, timeout: float = 600.0) -> subprocess.CompletedProcess:
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    return subprocess.CompletedProcess(proc.args, proc.returncode, out, err)
+
+
+def sweep_runs(db: Path):
+    """(parents, children) of every experiment in the SQLite store ``db``."""
+    from mlflow import MlflowClient
+
+    client = MlflowClient(f"sqlite:///{db}")
+    runs = []
+    for experiment in client.search_experiments():
+        runs += client.search_runs([experiment.experiment_id], max_results=1000)
+    parents = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
+    children = [r for r in runs if "mlflow.parentRunId" in r.data.tags]
+    return parents, children
+
+
+def by_speed(children) -> dict[float, object]:
+    return {float(c.data.params["speed_kmh"]): c for c in children}
+
+
+def test_submitit_local_sweep_matches_the_basic_launcher(tmp_path):
+    # Both sweeps at once: the submitit one takes longer (job processes start cold).
+    submitit_proc, submitit_db = start(tmp_path, "submitit", "hydra/launcher=submitit_local")
+    basic_proc, basic_db = start(tmp_path, "basic")
+    submitit_done, basic_done = finish(submitit_proc), finish(basic_proc)
+    assert submitit_done.returncode == 0, submitit_done.stderr[-3000:]
+    assert basic_done.returncode == 0, basic_done.stderr[-3000:]
+
+    parents, children = sweep_runs(submitit_db)
+    assert len(parents) == 1, [p.info.run_name for p in parents]
+    parent = parents[0]
+    assert parent.info.status == "FINISHED"
+    assert parent.data.tags["launcher"] == "LocalLauncher"  # submitit's local executor
+    assert sorted(c.info.status for c in children) == ["FINISHED"] * len(SPEEDS_KMH)
+    assert {c.data.tags["mlflow.parentRunId"] for c in children} == {parent.info.run_id}
+    assert sorted(by_speed(children)) == sorted(SPEEDS_KMH)
+    assert parent.data.metrics["sweep.children_finished"] == len(SPEEDS_KMH)
+    assert parent.data.metrics["sweep.jobs_failed"] == 0
+
+    # Each job ran in a process of its own that submitit started, not in the launcher.
+    job_pids = {c.data.tags["pid"] for c in children}
+    assert len(job_pids) == len(SPEEDS_KMH) and parent.data.tags["pid"] not in job_pids
+    # Its stderr (the callback's progress line) went to submitit's log of that job.
+    submitit_dir = tmp_path / "submitit" / "sweep" / ".submitit"
+    assert len(list(submitit_dir.glob("*/*_result.pkl"))) == len(SPEEDS_KMH)
+    progress = [log.read_text() for log in submitit_dir.glob("*/*_log.err")]
+    assert len(progress) == len(SPEEDS_KMH) and all(" done in " in text for text in progress)
+
+    basic_parents, basic_children = sweep_runs(basic_db)
+    assert [p.info.status for p in basic_parents] == ["FINISHED"]
+    assert basic_parents[0].data.tags["launcher"] == "BasicLauncher"
+    assert sorted(c.info.status for c in basic_children) == ["FINISHED"] * len(SPEEDS_KMH)
+    submitted, basic = by_speed(children), by_speed(basic_children)
+    assert sorted(basic) == sorted(submitted)
+    for speed in SPEEDS_KMH:
+        ours, theirs = submitted[speed].data.metrics, basic[speed].data.metrics
+        assert ours["rms_kN.FL"] > 0
+        # Same code, same inputs, another process: the same numbers, bit for bit.
+        rms = sorted(k for k in theirs if k.startswith(("rms_kN.", "static_kN.")))
+        assert rms and {k: ours.get(k) for k in rms} == {k: theirs[k] for k in rms}
+    assert parent.data.metrics["mean.rms_kN.FL"] == pytest.approx(
+        basic_parents[0].data.metrics["mean.rms_kN.FL"], rel=1e-12
+    )
