@@ -6,7 +6,8 @@ on a cluster node, so the app's sweep callback must work across processes (the p
 opened in the launching process and found by every job through the shared sweep directory).
 
 The same two jobs run through the basic launcher into another store; the children's metrics
-must agree, so the launcher changes where a simulation runs and nothing else.
+must agree, so the launcher changes where a simulation runs and nothing else. A whole case
+(``+case=tno``) submitted as one job gives the same scorecard as the case run directly.
 """
 
 from __future__ import annotations
@@ -27,16 +28,19 @@ SPEEDS_KMH = (40.0, 60.0)
 JOBS = ("speed_kmh=40,60", "road=iso8608", "road.seed=1")
 
 
-def start(root: Path, name: str, *launcher: str) -> tuple[subprocess.Popen, Path]:
-    """Start ``python -m validate -m <JOBS> tracking.uri=sqlite:////root/name/mlflow.db``."""
+def start(
+    root: Path, name: str, *launcher: str, args: tuple[str, ...] = ("-m", *JOBS)
+) -> tuple[subprocess.Popen, Path]:
+    """Start ``python -m validate <args> tracking.uri=sqlite:////root/name/mlflow.db``."""
     db = root / name / "mlflow.db"
     env = {**os.environ, "VBISIM_ROOT": str(root)}
     env.pop("HYDRA_FULL_ERROR", None)
     proc = subprocess.Popen(
         [
-            sys.executable, "-m", "validate", "-m", *launcher, *JOBS,
+            sys.executable, "-m", "validate", *args, *launcher,
             f"tracking.uri=sqlite:///{db}",
             f"hydra.sweep.dir={root / name / 'sweep'}",
+            f"hydra.run.dir={root / name / 'run'}",
         ],
         cwd=root,
         env=env,
@@ -117,3 +121,44 @@ def test_submitit_local_sweep_matches_the_basic_launcher(tmp_path):
     assert parent.data.metrics["mean.rms_kN.FL"] == pytest.approx(
         basic_parents[0].data.metrics["mean.rms_kN.FL"], rel=1e-12
     )
+
+
+def test_case_through_submitit_local_gives_the_default_scorecard(tmp_path):
+    """``-m hydra/launcher=submitit_local +case=tno``: the case runs inside one submitit job."""
+    case = ("+case=tno", "case.seeds=[1,2]", "output.plots=false")
+    submitted_proc, submitted_db = start(
+        tmp_path,
+        "submitit",
+        "hydra/launcher=submitit_local",
+        f"case.cache_dir={tmp_path / 'cache_submitit'}",  # no reuse of the other's results
+        args=("-m", *case),
+    )
+    direct_proc, direct_db = start(
+        tmp_path, "direct", f"case.cache_dir={tmp_path / 'cache_direct'}", args=case
+    )
+    submitted_done, direct_done = finish(submitted_proc), finish(direct_proc)
+    assert submitted_done.returncode == 0, submitted_done.stderr[-3000:]
+    assert direct_done.returncode == 0, direct_done.stderr[-3000:]
+
+    submitted_card = tmp_path / "submitit" / "sweep" / "0" / "scorecard.csv"
+    direct_card = tmp_path / "direct" / "run" / "scorecard.csv"
+    assert submitted_card.read_text() == direct_card.read_text()
+    assert list((tmp_path / "submitit" / "sweep" / ".submitit").glob("*/*_result.pkl"))
+
+    def case_runs(db: Path):
+        parents, children = sweep_runs(db)
+        # (in a multirun the sweep has a parent of its own, tagged with its sweep_dir)
+        case_parent = [p for p in parents if "sweep_dir" not in p.data.tags]
+        assert len(case_parent) == 1, [p.info.run_name for p in parents]
+        mine = [
+            c for c in children if c.data.tags["mlflow.parentRunId"] == case_parent[0].info.run_id
+        ]
+        return case_parent[0], mine
+
+    submitted_parent, submitted_children = case_runs(submitted_db)
+    direct_parent, direct_children = case_runs(direct_db)
+    assert submitted_parent.info.status == direct_parent.info.status == "FINISHED"
+    assert len(submitted_children) == len(direct_children) == 6  # 3 speeds x 2 seeds
+    assert {c.info.status for c in submitted_children} == {"FINISHED"}
+    assert submitted_parent.data.metrics["score.total"] == direct_parent.data.metrics["score.total"]
+    assert submitted_parent.data.tags["gate"] == direct_parent.data.tags["gate"]
