@@ -55,8 +55,13 @@ for value in "$port" "$pg_port"; do
 done
 case $command in start | stop | status) ;; *) usage ;; esac
 
-mkdir -p "$dir"
-dir=$(cd "$dir" && pwd -P)
+dir=$(realpath -m -- "$dir")
+if [ ! -d "$dir" ]; then
+    case $command in
+        stop) note "nothing to stop: no folder $dir"; exit 0 ;;
+        status) note "not running (no folder $dir)"; exit 1 ;;
+    esac
+fi
 pgdata=$dir/postgres
 socket_dir=$dir/run
 artifacts=$dir/artifacts
@@ -99,7 +104,11 @@ mlflow_pid() {
     [ -f "$pid_file" ] || return 1
     local pid
     pid=$(cat "$pid_file")
-    kill -0 "$pid" 2>/dev/null && echo "$pid"
+    # alive, and still the MLflow server (not another process that got the number later)
+    kill -0 "$pid" 2>/dev/null || return 1
+    local cmdline
+    cmdline=$(tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null) || return 1
+    [[ $cmdline == *"-m mlflow server"* ]] && echo "$pid"
 }
 pg_running() { [ -f "$pgdata/postmaster.pid" ] && as_pg "$pg_bin/pg_ctl" -D "$pgdata" status >/dev/null 2>&1; }
 saved() { sed -n "s/^$1=//p" "$state" 2>/dev/null; }
@@ -141,13 +150,14 @@ if pid=$(mlflow_pid); then
 fi
 "$python" -c "import mlflow, psycopg2" 2>/dev/null ||
     refuse "$python cannot import mlflow and psycopg2 (pip install '.[cluster]'; or set PYTHON)"
-mkdir -p "$artifacts" "$logs"
-
 # PostgreSQL reads its data folder as $pg_user: every folder above it must be searchable.
-if ! as_pg test -x "$dir"; then
+existing=$dir
+while [ ! -e "$existing" ]; do existing=$(dirname "$existing"); done
+if ! as_pg test -x "$existing"; then
     refuse "user $pg_user cannot reach $dir (a folder above it is not searchable by $pg_user);" \
         "choose a folder it can reach, e.g. under /srv or /var/tmp"
 fi
+mkdir -p "$artifacts" "$logs"
 
 if [ ! -f "$pgdata/PG_VERSION" ]; then
     note "creating the PostgreSQL cluster in $pgdata (user $pg_user)"
