@@ -162,3 +162,29 @@ def test_case_through_submitit_local_gives_the_default_scorecard(tmp_path):
     assert {c.info.status for c in submitted_children} == {"FINISHED"}
     assert submitted_parent.data.metrics["score.total"] == direct_parent.data.metrics["score.total"]
     assert submitted_parent.data.tags["gate"] == direct_parent.data.tags["gate"]
+
+
+@pytest.mark.slow
+def test_bad_job_in_a_submitit_job_fails_alone(tmp_path):
+    """One job refused while it runs (a malformed profile file) exits 2 with one line naming
+    the key and the file; the healthy job's child is kept, the parent is FAILED. Slow-marked
+    (about 25 s on a loaded box); the joblib counterpart is in test_sweeps.py."""
+    good, bad = tmp_path / "good.csv", tmp_path / "bad.csv"
+    good.write_text(
+        "x_m,left_m,right_m\n" + "".join(f"{x},0.001,0.0005\n" for x in range(-100, 101))
+    )
+    bad.write_text("x_m,left_m,right_m\n0,0,0\n1,0.001\n2,0,0\n")
+    proc, db = start(
+        tmp_path,
+        "submitit",
+        "hydra/launcher=submitit_local",
+        args=("-m", "road=file", f"road.path={good},{bad}"),
+    )
+    done = finish(proc)
+    assert done.returncode == 2, done.stderr[-3000:]
+    errors = [line for line in done.stderr.splitlines() if line.startswith("error:")]
+    assert len(errors) == 1 and "road.path" in errors[0] and "bad.csv line 3" in errors[0]
+    parents, children = sweep_runs(db)
+    assert [p.info.status for p in parents] == ["FAILED"]
+    assert [c.info.status for c in children] == ["FINISHED"]
+    assert children[0].data.params["road.path"] == str(good)
