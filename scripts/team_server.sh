@@ -206,7 +206,7 @@ fi
 backend="postgresql+psycopg2://mlflow@127.0.0.1:$pg_port/mlflow"
 note "starting mlflow server on $host:$port (backend $backend, artifacts $artifacts)"
 # The server's background job runner (MLflow's GenAI jobs) is not used by the app and
-# doubles the start-up time; export MLFLOW_SERVER_ENABLE_JOB_EXECUTION=true to keep it.
+# slows the start-up; export MLFLOW_SERVER_ENABLE_JOB_EXECUTION=true to keep it.
 # In a session of its own (so `stop` ends its workers with it), detached from this shell.
 PGPASSFILE=$pgpass MLFLOW_SERVER_ENABLE_JOB_EXECUTION=${MLFLOW_SERVER_ENABLE_JOB_EXECUTION:-false} \
     "$python" - "$logs/mlflow.log" "$pid_file" "$python" -m mlflow server \
