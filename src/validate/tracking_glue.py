@@ -75,7 +75,8 @@ def log_single(cfg: Mapping, out, draw_plots=None, background=None) -> str | Non
     name = simulation_name(cfg)
     parent = tracking.multirun_parent_id()
     if background is not None and not parent:
-        background.start_parent(tracking.experiment_name(cfg), name, case_tags(cfg), cfg)
+        tags = case_tags(cfg, models=out.models)
+        background.start_parent(tracking.experiment_name(cfg), name, tags, cfg)
         background.log_parent(out.summary, list(out.artifacts), base_dir=out.run_dir)
         try:
             plot_files = draw_plots() if draw_plots is not None else []
