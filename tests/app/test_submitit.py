@@ -78,6 +78,7 @@ def by_speed(children) -> dict[float, object]:
     return {float(c.data.params["speed_kmh"]): c for c in children}
 
 
+@pytest.mark.slow  # the case through submitit_local (same scorecard) stays in the default suite
 def test_submitit_local_sweep_matches_the_basic_launcher(tmp_path):
     # Both sweeps at once: the submitit one takes longer (job processes start cold).
     submitit_proc, submitit_db = start(tmp_path, "submitit", "hydra/launcher=submitit_local")

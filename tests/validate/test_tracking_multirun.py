@@ -198,6 +198,7 @@ def test_basic_launcher_sweep_has_one_parent_and_finished_children(toy):
     check_complete_sweep(toy, done, speeds)
 
 
+@pytest.mark.slow  # the joblib launcher end to end: also tests/app/test_cases.py (default)
 def test_joblib_sweep_over_four_speeds(fresh_toy):
     """Four jobs in loky worker processes land four FINISHED children under one parent.
 
