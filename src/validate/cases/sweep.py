@@ -166,14 +166,20 @@ class SweepResults:
 
     sims: list[Simulation]
     outputs: list  # RunOutput or validate.cases.runner.RunRecord (same fields)
+    _table: pd.DataFrame | None = field(default=None, repr=False, compare=False)
 
     @property
     def table(self) -> pd.DataFrame:
-        """One row per simulation: labels (variant, speed_kmh, seed) and summary metrics."""
-        rows = []
-        for sim, out in zip(self.sims, self.outputs, strict=True):
-            rows.append({"key": sim.key, **sim.labels, **out.summary, "seconds": out.seconds})
-        return pd.DataFrame(rows)
+        """One row per simulation: labels (variant, speed_kmh, seed) and summary metrics.
+
+        Built once (a parametric case's items read it hundreds of times); a copy is returned,
+        so a caller that changes it changes only its own."""
+        if self._table is None:
+            rows = []
+            for sim, out in zip(self.sims, self.outputs, strict=True):
+                rows.append({"key": sim.key, **sim.labels, **out.summary, "seconds": out.seconds})
+            self._table = pd.DataFrame(rows)
+        return self._table.copy(deep=False)
 
     def select(self, **labels) -> list[tuple[Simulation, RunOutput]]:
         """Simulations whose labels equal the given values (floats compared to 1e-9)."""
