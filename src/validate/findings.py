@@ -333,7 +333,9 @@ def _claim_numbers(row) -> str:
     if "a" in detail and "b" in detail:
         return f"a = {_fmt(detail['a'])}, b = {_fmt(detail['b'])}"
     if "statistic" in detail and "value" in detail:
-        return f"{detail['statistic']} {_fmt(detail['value'])} (n = {detail.get('n', '?')})"
+        n = detail.get("n")
+        n_text = f"{round(n):d}" if isinstance(n, int | float) else "?"
+        return f"{detail['statistic']} {_fmt(detail['value'])} (n = {n_text})"
     return str(row["simulated"])
 
 

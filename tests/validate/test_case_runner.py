@@ -248,3 +248,44 @@ def test_dask_executor_gives_the_same_summaries(tmp_path, small_sims):
     assert not any(o.reused for o in remote.outputs)
     for a, b in zip(local.outputs, remote.outputs, strict=True):
         assert json.dumps(a.summary, sort_keys=True) == json.dumps(b.summary, sort_keys=True)
+
+
+def test_a_case_through_dask_gives_the_default_scorecard(tmp_path):
+    """+case=tno with case.executor=dask on a local cluster: the scorecard of the default
+    runner, byte for byte (issue 10, "Scale out")."""
+    distributed = pytest.importorskip("distributed")
+    env = {**os.environ, "VBISIM_ROOT": str(tmp_path)}
+    env.pop("HYDRA_FULL_ERROR", None)
+    base = [sys.executable, "-m", "validate", "+case=tno", "case.seeds=[1,2]", "tracking=off"]
+    default = subprocess.run(
+        [*base, f"hydra.run.dir={tmp_path / 'local'}", f"case.cache_dir={tmp_path / 'c1'}"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert default.returncode == 0, default.stderr[-3000:]
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        dask = subprocess.run(
+            [
+                *base,
+                "case.executor=dask",
+                f"case.dask_address={cluster.scheduler_address}",
+                f"case.cache_dir={tmp_path / 'c2'}",
+                f"hydra.run.dir={tmp_path / 'dask'}",
+            ],
+            cwd=tmp_path,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=600,
+        )
+    assert dask.returncode == 0, dask.stderr[-3000:]
+    assert "on dask tcp://" in dask.stderr
+    for name in ("scorecard.csv", "scorecard.txt"):
+        a = (tmp_path / "local" / name).read_text().splitlines()[3:]
+        b = (tmp_path / "dask" / name).read_text().splitlines()[3:]
+        assert a == b, name
