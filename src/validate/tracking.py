@@ -612,15 +612,7 @@ class Tracker:
     ) -> str:
         """Open a child run of ``parent_id`` (tag ``mlflow.parentRunId``) with its params;
         return its id. The caller ends it with :meth:`finish`."""
-        if not parent_id:
-            raise ValueError(
-                "a child run needs the parent run id (Tracker.start_parent, Tracker.parent_run "
-                "or, in a multirun, multirun_parent_id())"
-            )
-        experiment_id = self._experiment_of(parent_id)
-        run_id = self._create(
-            experiment_id, run_name, {**(tags or {}), "mlflow.parentRunId": parent_id}
-        )
+        run_id = self._create_child(parent_id, run_name, tags)
         try:
             self.log_params(run_id, params or {})
         except BaseException as exc:
@@ -646,15 +638,7 @@ class Tracker:
         ``artifacts`` (see :meth:`log_artifacts`) and ends the run FINISHED. If anything raises
         the run ends FAILED (KILLED for KeyboardInterrupt) and the exception propagates.
         """
-        if not parent_id:
-            raise ValueError(
-                "log_child needs the parent run id (Tracker.start_parent, Tracker.parent_run "
-                "or, in a multirun, multirun_parent_id())"
-            )
-        experiment_id = self._experiment_of(parent_id)
-        run_id = self._create(
-            experiment_id, run_name, {**(tags or {}), "mlflow.parentRunId": parent_id}
-        )
+        run_id = self._create_child(parent_id, run_name, tags)
         try:
             self._log_params_and_metrics(run_id, params or {}, metrics or {})
             self.log_artifacts(run_id, artifacts, base_dir=base_dir)
@@ -893,6 +877,18 @@ class Tracker:
                 text, MAX_TAG_VALUE_LENGTH
             )
         return out
+
+    def _create_child(self, parent_id: str, run_name: str, tags: Mapping[str, Any] | None) -> str:
+        """A new child run of ``parent_id`` (tag ``mlflow.parentRunId``), in its experiment."""
+        if not parent_id:
+            raise ValueError(
+                "a child run needs the parent run id (Tracker.start_parent, Tracker.parent_run "
+                "or, in a multirun, multirun_parent_id())"
+            )
+        experiment_id = self._experiment_of(parent_id)
+        return self._create(
+            experiment_id, run_name, {**(tags or {}), "mlflow.parentRunId": parent_id}
+        )
 
     def _experiment_of(self, run_id: str) -> str:
         """The experiment id of a run (cached: a parent's children all ask for it)."""
