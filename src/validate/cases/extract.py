@@ -28,6 +28,7 @@ A case config maps item ids to extraction specs (``case.items``)::
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Mapping
 
 import numpy as np
@@ -65,11 +66,16 @@ def _channels(spec: Mapping, result) -> list[str]:
     return table[which]
 
 
+class NotInSweep(ValueError):
+    """The item asks for simulations this sweep does not have (e.g. a speed left out by
+    ``case.speeds_kmh``): reported as "no simulated value", not as an error."""
+
+
 def _runs(sweep: SweepResults, spec: Mapping):
     where = dict(spec.get("where") or {})
     picked = sweep.select(**where)
     if not picked:
-        raise ValueError(f"no simulation matches {where}")
+        raise NotInSweep(f"no simulation matches {where}")
     return picked
 
 
@@ -230,5 +236,9 @@ def simulated_values(sweep: SweepResults, items: Mapping[str, Mapping], extra=No
         source = spec.get("from")
         if source not in sources:
             raise ValueError(f"case.items.{item_id}.from must be one of {sorted(sources)}")
-        values[item_id] = sources[source](sweep, {**spec, "item_id": item_id})
+        try:
+            values[item_id] = sources[source](sweep, {**spec, "item_id": item_id})
+        except NotInSweep as exc:
+            print(f"warning: {item_id} not formed: {exc}", file=sys.stderr, flush=True)
+            values[item_id] = None
     return values

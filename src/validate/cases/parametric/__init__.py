@@ -13,6 +13,7 @@ Section 5.1 means beside the paper's (:mod:`.tables`), logs every correlation co
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -32,7 +33,10 @@ def sources(items) -> dict:
         try:
             return item_value(item, sweep.table, spec.get("quantity"), spec.get("where"))
         except QuantityError as exc:
-            raise ValueError(f"{item.id}: {exc}") from None
+            # The sweep cannot form it (e.g. a reduced case.speeds_kmh): the scorecard shows
+            # "no simulated value", the console says why; the item is not counted.
+            print(f"warning: {item.id} not formed: {exc}", file=sys.stderr, flush=True)
+            return None
 
     return {"catalogue": from_catalogue}
 

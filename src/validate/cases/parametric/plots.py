@@ -27,296 +27,49 @@ canvas without pyplot, so no global figure state is left behind.
 
 from __future__ import annotations
 
-import re
-import textwrap
-from collections.abc import Callable, Mapping, Sequence
-from functools import lru_cache
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from vbisim.signals import pearson
-from vbisim.spectral import HOP_BAND_HZ, read_psds
-
-#: Label columns :func:`study_plots` needs in the table.
-LABEL_COLUMNS = ("key", "speed_kmh", "seed", "vehicle", "road", "surface", "span", "run_m")
-#: Keys of a row that pair a bridge run with its rigid-surface twin (same road realisation).
-PAIR_KEYS = ("vehicle", "road", "span", "speed_kmh", "seed")
-#: Upper frequency of the PSD plots [Hz] (the paper's Figs. 24-29 show 0-25 Hz).
-PSD_FMAX_HZ = 25.0
-#: Decades of a PSD shown below its highest plotted value.
-PSD_DECADES = 6.0
-#: Speeds of the paper's PSD figures [km/h] and the figure numbers per road for the 7 DOF.
-PSD_SPEEDS_KMH = (30.0, 50.0, 70.0)
-PSD_FIGURES = {
-    ("scr", 30.0): 24,
-    ("uer", 30.0): 25,
-    ("scr", 50.0): 26,
-    ("uer", 50.0): 27,
-    ("scr", 70.0): 28,
-    ("uer", 70.0): 29,
-}
-SPEED_FIGURES = {
-    ("tno_7dof", "scr"): 15,
-    ("tno_7dof", "uer"): 16,
-    ("dump_8dof", "scr"): 17,
-    ("dump_8dof", "uer"): 18,
-}
-DOMFREQ_FIGURES = {"tno_7dof": 19, "dump_8dof": 20}
-HISTOGRAM_FIGURES = {"scr": 22, "uer": 23}
-TRUCK_LABELS = {"tno_7dof": "7 DOF", "dump_8dof": "8 DOF"}
-ROAD_LABELS = {"scr": "SCR", "uer": "UER"}
-DPI = 110
-#: Width of the histogram bins of Figs. 22-23 [Hz].
-HIST_BIN_HZ = 0.2
-#: Share of the dominant frequencies inside the histograms' axis (the rest are counted).
-HIST_QUANTILE = 0.98
-
-_WHEEL = re.compile(r"^[FR][FR]?[LR]$")  # FL FR RL RR (7 DOF); RFL RFR RRL RRR (8 DOF)
-_GIRDER = re.compile(r"^G(\d+)$")
-_SPAN_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple")
-_SIDE_COLOURS = {"left": "tab:blue", "right": "tab:red"}
-
-
-# ----------------------------------------------------------------------------- table helpers
-
-
-def _label(mapping: Mapping, name) -> str:
-    return mapping.get(name, str(name))
-
-
-def _ordered(values, known: Sequence) -> list:
-    present = list(dict.fromkeys(values))
-    return [v for v in known if v in present] + sorted(v for v in present if v not in known)
-
-
-def _trucks(table) -> list[str]:
-    return _ordered(table["vehicle"], tuple(TRUCK_LABELS))
-
-
-def _roads(table) -> list[str]:
-    return _ordered(table["road"], tuple(ROAD_LABELS))
-
-
-def _spans(table) -> list[tuple[str, str]]:
-    """``[(span, label)]`` from the shortest running distance up ("short span pc_18m (18.8 m)")."""
-    lengths = table.groupby("span")["run_m"].median().sort_values()
-    names = {1: [""], 2: ["short", "medium"]}.get(len(lengths), [""] * len(lengths))
-    return [
-        (span, f"{kind + ' span ' if kind else ''}{span} ({length:.1f} m)")
-        for (span, length), kind in zip(lengths.items(), names, strict=True)
-    ]
-
-
-def _span_colour(table) -> dict[str, str]:
-    return {s: _SPAN_COLOURS[i % len(_SPAN_COLOURS)] for i, (s, _) in enumerate(_spans(table))}
-
-
-def _channels(rows: pd.DataFrame, prefix: str, pattern: re.Pattern) -> list[str]:
-    """Channel names ``<name>`` of the ``prefix.<name>`` columns with data in ``rows``."""
-    names = []
-    for col in rows.columns:
-        if col.startswith(prefix + "."):
-            name = col.split(".", 1)[1]
-            if pattern.match(name) and rows[col].notna().any():
-                names.append(name)
-    if pattern is _GIRDER:
-        return sorted(names, key=lambda n: int(_GIRDER.match(n).group(1)))
-    return names
-
-
-def _wheels(rows) -> list[str]:
-    return _channels(rows, "rms_kN", _WHEEL)
-
-
-def _girders(rows) -> list[str]:
-    return _channels(rows, "dif", _GIRDER)
-
-
-def _axle_sides(wheels: Sequence[str]) -> dict[tuple[str, str], list[str]]:
-    """``{(axle, side): wheels}``: axle ``front``/``rear`` from the first letter, side from the
-    last (the 8-DOF rear tandem's RFL and RRL are both rear-left)."""
-    groups: dict[tuple[str, str], list[str]] = {}
-    for w in wheels:
-        key = ("front" if w[0] == "F" else "rear", "left" if w[-1] == "L" else "right")
-        groups.setdefault(key, []).append(w)
-    return groups
-
-
-def _bridge(table) -> pd.DataFrame:
-    return table[table["surface"] == "bridge"]
-
-
-def _rigid(table) -> pd.DataFrame:
-    return table[table["surface"] == "rigid"]
-
-
-def _pairs(table) -> pd.DataFrame:
-    """Bridge runs joined with their rigid twins (column suffixes ``_b``, ``_r``)."""
-    joined = _bridge(table).merge(_rigid(table), on=list(PAIR_KEYS), suffixes=("_b", "_r"))
-    return joined.copy()  # one block: the merge result is fragmented (slow column inserts)
-
-
-def _by_speed(speeds, values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(speed [km/h], mean, min, max) of ``values`` over the runs (seeds) at each speed."""
-    df = pd.DataFrame({"v": np.asarray(speeds, float), "y": np.asarray(values, float)}).dropna()
-    g = df.groupby("v")["y"]
-    mean, lo, hi = g.mean(), g.min(), g.max()
-    return mean.index.to_numpy(), mean.to_numpy(), lo.to_numpy(), hi.to_numpy()
-
-
-def _unique_value(rows, col) -> float:
-    """The value of a per-truck or per-bridge column (median over rows; NaN if absent)."""
-    if col not in rows:
-        return float("nan")
-    v = rows[col].to_numpy(float)
-    v = v[np.isfinite(v)]
-    return float(np.median(v)) if v.size else float("nan")
-
-
-def _col(rows: pd.DataFrame, col: str) -> np.ndarray:
-    """Column ``col`` as floats, all NaN when the table has no such column."""
-    return rows[col].to_numpy(float) if col in rows else np.full(len(rows), np.nan)
-
-
-def _pearson_text(x, y) -> str:
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    if ok.sum() < 2:
-        return "r = n/a"
-    return f"r = {pearson(x[ok], y[ok]):.3f}, n = {int(ok.sum())}"
-
-
-# -------------------------------------------------------------------------------- drawing
-
-
-class _Canvas:
-    """Figure factory and writer on the Agg canvas (no pyplot state).
-
-    Margins are fixed in inches rather than left to matplotlib's constrained layout, which
-    measures every tick label of every (shared) axis several times and took most of the
-    drawing time (about 1.5 s of CPU per four-panel log-axis figure).
-    """
-
-    #: Margins [inch]: left (y label and tick labels), right, top (suptitle), bottom.
-    MARGINS_IN = (0.75, 0.15, 0.75, 0.5)
-
-    def __init__(self, plot_dir: Path):
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-
-        self._figure, self._canvas_cls = Figure, FigureCanvasAgg
-        self.plot_dir = Path(plot_dir)
-        self.plot_dir.mkdir(parents=True, exist_ok=True)
-        self.written: list[Path] = []
-
-    def subplots(self, nrows, ncols, width, height, **kw):
-        """``nrows`` x ``ncols`` panels of ``width`` x ``height`` [inch] each (with gaps)."""
-        left, right, top, bottom = self.MARGINS_IN
-        fig_w, fig_h = width * ncols + left + right, height * nrows + top + bottom
-        fig = self._figure(figsize=(fig_w, fig_h))
-        self._canvas_cls(fig)
-        axes = fig.subplots(nrows, ncols, squeeze=False, **kw)
-        gap_w = 0.3 if kw.get("sharey") in (True, "row", "all") else 0.9  # y tick labels [inch]
-        fig.subplots_adjust(
-            left=left / fig_w,
-            right=1 - right / fig_w,
-            top=1 - top / fig_h,
-            bottom=bottom / fig_h,
-            wspace=gap_w / width,
-            hspace=0.9 / height,
-        )
-        return fig, axes
-
-    def save(self, fig, name: str, title: str) -> Path:
-        width_in = fig.get_size_inches()[0]
-        fig.suptitle(
-            textwrap.fill(title, width=int(width_in * 14)),
-            fontsize=10,
-            y=1 - 0.08 / fig.get_size_inches()[1],
-            va="top",
-        )
-        path = self.plot_dir / name
-        fig.savefig(path, dpi=DPI)
-        fig.clear()  # release the artists; the figure belongs to no pyplot manager
-        self.written.append(path)
-        return path
-
-
-def _line_band(ax, speeds, values, label, colour, style="-", marker="o", spread="band"):
-    """Mean over seeds (line) and seed range of per-run ``values`` against speed: a shaded
-    band (``spread="band"``) or error bars (``"bars"``, where bands would pile up)."""
-    v, mean, lo, hi = _by_speed(speeds, values)
-    if v.size == 0:
-        return
-    if spread == "bars":
-        ax.errorbar(
-            v,
-            mean,
-            yerr=[mean - lo, hi - mean],
-            fmt=style,
-            color=colour,
-            marker=marker,
-            ms=4,
-            lw=1.1,
-            elinewidth=0.8,
-            capsize=2.5,
-            label=label,
-        )
-        return
-    ax.plot(v, mean, style, color=colour, marker=marker, ms=3.5, lw=1.3, label=label)
-    ax.fill_between(v, lo, hi, color=colour, alpha=0.15, lw=0)
-
-
-def _title(ax, text: str) -> None:
-    """Panel title at a fixed height (matplotlib's automatic title placement measures the
-    tick labels of every panel again and cost more than the rest of the drawing)."""
-    ax.set_title(text, fontsize=9, y=1.0, pad=3)
-
-
-def _fig_title(number: int | None, caption: str) -> str:
-    return f"Fig. {number}: {caption}" if number is not None else f"(no paper figure) {caption}"
-
-
-# ------------------------------------------------------------------------------- Fig. 14
-
-
-def _scatter_pairs(ax, joined, channels, prefix, colour_key, colours, labels, marker_key, markers):
-    """Rigid (x) against bridge (y) values of ``prefix.<channel>`` for every pair and channel;
-    one colour per ``colour_key`` group with its Pearson r, one marker per ``marker_key``."""
-    all_x, all_y = [], []
-    for group, colour in colours.items():
-        gx, gy = [], []
-        for mval, marker in markers.items():
-            sel = joined[(joined[colour_key] == group) & (joined[marker_key] == mval)]
-            x = np.concatenate([_col(sel, f"{prefix}.{c}_r") for c in channels])
-            y = np.concatenate([_col(sel, f"{prefix}.{c}_b") for c in channels])
-            ax.scatter(x, y, s=12, marker=marker, facecolors="none", edgecolors=colour, lw=0.8)
-            gx.append(x)
-            gy.append(y)
-        gx, gy = np.concatenate(gx), np.concatenate(gy)
-        all_x.append(gx)
-        all_y.append(gy)
-        ax.scatter([], [], s=12, color=colour, label=f"{labels[group]}: {_pearson_text(gx, gy)}")
-    x, y = np.concatenate(all_x), np.concatenate(all_y)
-    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
-    if not ok.any():
-        ax.text(0.5, 0.5, "no paired data", ha="center", transform=ax.transAxes)
-        return
-    lo, hi = np.min(np.r_[x[ok], y[ok]]) / 1.3, np.max(np.r_[x[ok], y[ok]]) * 1.3
-    ax.plot([lo, hi], [lo, hi], "k-", lw=0.8, label=f"1:1 (all: {_pearson_text(x, y)})")
-    for mval, marker in markers.items():
-        ax.scatter(
-            [], [], s=12, marker=marker, facecolors="none", edgecolors="grey", label=str(mval)
-        )
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlim(lo, hi)
-    ax.set_ylim(lo, hi)
-    ax.set_aspect("equal")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7, loc="upper left")
+from validate.cases.parametric.plot_common import (  # noqa: F401 - re-exported for tests
+    _GIRDER,
+    _SIDE_COLOURS,
+    _WHEEL,
+    DOMFREQ_FIGURES,
+    HIST_BIN_HZ,
+    HIST_QUANTILE,
+    HISTOGRAM_FIGURES,
+    LABEL_COLUMNS,
+    PSD_FMAX_HZ,
+    ROAD_LABELS,
+    SPEED_FIGURES,
+    TRUCK_LABELS,
+    _axle_sides,
+    _bridge,
+    _by_speed,
+    _Canvas,
+    _channels,
+    _fig_title,
+    _label,
+    _line_band,
+    _pairs,
+    _roads,
+    _scatter_pairs,
+    _span_colour,
+    _spans,
+    _title,
+    _trucks,
+    _unique_value,
+    _wheels,
+)
+from validate.cases.parametric.plot_psd import (  # noqa: F401 - re-exported for tests
+    _cached_psds,
+    _mean_psd,
+    _psd_panel,
+    fig24_29,
+)
 
 
 def fig14(cv: _Canvas, table) -> None:
@@ -669,155 +422,6 @@ def fig22_23(cv: _Canvas, table) -> None:
 
 
 # --------------------------------------------------------------------------- Figs. 24-29
-
-
-@lru_cache(maxsize=512)
-def _cached_psds(path: str):
-    return read_psds(path)
-
-
-def _mean_psd(keys, psd_files, prefix: str):
-    """Mean PSD over channels ``<prefix>*`` and runs, and the range over runs of each run's
-    channel mean: (f [Hz], mean, lo, hi, n_channels, n_runs), or None without data.
-    Curves on other frequency grids than the first run's are interpolated onto it."""
-    per_run, grid, n_ch = [], None, 0
-    for key in keys:
-        path = psd_files.get(key)
-        if path is None or not Path(path).exists():
-            continue
-        curves = {n: fp for n, fp in _cached_psds(str(path)).items() if n.startswith(prefix)}
-        if not curves:
-            continue
-        if grid is None:
-            f0 = next(iter(curves.values()))[0]
-            grid = f0[f0 <= PSD_FMAX_HZ]
-        run = [
-            p[: grid.size]
-            if f.size >= grid.size and np.array_equal(f[: grid.size], grid)
-            else np.interp(grid, f, p)
-            for f, p in curves.values()
-        ]
-        n_ch = max(n_ch, len(run))
-        per_run.append(np.mean(run, axis=0))
-    if not per_run:
-        return None
-    stack = np.array(per_run)
-    return grid, stack.mean(axis=0), stack.min(axis=0), stack.max(axis=0), n_ch, len(per_run)
-
-
-def _psd_panel(ax, curve, colour, ylabel, what: str, marks: Sequence[tuple[str, float, str]]):
-    from matplotlib.ticker import NullLocator
-
-    f, mean, lo, hi, n_ch, n_runs = curve
-    ax.semilogy(f, mean, color=colour, lw=1.1, label=f"mean over {n_ch} {what}, {n_runs} seeds")
-    ax.fill_between(
-        f, np.maximum(lo, 1e-300), hi, color=colour, alpha=0.18, lw=0, label="range over seeds"
-    )
-    # the 0 Hz bin (what is left of the mean) does not set the scale
-    top = np.nanmax(hi[f > 0]) if np.any(f > 0) else np.nanmax(hi)
-    if np.isfinite(top) and top > 0:
-        ax.set_ylim(top * 10.0**-PSD_DECADES, top * 2.0)
-    ax.axvspan(
-        *HOP_BAND_HZ,
-        color="grey",
-        alpha=0.15,
-        label=f"axle hop band {HOP_BAND_HZ[0]:g}-{HOP_BAND_HZ[1]:g} Hz",
-    )
-    for label, freq, style in marks:
-        if np.isfinite(freq):
-            ax.axvline(freq, color="k", ls=style, lw=0.9, label=f"{label} {freq:.2f} Hz")
-    ax.set_xlim(0.0, PSD_FMAX_HZ)
-    # decade grid only: the 50-odd minor ticks of six decades cost more to draw than the curves
-    ax.yaxis.set_minor_locator(NullLocator())
-    ax.set_ylabel(ylabel)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=6.5, loc="upper right")
-
-
-def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
-    """Figs. 24-29: PSD of the dynamic wheel load [kN^2/Hz] (mean over the truck's wheels) and
-    of the girders' midspan deflection [mm^2/Hz] (mean over the girders) at 30, 50, 70 km/h,
-    mean over seeds, one row per span; the 7-DOF truck as the paper's figures, the 8-DOF one as
-    extra files (Section 5.4: "those PSD curves for 8 DOF are omitted")."""
-    bridge = _bridge(table)
-    spans = _spans(table)
-    colours = _span_colour(table)
-    speeds = np.round(bridge["speed_kmh"].to_numpy(float), 6)
-    for truck in _trucks(bridge):
-        tl = _label(TRUCK_LABELS, truck)
-        of_truck = bridge[bridge["vehicle"] == truck]
-        f_bounce = _unique_value(of_truck, "vehicle_freq_hz.bounce")
-        hops = [
-            (f"{axle} hop eigenfreq.", _unique_value(of_truck, f"vehicle_freq_hz.{axle}_hop"), "-.")
-            for axle in ("front", "rear")
-        ]
-        for road in _roads(bridge):
-            for speed in PSD_SPEEDS_KMH:
-                sel = bridge[
-                    (bridge["vehicle"] == truck) & (bridge["road"] == road) & (speeds == speed)
-                ]
-                cells = []
-                for span, span_label in spans:
-                    keys = sel.loc[sel["span"] == span, "key"].tolist()
-                    cells.append(
-                        (
-                            span,
-                            span_label,
-                            _mean_psd(keys, psd_files, "P_"),
-                            _mean_psd(keys, psd_files, "w_"),
-                        )
-                    )
-                cells = [c for c in cells if c[2] is not None or c[3] is not None]
-                if not cells:
-                    continue
-                fig, axes = cv.subplots(len(cells), 2, 5.2, 2.8, sharex=True)
-                for i, (span, span_label, wheel, girder) in enumerate(cells):
-                    f1 = _unique_value(sel[sel["span"] == span], "bridge_freq_hz.1")
-                    for j, (curve, ylabel, what, marks) in enumerate(
-                        (
-                            (
-                                wheel,
-                                "PSD of wheel load [kN$^2$/Hz]",
-                                "wheels",
-                                [("bounce eigenfreq.", f_bounce, "--"), *hops],
-                            ),
-                            (
-                                girder,
-                                "PSD of deflection [mm$^2$/Hz]",
-                                "girders",
-                                [("bounce eigenfreq.", f_bounce, "--"), ("bridge f1", f1, ":")],
-                            ),
-                        )
-                    ):
-                        ax = axes[i, j]
-                        what_long = ("dynamic wheel load", "girder midspan deflection")[j]
-                        _title(ax, f"({'abcdefgh'[2 * i + j]}) {what_long}, {span_label}")
-                        if curve is None:
-                            ax.text(0.5, 0.5, "no PSD data", ha="center", transform=ax.transAxes)
-                            continue
-                        _psd_panel(ax, curve, colours[span], ylabel, what, marks)
-                for ax in axes[-1]:
-                    ax.set_xlabel("frequency [Hz]")
-                number = PSD_FIGURES.get((road, speed)) if truck == "tno_7dof" else None
-                rl = _label(ROAD_LABELS, road)
-                means = "mean over wheels, over girders and over seeds"
-                if number is None and (road, speed) in PSD_FIGURES:
-                    title = (
-                        f"As Fig. {PSD_FIGURES[road, speed]} for the {tl} vehicle (omitted in the "
-                        f"paper): PSD curves, {rl} profile, v = {speed:g} km/h ({means})"
-                    )
-                else:
-                    title = _fig_title(
-                        number,
-                        f"PSD curves; {tl} vehicle running on {rl} profile at v = {speed:g} "
-                        f"km/h ({means})",
-                    )
-                name = (
-                    f"fig{number}_psd_{truck}_{road}_v{speed:g}.png"
-                    if number is not None
-                    else f"fig24-29x_psd_{truck}_{road}_v{speed:g}.png"
-                )
-                cv.save(fig, name, title)
 
 
 # ----------------------------------------------------------------------------- entry point
