@@ -78,17 +78,25 @@ def _task_overrides(config: DictConfig) -> list[str]:
     return [str(o) for o in OmegaConf.select(config, "hydra.overrides.task", default=[]) or []]
 
 
+def _basic_sweep_arguments(config: DictConfig) -> list[str] | None:
+    """The override strings the basic sweeper splits (``hydra.sweeper.params`` first, the
+    command line after), or None for another sweeper."""
+    sweeper = OmegaConf.select(config, "hydra.sweeper._target_")
+    if sweeper not in (None, BASIC_SWEEPER):
+        return None
+    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
+    return [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
+
+
 def job_overrides(config: DictConfig) -> list[list[str]] | None:
     """The task overrides of every job the basic sweeper will launch, or None when they cannot
     be known here (another sweeper, a glob or range sweep, an override Hydra will refuse)."""
     from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
     from hydra.core.override_parser.overrides_parser import OverridesParser
 
-    sweeper = OmegaConf.select(config, "hydra.sweeper._target_")
-    if sweeper not in (None, BASIC_SWEEPER):
+    arguments = _basic_sweep_arguments(config)
+    if arguments is None:
         return None
-    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
-    arguments = [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
     try:
         parsed = OverridesParser.create().parse_overrides(arguments)
         batches = BasicSweeper.split_arguments(parsed, None)
@@ -187,11 +195,9 @@ def count_jobs(config: DictConfig) -> int | None:
     """
     from hydra.core.override_parser.overrides_parser import OverridesParser
 
-    sweeper = OmegaConf.select(config, "hydra.sweeper._target_")
-    if sweeper not in (None, BASIC_SWEEPER):
+    arguments = _basic_sweep_arguments(config)
+    if arguments is None:
         return None
-    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
-    arguments = [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
     try:
         values_per_key: dict[str, int] = {}
         for override in OverridesParser.create().parse_overrides(arguments):

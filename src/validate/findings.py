@@ -24,7 +24,13 @@ import pandas as pd
 
 from validate.text import markdown_table
 
-FILES = ("scorecard.csv", "table3.csv", "table4.csv", "section5_1.csv")
+FILES = (
+    "scorecard.csv",
+    "table3.csv",
+    "table4.csv",
+    "table4_mass_readings.csv",
+    "section5_1.csv",
+)
 EXPERIMENT = "parametric"
 
 #: One sentence on why, for the disagreements whose cause is established (by item-id
@@ -123,7 +129,7 @@ def _fmt(x, digits: int = 3) -> str:
     return "-" if pd.isna(value) else f"{value:.{digits}g}"
 
 
-def _table3_section(t3: pd.DataFrame) -> list[str]:
+def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame) -> list[str]:
     rows = []
     for _, r in t3.iterrows():
         verdict = (
@@ -176,7 +182,7 @@ def _table3_section(t3: pd.DataFrame) -> list[str]:
         " inequality).",
         "",
         *_unit_reading_lines(t3),
-        *_mass_reading_lines(),
+        *_mass_reading_lines(masses),
     ]
 
 
@@ -259,11 +265,11 @@ def _unit_reading_lines(t3: pd.DataFrame) -> list[str]:
     ]
 
 
-def _mass_reading_lines() -> list[str]:
-    """The 8-DOF body-mass reading against Table 4 (a model property: no run needed)."""
-    from validate.cases.parametric.tables import mass_reading_markdown, mass_reading_table
+def _mass_reading_lines(masses: pd.DataFrame) -> list[str]:
+    """The 8-DOF body-mass reading against Table 4 (``table4_mass_readings.csv``)."""
+    from validate.cases.parametric.tables import mass_reading_markdown
 
-    text = mass_reading_markdown(mass_reading_table())
+    text = mass_reading_markdown(masses)
     return ["#" + line if line.startswith("## ") else line for line in text.splitlines()] + [""]
 
 
@@ -365,6 +371,7 @@ def render(folder: Path, source: dict) -> str:
     t3 = pd.read_csv(folder / "table3.csv")
     t4 = pd.read_csv(folder / "table4.csv")
     s51 = pd.read_csv(folder / "section5_1.csv")
+    masses = pd.read_csv(folder / "table4_mass_readings.csv")
     counted = card[card["status"].isin(["scored", "invalid"])]
     total = float((counted["score"] * counted["weight"]).sum() / counted["weight"].sum())
     counts = card["status"].value_counts().to_dict()
@@ -381,7 +388,7 @@ def render(folder: Path, source: dict) -> str:
         + ". `inconclusive` items (seed spread wider than their tolerance) and `calibration`"
         " items are shown but not counted; figure items wait for digitised curves.",
         "",
-        *_table3_section(t3),
+        *_table3_section(t3, masses),
         *_table4_section(t4),
         *_s51_section(s51, card),
         *_claims_section(card),

@@ -595,13 +595,7 @@ class Tracker:
         """
         experiment_id = prepare(self.store, experiment)
         self.close_abandoned_runs()
-        run_id = self._create(experiment_id, run_name, tags)
-        try:
-            self.log_params(run_id, params or {})
-        except BaseException as exc:
-            self._terminate_quietly(run_id, _status_for(exc))
-            raise
-        return run_id
+        return self._with_params(self._create(experiment_id, run_name, tags), params)
 
     def start_child(
         self,
@@ -612,13 +606,7 @@ class Tracker:
     ) -> str:
         """Open a child run of ``parent_id`` (tag ``mlflow.parentRunId``) with its params;
         return its id. The caller ends it with :meth:`finish`."""
-        run_id = self._create_child(parent_id, run_name, tags)
-        try:
-            self.log_params(run_id, params or {})
-        except BaseException as exc:
-            self._terminate_quietly(run_id, _status_for(exc))
-            raise
-        return run_id
+        return self._with_params(self._create_child(parent_id, run_name, tags), params)
 
     def log_child(
         self,
@@ -877,6 +865,15 @@ class Tracker:
                 text, MAX_TAG_VALUE_LENGTH
             )
         return out
+
+    def _with_params(self, run_id: str, params: Mapping | None) -> str:
+        """Log ``params`` into the new run ``run_id``; end it (FAILED/KILLED) if that raises."""
+        try:
+            self.log_params(run_id, params or {})
+        except BaseException as exc:
+            self._terminate_quietly(run_id, _status_for(exc))
+            raise
+        return run_id
 
     def _create_child(self, parent_id: str, run_name: str, tags: Mapping[str, Any] | None) -> str:
         """A new child run of ``parent_id`` (tag ``mlflow.parentRunId``), in its experiment."""

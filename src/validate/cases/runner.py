@@ -344,16 +344,6 @@ def run_simulations(
 
     progress = Progress(len(sims), plan.n_reused, stream)
 
-    def collect(i: int) -> None:
-        record = load_record(plan.entries[i])
-        if record is None:
-            raise RuntimeError(
-                f"simulation {sims[i].key}: its entry {plan.entries[i]} is incomplete"
-            )
-        record.reused = False
-        finish(i, record)
-        progress.report(sims[i].key, record.seconds)
-
     if not todo:
         return records
     # Identical simulations (the same content key) run once; the others reuse the entry.
@@ -365,13 +355,18 @@ def run_simulations(
         else:
             first[plan.entries[i]] = i
     todo = list(first.values())
-    if twins:
-        done_one = collect
 
-        def collect(i: int) -> None:  # noqa: F811 - the same, plus the duplicates
-            done_one(i)
-            for j in twins.get(i, ()):
-                done_one(j)
+    def collect(i: int) -> None:
+        """Record the finished entry of simulation ``i`` (and of its identical twins)."""
+        for j in (i, *twins.get(i, ())):
+            record = load_record(plan.entries[j])
+            if record is None:
+                raise RuntimeError(
+                    f"simulation {sims[j].key}: its entry {plan.entries[j]} is incomplete"
+                )
+            record.reused = False
+            finish(j, record)
+            progress.report(sims[j].key, record.seconds)
 
     if executor == "dask":
         _run_dask(sims, plan, todo, keep_results, dask_address, collect)

@@ -13,10 +13,10 @@ Section 5.1 means beside the paper's (:mod:`.tables`), logs every correlation co
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Mapping
 from pathlib import Path
 
+from validate.cases.extract import NotInSweep
 from validate.cases.parametric.quantities import QuantityError, item_value
 
 
@@ -33,10 +33,9 @@ def sources(items) -> dict:
         try:
             return item_value(item, sweep.table, spec.get("quantity"), spec.get("where"))
         except QuantityError as exc:
-            # The sweep cannot form it (e.g. a reduced case.speeds_kmh): the scorecard shows
-            # "no simulated value", the console says why; the item is not counted.
-            print(f"warning: {item.id} not formed: {exc}", file=sys.stderr, flush=True)
-            return None
+            # The sweep cannot form it (e.g. a reduced case.speeds_kmh): reported by
+            # simulated_values as "no simulated value", with the reason on the console.
+            raise NotInSweep(str(exc)) from None
 
     return {"catalogue": from_catalogue}
 
