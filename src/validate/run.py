@@ -20,7 +20,7 @@ from validate import interrupts
 from validate.build import Models, build_models
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
-from vbisim.spectral import spectral_metrics, write_psds
+from vbisim.spectral import channel_psds, spectral_metrics, write_psds
 
 
 @dataclass
@@ -35,11 +35,12 @@ class RunOutput:
     seconds: float
 
 
-def run_summary(models: Models, result: SimulationResult) -> dict:
+def run_summary(models: Models, result: SimulationResult, spectra=None) -> dict:
     """summary.json: the run's metrics plus the vehicle's and bridge's frequencies (metric keys in
-    docs/architecture.md, File contract)."""
+    docs/architecture.md, File contract); ``spectra``: ``vbisim.spectral.channel_psds`` of the
+    result, when the caller has it already."""
     summary = summary_metrics(result)
-    summary.update(spectral_metrics(result))
+    summary.update(spectral_metrics(result, spectra))
     summary.update(models.modes.metrics())
     if models.bridge is not None:
         summary.update(models.bridge.metrics())
@@ -67,7 +68,8 @@ def simulate_config(
     # deferred to the end of the simulation: no KeyboardInterrupt inside a compiled kernel.
     with threadpool_limits(limits=1, user_api="blas"), interrupts.deferred():
         result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
-        summary = run_summary(models, result)
+        spectra = channel_psds(result)  # once, for the summary and for psd.npz
+        summary = run_summary(models, result, spectra)
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots") is not False
@@ -83,7 +85,7 @@ def simulate_config(
     config_path.write_text(yaml.safe_dump(_plain(cfg), sort_keys=False))
     artifacts = [*files.values(), config_path]
     if output.get("psd", False):
-        artifacts.append(write_psds(result, run_dir / "psd.npz"))
+        artifacts.append(write_psds(result, run_dir / "psd.npz", spectra=spectra))
     out = RunOutput(run_dir, result, summary, models, artifacts, 0.0)
     if make_plots:
         draw_run_plots(out)

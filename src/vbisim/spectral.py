@@ -56,16 +56,17 @@ def band_fraction(f: np.ndarray, p: np.ndarray, lo_hz: float, hi_hz: float) -> f
     return float(np.sum(p[band]) / total)
 
 
-def spectral_metrics(result) -> dict[str, float]:
+def spectral_metrics(result, spectra=None) -> dict[str, float]:
     """Band metrics of Section 5.4 per channel.
 
     ``ms_kN2.<wheel>`` mean square of the dynamic wheel load (its PSD's area) [kN^2];
     ``ms_w_mm2.<girder>`` mean square of the dynamic midspan deflection [mm^2];
     ``hop_frac.<wheel|girder>`` share of the PSD's power in :data:`HOP_BAND_HZ` [-].
+    ``spectra``: :func:`channel_psds` of ``result``, when the caller has it already.
     """
     out: dict[str, float] = {}
     data = channels(result)
-    freqs, psds = channel_psds(result)
+    freqs, psds = spectra if spectra is not None else channel_psds(result)
     for name, x in data.items():
         kind, cid = name.split("_", 1)
         key = f"ms_kN2.{cid}" if kind == "P" else f"ms_w_mm2.{cid}"
@@ -77,10 +78,11 @@ def spectral_metrics(result) -> dict[str, float]:
     return out
 
 
-def write_psds(result, path: Path, f_max_hz: float = 30.0) -> Path:
+def write_psds(result, path: Path, f_max_hz: float = 30.0, spectra=None) -> Path:
     """``psd.npz`` of every channel up to ``f_max_hz`` [Hz] (float32): arrays ``f_<ch>`` and
-    ``psd_<ch>`` (kN^2/Hz for ``P_<wheel>``, mm^2/Hz for ``w_<girder>``)."""
-    freqs, psds = channel_psds(result)
+    ``psd_<ch>`` (kN^2/Hz for ``P_<wheel>``, mm^2/Hz for ``w_<girder>``); ``spectra`` as in
+    :func:`spectral_metrics`."""
+    freqs, psds = spectra if spectra is not None else channel_psds(result)
     arrays = {}
     for name in psds:
         keep = freqs[name] <= f_max_hz
