@@ -41,6 +41,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from validate.keys import mlflow_key
+
 #: libyaml's C loader (several times faster on the catalogue), the pure-Python one without it.
 _YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
@@ -71,7 +73,6 @@ TOLERANCE_KEYS = ("abs", "rel", "resolution_multiple")
 
 #: MLflow metric keys may contain letters, digits, ``_ - . /`` and space only.
 _SAFE_ID = re.compile(r"^[A-Za-z0-9_\-./ ]+$")
-_UNSAFE_CHAR = re.compile(r"[^A-Za-z0-9_\-./ ]")
 
 README_BEGIN = (
     "<!-- BEGIN CATALOGUE: generated from items/*.yaml by "
@@ -155,11 +156,6 @@ def convert(value, from_unit: str, to_unit: str):
         raise ValueError(f"cannot convert {from_unit!r} to {to_unit!r}: different dimensions")
     factor = _UNIT_TO_SI[from_unit] / _UNIT_TO_SI[to_unit]
     return np.asarray(value, dtype=float) * factor if np.ndim(value) else float(value) * factor
-
-
-def metric_safe(name: str) -> str:
-    """``name`` with every character MLflow refuses in a metric key replaced by ``_``."""
-    return _UNSAFE_CHAR.sub("_", name)
 
 
 # ----------------------------------------------------------------------------- items
@@ -261,7 +257,7 @@ class ReferenceItem:
     @property
     def metric_key(self) -> str:
         """MLflow metric key of this item's score: ``score.<id>``."""
-        return f"score.{metric_safe(self.id)}"
+        return f"score.{mlflow_key(self.id)}"
 
     @property
     def source_group(self) -> str:

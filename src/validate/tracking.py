@@ -38,10 +38,11 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from validate.keys import MAX_KEY_LENGTH, mlflow_key
+
 #: MLflow's limits (``mlflow.utils.validation``): a param value, a tag value and a key.
 MAX_PARAM_VALUE_LENGTH = 6000
 MAX_TAG_VALUE_LENGTH = 8000
-MAX_KEY_LENGTH = 250
 #: Entities per ``log_batch`` request (``MAX_PARAMS_TAGS_PER_BATCH``, ``MAX_METRICS_PER_BATCH``).
 PARAMS_TAGS_PER_BATCH = 100
 METRICS_PER_BATCH = 1000
@@ -57,7 +58,6 @@ SKIPPED_METRICS_TAG = "skipped_nonfinite_metrics"
 PROJECT_NAME = "vbisim"
 ROOT_ENV = "VBISIM_ROOT"
 
-_KEY_BAD_CHARS = re.compile(r"[^\w.\- /]")
 _TRUNCATION_MARK = "...[truncated]"
 
 
@@ -406,15 +406,6 @@ def _initialise_sqlite(store: Store) -> None:
 # ----------------------------------------------------------------------------- flattening
 
 
-def sanitise_key(key: str) -> str:
-    """A param/metric/tag key MLflow accepts: characters ``[A-Za-z0-9_.- /]`` only, no empty,
-    ``..``-like or absolute path segments, at most 250 characters."""
-    clean = _KEY_BAD_CHARS.sub("_", str(key))
-    parts = [p for p in clean.split("/") if p not in ("", ".", "..")]
-    clean = "/".join(parts).strip()
-    return (clean or "_")[:MAX_KEY_LENGTH]
-
-
 def _scalar_text(value: Any) -> str:
     if value is None:
         return "null"
@@ -453,7 +444,7 @@ def flatten(cfg: Mapping) -> dict[str, str]:
     Nested mappings give dotted keys (``vehicle.mass_kg.body``); a list of scalars is joined
     with ", " (``64.96, 75.68, 82.73``), a list holding mappings or lists becomes compact
     JSON, an empty list "[]", an empty mapping "{}"; None is "null", booleans "true"/"false".
-    Keys are sanitised (:func:`sanitise_key`); values are cut to MLflow's 6000-character limit
+    Keys are sanitised (:func:`mlflow_key`); values are cut to MLflow's 6000-character limit
     with a ``...[truncated]`` mark. A key ``hydra`` at the top level is left out. Already flat
     input passes through unchanged, so ``flatten(flatten(c)) == flatten(c)``.
     """
@@ -471,7 +462,7 @@ def flatten(cfg: Mapping) -> dict[str, str]:
         put(prefix, _value_text(node))
 
     def put(key: str, text: str) -> None:
-        key = sanitise_key(key)
+        key = mlflow_key(key)
         unique, n = key, 1
         while unique in out:
             n += 1
@@ -491,7 +482,7 @@ def _flat_numbers(metrics: Mapping | None) -> dict[str, Any]:
             if isinstance(value, Mapping):
                 walk(value, name)
             else:
-                out[sanitise_key(name)] = value
+                out[mlflow_key(name)] = value
 
     walk(_to_plain(metrics) or {}, "")
     return out
@@ -861,7 +852,7 @@ class Tracker:
             if value is None:
                 continue
             text = _gate_text(value) if key == "gate" else _scalar_text(value)
-            out[key if key.startswith("mlflow.") else sanitise_key(key)] = _truncate(
+            out[key if key.startswith("mlflow.") else mlflow_key(key)] = _truncate(
                 text, MAX_TAG_VALUE_LENGTH
             )
         return out

@@ -35,7 +35,8 @@ from typing import Any
 
 import numpy as np
 
-from validate.reference import CURVE_RULES, Curve, DigitisedFile, ReferenceItem, metric_safe
+from validate.keys import mlflow_key
+from validate.reference import CURVE_RULES, Curve, DigitisedFile, ReferenceItem
 from validate.scoring import curves as curve_scores
 from validate.scoring.functions import (
     comparison_score,
@@ -97,7 +98,7 @@ class ItemResult:
 
     @property
     def metric_key(self) -> str:
-        return f"score.{metric_safe(self.item_id)}"
+        return f"score.{mlflow_key(self.item_id)}"
 
     @property
     def counted(self) -> bool:
@@ -687,7 +688,7 @@ class Scorecard:
         metrics = {r.metric_key: float(r.score) for r in self.counted}
         for r in self.counted:
             if r.kind == "CLAIM":
-                metrics[f"score.claim.{metric_safe(r.item_id)}"] = float(r.score)
+                metrics[f"score.claim.{mlflow_key(r.item_id)}"] = float(r.score)
         if not math.isnan(self.total):
             metrics["score.total"] = self.total
         return metrics
