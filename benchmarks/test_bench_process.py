@@ -134,16 +134,16 @@ def test_catalogue_yaml(benchmark):
     """The reference catalogue with libyaml's C loader against the pure-Python loader."""
     import yaml
 
-    from validate import reference
+    from validate.reference import loading
 
     benchmark.group = "catalogue"
-    benchmark(reference.load_catalogue)
-    loader = reference._YAML_LOADER
+    benchmark(loading.load_catalogue)
+    loader = loading._YAML_LOADER
     try:
-        reference._YAML_LOADER = yaml.SafeLoader
-        python_s = min(_time(reference.load_catalogue) for _ in range(3))
+        loading._YAML_LOADER = yaml.SafeLoader
+        python_s = min(_time(loading.load_catalogue) for _ in range(3))
     finally:
-        reference._YAML_LOADER = loader
+        loading._YAML_LOADER = loader
     ratio = python_s / benchmark.stats.stats.min
     benchmark.extra_info["speedup_vs_python_loader"] = ratio
     print(f"\ncatalogue: {ratio:.1f}x faster with {loader.__name__}")
