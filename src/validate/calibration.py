@@ -39,6 +39,7 @@ from validate.presets import load_preset
 from vbisim.result import summary_metrics
 from vbisim.road import make_profile
 from vbisim.solve import Scenario, simulate
+from vbisim.units import kmh_to_ms
 from vbisim.vehicle import build_vehicle
 
 TARGETS_KN = {"scr": ("T3.scr.rear.rms_mean_kN", 0.180), "uer": ("T3.uer.rear.rms_mean_kN", 1.330)}
@@ -93,7 +94,7 @@ def pooled_rear_rms_kN(
             for speed in speeds:
                 for seed in seeds:
                     sc = Scenario(
-                        speed / 3.6,
+                        kmh_to_ms(speed),
                         approach_m=approach_m,
                         run_m=run_m,
                         dt_s=dt_s,

@@ -21,6 +21,7 @@ from validate.build import Models, build_models
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
 from vbisim.spectral import channel_psds, spectral_metrics, write_psds
+from vbisim.units import ms_to_kmh
 
 
 @dataclass
@@ -44,7 +45,7 @@ def run_summary(models: Models, result: SimulationResult, spectra=None) -> dict:
     summary.update(models.modes.metrics())
     if models.bridge is not None:
         summary.update(models.bridge.metrics())
-    summary["speed_kmh"] = result.speed_m_s * 3.6
+    summary["speed_kmh"] = ms_to_kmh(result.speed_m_s)
     summary["dt_s"] = float(models.scenario.dt_s)
     return summary
 
@@ -101,7 +102,7 @@ def draw_run_plots(out: RunOutput) -> list[Path]:
     from validate import plots
 
     result, models = out.result, out.models
-    label = f"{result.speed_m_s * 3.6:.2f} km/h"
+    label = f"{ms_to_kmh(result.speed_m_s):.2f} km/h"
     title = f"{models.vehicle.name} on {models.road.name or 'road'}, {label}"
     drawn = [
         plots.save(

@@ -28,6 +28,7 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, ListConfig, OmegaConf
 
 from validate.errors import ConfigError, UnknownKeyError
+from vbisim.units import kmh_to_ms
 
 # --------------------------------------------------------------------------------- schemas
 
@@ -613,7 +614,7 @@ def estimate_steps(cfg: Mapping) -> int:
     if isinstance(case, Mapping) and case.get("speeds_kmh"):
         speeds = list(case["speeds_kmh"])
     try:
-        speed = min(float(v) for v in speeds) / 3.6
+        speed = kmh_to_ms(min(float(v) for v in speeds))
         dt = _step_estimate(cfg, speed)
     except (TypeError, ValueError):
         return 0  # not numbers: the range checks name the key

@@ -39,6 +39,7 @@ from vbisim.road.roughness import (
     N0_CYCLE_M,
     iso8608_class,
 )
+from vbisim.units import kmh_to_ms
 
 # -- PSD -----------------------------------------------------------------------------------
 
@@ -196,7 +197,7 @@ def iri_of_track(elevation_m, dx_m: float) -> float:
     slope = (y[base:] - y[:-base]) / (base * dx_m)
     i_init = int(round(IRI_INIT_LENGTH_M / dx_m))
     s0 = (y[i_init] - y[0]) / (i_init * dx_m)
-    st, pr = golden_car_matrices(dx_m / (IRI_SPEED_KMH / 3.6))
+    st, pr = golden_car_matrices(dx_m / kmh_to_ms(IRI_SPEED_KMH))
     (a11, a12, a13, a14), (a21, a22, a23, a24), (a31, a32, a33, a34), (a41, a42, a43, a44) = (
         st.tolist()
     )
