@@ -8,24 +8,29 @@ from pathlib import Path
 
 import yaml
 
+from validate.reference import load_catalogue
 from vbisim.vehicle import build_vehicle, vehicle_modes
 
 ROOT = Path(__file__).resolve().parents[2]
-# Table 4 of the paper: "typical dominant frequencies of vehicle motion" [Hz].
-TABLE4 = {
-    "tno_7dof": {"bounce": 2.4, "pitch": 2.4, "roll": 1.5, "front_hop": 11.8,
-                 "front_tramp": 12.3, "rear_hop": 13.9, "rear_tramp": 14.5},
-    "dump_8dof": {"bounce": 3.4, "pitch": 3.6, "roll": 3.5, "front_hop": 17.3,
-                  "front_tramp": 13.9, "rear_hop": 18.8, "rear_windup": 17.1,
-                  "rear_tramp": 18.3},
-}
+
+
+def table4() -> dict[str, dict[str, float]]:
+    """Table 4 of the paper ("typical dominant frequencies of vehicle motion" [Hz]) as the
+    reference catalogue holds it (items ``T4.*``): truck -> mode -> frequency."""
+    table: dict[str, dict[str, float]] = {}
+    for item in load_catalogue().select(ids=["T4.*"], quantity="vehicle_freq_hz.*"):
+        mode = item.quantity.removeprefix("vehicle_freq_hz.")
+        table.setdefault(item.conditions["vehicle"], {})[mode] = item.value
+    return table
 
 
 def modal_table() -> str:
-    lines = ["| truck | mode | share | f undamped [Hz] | f damped [Hz] | damping [%] "
-             "| Table 4 [Hz] | difference |",
-             "|---|---|---:|---:|---:|---:|---:|---:|"]
-    for name, ref in TABLE4.items():
+    lines = [
+        "| truck | mode | share | f undamped [Hz] | f damped [Hz] | damping [%] "
+        "| Table 4 [Hz] | difference |",
+        "|---|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for name, ref in table4().items():
         params = yaml.safe_load((ROOT / "conf" / "vehicle" / f"{name}.yaml").read_text())
         params.pop("defaults", None)
         modes = vehicle_modes(build_vehicle(params)).by_label()
@@ -38,6 +43,26 @@ def modal_table() -> str:
                 f"| {paper if paper else '-'} | {diff} |"
             )
     return "\n".join(lines)
+
+
+def test_table4_has_every_mode_of_both_trucks():
+    assert {k: sorted(v) for k, v in table4().items()} == {
+        "tno_7dof": sorted(
+            ["bounce", "pitch", "roll", "front_hop", "front_tramp", "rear_hop", "rear_tramp"]
+        ),
+        "dump_8dof": sorted(
+            [
+                "bounce",
+                "pitch",
+                "roll",
+                "front_hop",
+                "front_tramp",
+                "rear_hop",
+                "rear_windup",
+                "rear_tramp",
+            ]
+        ),
+    }
 
 
 def test_docs_table_matches_code():
