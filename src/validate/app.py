@@ -18,9 +18,10 @@ from pathlib import Path
 import hydra
 from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
 from validate import schema
+from validate.config_tools import to_plain
 from validate.errors import ConfigError, Refused
 
 log = logging.getLogger("validate")
@@ -96,7 +97,7 @@ def main(cfg: DictConfig) -> None:
 
 
 def _main(cfg: DictConfig) -> None:
-    plain = OmegaConf.to_container(cfg, resolve=True)
+    plain = to_plain(cfg)
     schema.check_ranges(plain)
     out_dir = _output_dir()
     if plain.get("case"):

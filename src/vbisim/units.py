@@ -23,8 +23,6 @@ ValueError: cannot convert 'kN' to 'm': different dimensions
 
 from __future__ import annotations
 
-import numpy as np
-
 G = 9.81
 """Gravitational acceleration [m/s^2] (the value used by the paper's peers, VBI-2D)."""
 
@@ -114,6 +112,8 @@ def convert(value, from_unit: str, to_unit: str):
     >>> convert([1.0, 2.5], "kN", "N").tolist()
     [1000.0, 2500.0]
     """
+    import numpy as np  # here, so that importing the unit module costs nothing at start-up
+
     if from_unit == to_unit:
         return value
     for unit in (from_unit, to_unit):

@@ -1,0 +1,188 @@
+"""Checks of what composition lets through: undeclared keys, instantiation keys, environment
+interpolations, an unusable tracking URI, and the raw command line before Hydra composes."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from validate.config_tools import plain_value
+from validate.errors import ConfigError, UnknownKeyError
+from validate.schema.files import check_files, check_text_file
+from validate.schema.ranges import _leaves, check_ranges
+
+#: Hydra's instantiation keys: a config of this app is data and never names code to run.
+INSTANTIATION_KEYS = ("_target_", "_args_", "_recursive_", "_convert_", "_partial_")
+#: Keys of the untyped groups (``tracking``, ``case``); ``case.n_jobs``, ``resume``,
+#: ``cache_dir``, ``keep_results``, ``executor``, ``dask_address`` belong to the case runner
+#: (validate/cases/runner.py); ``study``, ``rigid_twins``, ``approach_s`` to the planner.
+TRACKING_KEYS = ("enabled", "uri", "experiment")
+CASE_KEYS = (
+    "name",
+    "suite",
+    "description",
+    "speeds_kmh",
+    "seeds",
+    "plots",
+    "items",
+    "gates",
+    "weights",
+    "runs",
+    "run_groups",
+    "catalogue_dir",
+    "digitised_dir",
+    "n_jobs",
+    "resume",
+    "cache_dir",
+    "keep_results",
+    "executor",
+    "dask_address",
+    "study",
+    "study_plots",
+    "rigid_twins",
+    "approach_s",
+)
+#: Groups where an interpolation may not read the environment (``${oc.env:...}``): the model
+#: and the case must be reproducible from the logged config alone.
+ENV_FREE = ("speed_kmh", "vehicle", "bridge", "road", "solver", "scenario", "output", "case")
+_ENV_INTERPOLATION = re.compile(r"\$\{\s*oc\.env\s*:")
+
+
+def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
+    """Every check of a composed config that needs no model; raise :class:`ConfigError`.
+
+    ``cfg`` is the config Hydra composed (with or without its ``hydra`` node). Refuses keys
+    that no schema declares (``+solver.dts=0.001``, ``+foo=1``: composition adds them), any
+    instantiation key (:data:`INSTANTIATION_KEYS`) outside ``hydra``, ``${oc.env:...}`` in
+    :data:`ENV_FREE` groups, then resolves and runs :func:`check_ranges` and
+    :func:`check_files`, and (``check_tracking``) :func:`check_tracking_uri`.
+    """
+    raw = {k: v for k, v in OmegaConf.to_container(cfg, resolve=False).items() if k != "hydra"}
+    for key, value in _leaves(raw):
+        if any(part in INSTANTIATION_KEYS for part in key.split(".")):
+            part = next(p for p in key.split(".") if p in INSTANTIATION_KEYS)
+            where = key[: key.index(part) + len(part)]
+            raise ConfigError(
+                where, value, "no instantiation keys", f"{part} would name code to run"
+            )
+        if key.split(".", 1)[0] in ENV_FREE and isinstance(value, str):
+            if _ENV_INTERPOLATION.search(value):
+                raise ConfigError(
+                    key,
+                    value,
+                    "a literal value",
+                    "${oc.env:...} reads the environment, so the logged config would not "
+                    "reproduce the run",
+                )
+    check_known_keys(cfg)
+    plain = {}
+    for key in cfg:
+        if key == "hydra":
+            continue
+        try:
+            plain[key] = plain_value(cfg, key)
+        except Exception as exc:  # noqa: BLE001 - an interpolation that cannot resolve
+            where = getattr(exc, "full_key", None) or str(key)
+            raise ConfigError(where, None, "a resolvable value", _first_line(exc)) from None
+    check_ranges(plain)
+    check_files(plain)
+    if check_tracking:
+        check_tracking_uri(plain)
+
+
+def check_tracking_uri(cfg: Mapping) -> None:
+    """Refuse an unusable ``tracking.uri`` when tracking is on (``validate.tracking.check_uri``:
+    scheme, in-memory or file stores, a server or database that does not answer)."""
+    node = cfg.get("tracking") or {}
+    if not node.get("enabled"):
+        return
+    from validate.tracking import TrackingURIError, check_uri
+
+    uri = node.get("uri")
+    try:
+        check_uri(uri)
+    except TrackingURIError as exc:
+        detail = re.sub(r"^tracking\.uri=.*?(: | is )", "", str(exc), count=1)
+        raise ConfigError(
+            "tracking.uri",
+            uri,
+            "sqlite:////abs/path/mlflow.db, an MLflow server http(s)://host:port, a database "
+            "URI, or unset (the embedded store)",
+            detail,
+        ) from None
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return " ".join(text[0].split()) if text else type(exc).__name__
+
+
+def check_command_line(args: list[str]) -> None:
+    """Checks of the raw command line that must come before Hydra composes anything.
+
+    Refuses any override whose key or value holds an instantiation key (Hydra instantiates
+    ``hydra.callbacks`` and launchers before any check of the app can run, so
+    ``+hydra.callbacks.x._target_=os.system`` must be stopped here), and config files under
+    ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra would fail with a
+    bare ``UnicodeDecodeError`` naming no file). Arguments Hydra itself will refuse pass.
+    """
+    from hydra._internal.utils import get_args_parser
+
+    try:
+        ns = get_args_parser().parse_args(args)
+    except SystemExit:
+        return
+    folders = [ns.config_dir] if ns.config_dir else []
+    for override in ns.overrides or []:
+        key, _, value = override.partition("=")
+        key = key.lstrip("+~")
+        for name in INSTANTIATION_KEYS:
+            if name in re.split(r"[./@]", key) or name in value:
+                raise ConfigError(
+                    key, value, "no instantiation keys", f"{name} would name code to run"
+                )
+        if key == "hydra.searchpath":
+            for entry in value.strip("[]").split(","):
+                entry = entry.strip().strip("'\"")
+                if entry.startswith("file://"):
+                    folders.append(entry.removeprefix("file://"))
+    for folder in folders:
+        root = Path(folder).expanduser()
+        if root.is_dir():
+            for f in sorted(root.rglob("*.yaml")):
+                check_text_file("--config-dir" if folder == ns.config_dir else key, f)
+
+
+def check_known_keys(cfg: DictConfig) -> None:
+    """Refuse keys no schema declares: typed nodes against their dataclass's fields, the
+    ``tracking`` and ``case`` groups against :data:`TRACKING_KEYS` and :data:`CASE_KEYS`.
+    Free-form mappings inside a schema (``vehicle.mass_kg``, the girder sections) are checked
+    by the vbisim builders."""
+
+    def walk(node: Any, prefix: str) -> None:
+        if not isinstance(node, DictConfig):
+            return
+        schema = OmegaConf.get_type(node)
+        if isinstance(schema, type) and dataclasses.is_dataclass(schema):
+            allowed = [f.name for f in dataclasses.fields(schema)]
+            for key in node.keys():
+                if key == "hydra" and not prefix:
+                    continue
+                if key not in allowed:
+                    raise UnknownKeyError(f"{prefix}{key}", allowed)
+            for f in dataclasses.fields(schema):
+                if f.name in node and not (f.name == "hydra" and not prefix):
+                    walk(node._get_node(f.name), f"{prefix}{f.name}.")
+
+    walk(cfg, "")
+    for group, allowed in (("tracking", TRACKING_KEYS), ("case", CASE_KEYS)):
+        node = cfg.get(group) if isinstance(cfg, DictConfig) else None
+        if isinstance(node, DictConfig):
+            for key in node.keys():
+                if key not in allowed:
+                    raise UnknownKeyError(f"{group}.{key}", allowed)

@@ -1,0 +1,111 @@
+"""Limits that protect memory and time: estimated steps and bytes of one simulation."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+from validate.errors import ConfigError
+from vbisim.units import kmh_to_ms
+
+MAX_RESULT_BYTES = 4 * 2**30
+"""Largest estimated memory of one simulation's arrays [bytes] (see :func:`estimate_memory`)."""
+MAX_STEPS = 20_000_000
+"""Most time steps one simulation may take (about ten minutes of the coupled kernel)."""
+_VEHICLE_SIZE = {  # (DOFs, wheels) of each vehicle model
+    ("truck", "single"): (7, 4),
+    ("truck", "tandem"): (8, 6),
+    ("quarter_car", None): (2, 1),
+    ("sprung_mass", None): (1, 1),
+    ("moving_force", None): (0, 1),
+}
+
+
+def estimate_steps(cfg: Mapping) -> int:
+    """Time steps of the slowest crossing the config asks for (``case.speeds_kmh`` included).
+
+    Distance = approach + window (the span on a bridge) + exit + vehicle length [m].
+    """
+    sc = cfg.get("scenario") or {}
+    bridge = cfg.get("bridge") or {}
+    vehicle = cfg.get("vehicle") or {}
+    geom = vehicle.get("geometry_m") or {}
+    length = sum(float(geom.get(k) or 0.0) for k in ("lambda_x1", "lambda_x2", "lambda_x3"))
+    run = bridge.get("span_m") if bridge.get("model", "rigid") != "rigid" else sc.get("run_m")
+    distance = (
+        float(sc.get("approach_m", 0.0)) + float(run or 0.0) + float(sc.get("exit_m", 0.0)) + length
+    )
+    speeds = [cfg.get("speed_kmh")]
+    case = cfg.get("case") or {}
+    if isinstance(case, Mapping) and case.get("speeds_kmh"):
+        speeds = list(case["speeds_kmh"])
+    try:
+        speed = kmh_to_ms(min(float(v) for v in speeds))
+        dt = _step_estimate(cfg, speed)
+    except (TypeError, ValueError):
+        return 0  # not numbers: the range checks name the key
+    if not (speed > 0 and dt > 0):
+        return 0
+    return int(math.ceil(distance / (speed * dt))) + 1
+
+
+def _step_estimate(cfg: Mapping, speed_m_s: float) -> float:
+    """The time step [s]: ``solver.dt_s``, or for ``auto`` (chosen later from the models, see
+    :func:`vbisim.solve.timestep.auto_time_step`) a lower bound from what the config says:
+    the bridge cut-off frequency, 25 Hz for the vehicles' axle modes, and the road's content
+    at the speed (``v n_max``, ``v / wavelength``)."""
+    solver = cfg.get("solver") or {}
+    dt = solver.get("dt_s")
+    if not (isinstance(dt, str) and dt.strip().lower() == "auto"):
+        return float(dt)
+    from vbisim.solve.timestep import AUTO_BRIDGE_CUTOFF_HZ, AUTO_MAX_DT_S, STEPS_PER_PERIOD
+
+    road = cfg.get("road") or {}
+    f_hz = max(float(solver.get("auto_bridge_cutoff_hz") or AUTO_BRIDGE_CUTOFF_HZ), 25.0)
+    if road.get("n_max"):
+        f_hz = max(f_hz, speed_m_s * float(road["n_max"]))
+    if road.get("wavelength_m"):
+        f_hz = max(f_hz, speed_m_s / float(road["wavelength_m"]))
+    steps = float(solver.get("min_steps_per_period") or STEPS_PER_PERIOD)
+    return min(AUTO_MAX_DT_S, 1.0 / (steps * f_hz))
+
+
+def estimate_memory(cfg: Mapping, steps: int | None = None) -> tuple[int, int]:
+    """``(bytes, channels)``: memory of one simulation's time histories [bytes].
+
+    Channels per step: the vehicle's DOFs (displacement, velocity, acceleration), the bridge's
+    modal coordinates (the same three), per wheel its road input, slope, contact force and
+    load with their copies (12), modal vectors along every wheel's path (2 x wheels x modes,
+    the coupled solver's largest array), the girders' midspan responses. Doubled for the
+    copies made by post-processing. ``benchmarks/bench_memory_estimate.py`` compares it with
+    the peak a simulation allocates (estimate/peak 0.8-1.9 on the configurations it runs).
+    """
+    steps = estimate_steps(cfg) if steps is None else steps
+    vehicle = cfg.get("vehicle") or {}
+    model = vehicle.get("model")
+    rear = vehicle.get("rear_axle", "single") if model == "truck" else None
+    n_dof, n_wheels = _VEHICLE_SIZE.get((model, rear), (8, 6))
+    bridge = cfg.get("bridge") or {}
+    n_modes = 0 if bridge.get("model", "rigid") == "rigid" else int(bridge.get("n_modes") or 0)
+    girders = bridge.get("girders") if isinstance(bridge.get("girders"), Mapping) else {}
+    n_girders = int(girders.get("count", 1) or 1) if n_modes else 0
+    channels = 3 * n_dof + 3 * n_modes + 12 * n_wheels + 2 * n_wheels * n_modes + 4 * n_girders + 8
+    return 2 * 8 * steps * channels, channels
+
+
+def check_limits(cfg: Mapping) -> None:
+    """Refuse a simulation whose steps or memory exceed :data:`MAX_STEPS` /
+    :data:`MAX_RESULT_BYTES`, before anything runs; the message gives the estimate."""
+    steps = estimate_steps(cfg)
+    nbytes, channels = estimate_memory(cfg, steps)
+    if steps <= MAX_STEPS and nbytes <= MAX_RESULT_BYTES:
+        return
+    dt = (cfg.get("solver") or {}).get("dt_s")
+    raise ConfigError(
+        "solver.dt_s",
+        dt,
+        f"a step giving <= {MAX_STEPS:.3g} steps and <= {MAX_RESULT_BYTES / 2**30:g} GiB",
+        f"this crossing needs {steps:.3g} steps x {channels} channels, about "
+        f"{nbytes / 2**30:.3g} GiB; use a coarser solver.dt_s or a shorter "
+        "scenario.approach_m / exit_m",
+    )

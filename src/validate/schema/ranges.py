@@ -1,0 +1,180 @@
+"""Physical ranges of the resolved config (:data:`RULES`), finite numbers, road keys."""
+
+from __future__ import annotations
+
+import fnmatch
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from validate.errors import ConfigError
+from validate.schema.limits import check_limits
+
+
+@dataclass(frozen=True)
+class Rule:
+    """A physical range: keys matching ``pattern`` (fnmatch) must satisfy ``ok``."""
+
+    pattern: str
+    ok: Callable[[float], bool]
+    allowed: str
+
+
+def _gt(lo):
+    return lambda v: v > lo
+
+
+def _ge(lo):
+    return lambda v: v >= lo
+
+
+def _between(lo, hi, lo_open=False, hi_open=False):
+    def ok(v):
+        return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+
+    return ok
+
+
+RULES: tuple[Rule, ...] = (
+    Rule("speed_kmh", _between(0, 300, lo_open=True), "0 < speed_kmh <= 300 [km/h]"),
+    Rule("solver.dt_s", _between(0, 0.05, lo_open=True), "auto, or 0 < dt_s <= 0.05 [s]"),
+    Rule("solver.beta", _between(0, 0.5, lo_open=True), "0 < beta <= 0.5"),
+    Rule("solver.gamma", _between(0.5, 1.0), "0.5 <= gamma <= 1"),
+    Rule("solver.min_steps_per_period", _between(0, 1000), "0 (no advice) .. 1000"),
+    Rule("solver.auto_bridge_cutoff_hz", _gt(0), "> 0 [Hz]"),
+    Rule("output.record_before_m", _ge(0), ">= 0 [m]"),
+    Rule("vehicle.mass_kg*", _gt(0), "> 0 [kg]"),
+    Rule("vehicle.*_mass_kg", _gt(0), "> 0 [kg]"),
+    Rule("vehicle.geometry_m.lambda_x3", _ge(0), ">= 0 [m]"),
+    Rule("vehicle.geometry_m.*", _gt(0), "> 0 [m]"),
+    Rule("vehicle.tyre_stiffness_N_m*", _gt(0), "> 0 [N/m]"),
+    Rule("vehicle.*stiffness_N_m*", _ge(0), ">= 0 [N/m]"),
+    Rule("vehicle.*damping_Ns_m*", _ge(0), ">= 0 [N s/m]"),
+    Rule("vehicle.force_N", _gt(0), "> 0 [N]"),
+    Rule("road.amplitude_m", _ge(0), ">= 0 [m]"),
+    Rule("road.height_m", lambda v: math.isfinite(v), "finite [m]"),
+    Rule("road.wavelength_m", _gt(0), "> 0 [m]"),
+    Rule("road.length_m", _gt(0), "> 0 [m]"),
+    Rule("road.gd_n0_m3", _gt(0), "> 0 [m^3]"),
+    Rule("road.dx_m", _between(0, 1.0, lo_open=True), "0 < dx_m <= 1 [m]"),
+    Rule("road.n_min", _gt(0), "> 0 [cycle/m]"),
+    Rule("road.n_max", _gt(0), "> 0 [cycle/m]"),
+    Rule("road.track_width_m", _gt(0), "> 0 [m]"),
+    Rule("road.waviness", _between(0.5, 4.0), "0.5 <= waviness <= 4"),
+    Rule("road.coherence", _between(0.0, 1.0), "0 <= coherence <= 1"),
+    Rule("road.seed", _ge(0), "integer >= 0"),
+    Rule("bridge.span_m", _between(0, 1000, lo_open=True), "0 < span_m <= 1000 [m]"),
+    Rule("bridge.EI_Nm2", _gt(0), "> 0 [N m^2]"),
+    Rule("bridge.mass_per_m_kg", _gt(0), "> 0 [kg/m]"),
+    Rule("bridge.damping_ratio", _between(0, 1, hi_open=True), "0 <= damping_ratio < 1"),
+    Rule("bridge.n_modes", _between(1, 500), "1 <= n_modes <= 500"),
+    Rule("bridge.n_elements", _between(2, 20000), "2 <= n_elements <= 20000"),
+    Rule("bridge.mesh.element_length_m", _between(0.05, 10), "0.05 <= element_length_m <= 10 [m]"),
+    Rule("scenario.lateral_offset_m", _between(-20, 20), "-20 <= lateral_offset_m <= 20 [m]"),
+    Rule("scenario.approach_m", _between(0, 20000), "0 <= approach_m <= 20000 [m]"),
+    Rule("scenario.run_m", _between(0, 20000, lo_open=True), "0 < run_m <= 20000 [m]"),
+    Rule("scenario.exit_m", _between(0, 20000), "0 <= exit_m <= 20000 [m]"),
+)
+
+
+#: Keys that take one of a few words: key -> the allowed values.
+CHOICES: dict[str, tuple[str, ...]] = {
+    "output.timeseries_dtype": ("float64", "float32"),
+}
+
+
+def allowed_range(key: str) -> str | None:
+    """The allowed-range text of the first rule matching ``key``."""
+    if key in CHOICES:
+        return " | ".join(CHOICES[key])
+    for rule in RULES:
+        if fnmatch.fnmatchcase(key, rule.pattern):
+            return rule.allowed
+    return None
+
+
+def _leaves(node: Any, prefix: str = "", lists: bool = False):
+    """``(dotted key, value)`` of every leaf; with ``lists`` also inside lists (the key of an
+    element is its list's key)."""
+    if isinstance(node, Mapping):
+        for k, v in node.items():
+            yield from _leaves(v, f"{prefix}.{k}" if prefix else str(k), lists)
+    elif lists and isinstance(node, list | tuple):
+        for v in node:
+            yield from _leaves(v, prefix, lists)
+    else:
+        yield prefix, node
+
+
+def check_ranges(cfg: Mapping) -> None:
+    """Raise :class:`ConfigError` for the first value of the resolved config that is refused.
+
+    ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``). Checks,
+    in order: no number anywhere is NaN or infinite (the ``case`` node included); each
+    numeric value satisfies the first rule of :data:`RULES` matching its key; the road keys
+    that are set apply to ``road.type``; the memory and time the simulation needs are
+    within :data:`MAX_RESULT_BYTES` and :data:`MAX_STEPS` (:func:`check_limits`).
+    """
+    for key, value in _leaves({k: v for k, v in cfg.items() if k != "hydra"}, lists=True):
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            continue
+        if not math.isfinite(value):
+            raise ConfigError(key, value, allowed_range(key) or "a finite number")
+    for key, value in _leaves({k: v for k, v in cfg.items() if k not in ("hydra", "case")}):
+        if key == "solver.dt_s" and isinstance(value, str):
+            if value.strip().lower() != "auto":
+                raise ConfigError(key, value, "auto, or 0 < dt_s <= 0.05 [s]")
+            continue
+        if key in CHOICES and value not in CHOICES[key]:
+            raise ConfigError(key, value, " | ".join(CHOICES[key]))
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            continue
+        for rule in RULES:
+            if fnmatch.fnmatchcase(key, rule.pattern):
+                if not rule.ok(value):
+                    raise ConfigError(key, value, rule.allowed)
+                break
+    case = cfg.get("case")
+    if isinstance(case, Mapping):
+        _check_case_lists(case)
+    check_road_keys(cfg.get("road") or {})
+    check_limits(cfg)
+
+
+def _check_case_lists(case: Mapping) -> None:
+    """``case.speeds_kmh`` within the range of ``speed_kmh``; ``case.seeds`` integers >= 0."""
+    speeds = case.get("speeds_kmh")
+    for value in speeds if isinstance(speeds, list | tuple) else []:
+        if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value <= 300:
+            raise ConfigError("case.speeds_kmh", speeds, "speeds 0 < v <= 300 [km/h]")
+    seeds = case.get("seeds")
+    for value in seeds if isinstance(seeds, list | tuple) else []:
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise ConfigError("case.seeds", seeds, "integers >= 0")
+
+
+def check_road_keys(road: Mapping) -> None:
+    """Refuse a road key that is set but does not apply to ``road.type`` (``road.seed`` on the
+    smooth road), naming the key and the road types that take it."""
+    from vbisim.road.dispatch import COMMON_KEYS, IGNORED_KEYS, ROAD_TYPES, road_keys
+
+    kind = road.get("type")
+    if kind not in ROAD_TYPES:
+        raise ConfigError("road.type", kind, f"one of {', '.join(ROAD_TYPES)}")
+    required, optional = road_keys(kind)
+    takes = set(COMMON_KEYS) | set(IGNORED_KEYS) | set(required) | set(optional)
+    for key, value in road.items():
+        if value is None or key in takes or key == "defaults":
+            continue
+        others = [t for t in ROAD_TYPES if key in sum(road_keys(t), ())]
+        hint = f"road={'|'.join(others)} takes it" if others else "no road type takes it"
+        raise ConfigError(
+            f"road.{key}",
+            value,
+            f"unset for road={road.get('name') or kind}",
+            f"road type {kind!r} takes {', '.join(sorted(takes - {'type'})) or 'no keys'}; {hint}",
+        )
+    missing = [k for k in required if road.get(k) is None]
+    if missing:
+        raise ConfigError(f"road.{missing[0]}", None, f"a value (road type {kind!r} needs it)")

@@ -1,0 +1,214 @@
+"""The structured config schemas, registered in Hydra's ConfigStore.
+
+A schema types a group's keys (``speed_kmh=abc`` is refused at composition) and lists the
+keys a group takes (:func:`validate.schema.check_known_keys`). The values of the solver and
+scenario groups and of ``speed_kmh`` are written once, in the YAML of ``conf/`` (the app's
+single home for its defaults): their fields here are ``MISSING``, so a value the YAML does
+not give is an error, not a second default. The ``output`` node has no YAML group; its
+defaults are the ones below.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+
+@dataclass
+class TruckConfig:
+    """The paper's trucks (Table 2); see ``vbisim.vehicle.presets.truck``."""
+
+    model: str = "truck"
+    name: str = MISSING
+    rear_axle: str = "single"
+    mass_kg: dict[str, float] = MISSING
+    geometry_m: dict[str, float] = MISSING
+    suspension_stiffness_N_m: dict[str, float] = MISSING
+    suspension_damping_Ns_m: dict[str, float] = MISSING
+    tyre_stiffness_N_m: dict[str, float] = MISSING
+    tyre_damping_Ns_m: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass
+class QuarterCarConfig:
+    model: str = "quarter_car"
+    name: str = "quarter_car"
+    body_mass_kg: float = MISSING
+    wheel_mass_kg: float = MISSING
+    suspension_stiffness_N_m: float = MISSING
+    suspension_damping_Ns_m: float = 0.0
+    tyre_stiffness_N_m: float = MISSING
+    tyre_damping_Ns_m: float = 0.0
+
+
+@dataclass
+class SprungMassConfig:
+    model: str = "sprung_mass"
+    name: str = "sprung_mass"
+    mass_kg: float = MISSING
+    stiffness_N_m: float = MISSING
+    damping_Ns_m: float = 0.0
+
+
+@dataclass
+class MovingForceConfig:
+    model: str = "moving_force"
+    name: str = "moving_force"
+    force_N: float = MISSING
+
+
+@dataclass
+class RoadConfig:
+    """Any road source of ``vbisim.road.make_profile``; unused keys stay ``None``.
+
+    One schema serves every road type (the dispatcher refuses keys a type does not take), so
+    that a user can switch ``road=...`` and override any key from the command line.
+    """
+
+    type: str = MISSING
+    name: str | None = None
+    dx_m: float | None = None
+    description: str | None = None
+    # sine
+    amplitude_m: float | None = None
+    wavelength_m: float | None = None
+    phase_right_rad: float | None = None
+    phase_left_rad: float | None = None
+    # ramp / step / bump
+    height_m: float | None = None
+    start_m: float | None = None
+    end_m: float | None = None
+    position_m: float | None = None
+    rise_m: float | None = None
+    length_m: float | None = None
+    sides: str | None = None
+    # iso8608
+    gd_n0_m3: float | None = None
+    iso_class: str | None = None
+    seed: int | None = None
+    waviness: float | None = None
+    n_min: float | None = None
+    n_max: float | None = None
+    coherence: Any = None
+    track_width_m: float | None = None
+    period_m: float | None = None
+    # file
+    path: str | None = None
+    format: str | None = None
+    offset_m: float | None = None
+    left_channel: str | None = None
+    right_channel: str | None = None
+
+
+@dataclass
+class RigidBridgeConfig:
+    """No bridge: the road surface only."""
+
+    model: str = "rigid"
+    name: str = "rigid"
+
+
+@dataclass
+class SimpleBeamConfig:
+    """Single Euler-Bernoulli span (``vbisim.bridge`` simple_beam)."""
+
+    model: str = "simple_beam"
+    name: str = "simple_beam"
+    span_m: float = MISSING
+    EI_Nm2: float = MISSING
+    mass_per_m_kg: float = MISSING
+    damping_ratio: float = 0.0
+    n_modes: int = 10
+    method: str = "sine"
+    n_elements: int | None = None
+    bottom_fibre_m: float | None = None
+
+
+@dataclass
+class GirderBridgeConfig:
+    """A girder bridge of the ``vbisim.bridge`` generator: top-level keys typed, the
+    sections (materials, girders, deck ...) as documented in docs/bridge.md and checked by
+    the generator."""
+
+    model: str = "girder"
+    name: str = MISSING
+    span_m: float = MISSING
+    n_modes: int = 30
+    materials: dict[str, Any] = field(default_factory=dict)
+    girders: dict[str, Any] = field(default_factory=dict)
+    deck: dict[str, Any] = field(default_factory=dict)
+    non_structural: dict[str, Any] = field(default_factory=dict)
+    cross_beams: dict[str, Any] = field(default_factory=dict)
+    bracing: dict[str, Any] = field(default_factory=dict)
+    supports: dict[str, Any] = field(default_factory=dict)
+    calibration: dict[str, Any] = field(default_factory=dict)
+    damping: dict[str, Any] = field(default_factory=dict)
+    mesh: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class SolverConfig:
+    """Newmark-beta (Section 2); values in ``conf/solver/newmark.yaml``."""
+
+    dt_s: Any = MISSING  # [s], or "auto" (vbisim.solve.timestep.auto_time_step)
+    beta: float = MISSING
+    gamma: float = MISSING
+    min_steps_per_period: float = MISSING
+    auto_bridge_cutoff_hz: float = MISSING
+
+
+@dataclass
+class ScenarioConfig:
+    """The crossing (``vbisim.solve.Scenario``); values in ``conf/scenario/default.yaml``."""
+
+    approach_m: float = MISSING
+    run_m: float = MISSING
+    exit_m: float = MISSING
+    lateral_offset_m: float = MISSING
+    initial_state: str = MISSING
+
+
+@dataclass
+class OutputConfig:
+    """What a run directory keeps."""
+
+    # Per-run plots: null (default) draws them for a single run and not for the jobs of a
+    # multirun (-m), where they would cost more than the simulation; true/false forces it.
+    # A case's simulations never draw them (the case draws its own figures: case.plots).
+    plots: bool | None = None
+    record_before_m: float = 20.0  # approach kept in timeseries.parquet before x = 0 [m]
+    timeseries: bool = True  # write timeseries.parquet (false: summary and config only)
+    psd: bool = False  # write psd.npz (wheel-load and girder PSDs up to 30 Hz)
+    timeseries_dtype: str = "float64"  # channels of timeseries.parquet: float64 | float32
+
+
+@dataclass
+class RootConfig:
+    speed_kmh: float = MISSING  # value in conf/config.yaml
+    vehicle: Any = MISSING
+    bridge: Any = MISSING
+    road: Any = MISSING
+    solver: SolverConfig = field(default_factory=SolverConfig)
+    scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
+    tracking: Any = MISSING
+    output: OutputConfig = field(default_factory=OutputConfig)
+    case: Any = None
+
+
+def register() -> None:
+    """Register the schemas in Hydra's ConfigStore (idempotent)."""
+    cs = ConfigStore.instance()
+    cs.store(name="config_schema", node=RootConfig)
+    cs.store(group="vehicle", name="truck_schema", node=TruckConfig)
+    cs.store(group="vehicle", name="quarter_car_schema", node=QuarterCarConfig)
+    cs.store(group="vehicle", name="sprung_mass_schema", node=SprungMassConfig)
+    cs.store(group="vehicle", name="moving_force_schema", node=MovingForceConfig)
+    cs.store(group="road", name="road_schema", node=RoadConfig)
+    cs.store(group="bridge", name="rigid_schema", node=RigidBridgeConfig)
+    cs.store(group="bridge", name="simple_beam_schema", node=SimpleBeamConfig)
+    cs.store(group="bridge", name="girder_schema", node=GirderBridgeConfig)
+    cs.store(group="solver", name="newmark_schema", node=SolverConfig)
+    cs.store(group="scenario", name="scenario_schema", node=ScenarioConfig)
