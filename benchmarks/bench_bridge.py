@@ -22,7 +22,8 @@ from validate.presets import load_preset  # noqa: E402
 from vbisim.bridge import build_bridge, clear_memory_cache  # noqa: E402
 from vbisim.bridge.build import girder_modal_bridge  # noqa: E402
 from vbisim.bridge.calibrate import calibrate_frequencies  # noqa: E402
-from vbisim.bridge.girder import build_girder_fe, read_girder_params  # noqa: E402
+from vbisim.bridge.girder import build_girder_fe  # noqa: E402
+from vbisim.bridge.girder_params import read_girder_params  # noqa: E402
 from vbisim.bridge.modal import solve_modes  # noqa: E402
 
 

@@ -9,7 +9,7 @@ import pytest
 from conftest import load_bridge_preset
 from validate.schema import GirderBridgeConfig, SimpleBeamConfig
 from vbisim.bridge import build_bridge
-from vbisim.bridge.girder import read_girder_params
+from vbisim.bridge.girder_params import read_girder_params
 from vbisim.bridge.simple_beam import read_simple_beam_params
 
 GIRDER_PRESETS = ("umeda_steel_40m", "pc_18m")

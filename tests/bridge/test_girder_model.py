@@ -5,7 +5,8 @@ import pytest
 from bridge_helpers import small_girder_params
 
 from vbisim.bridge import build_bridge, girder_modal_bridge, solve_girder_bridge
-from vbisim.bridge.girder import build_girder_fe, read_girder_params
+from vbisim.bridge.girder import build_girder_fe
+from vbisim.bridge.girder_params import read_girder_params
 from vbisim.bridge.loads import (
     deck_deflection,
     load_distribution,

@@ -13,7 +13,8 @@ import pytest
 from conftest import load_bridge_preset
 from optional_engines import optional_import
 from vbisim.bridge.beam import DOF_PER_NODE
-from vbisim.bridge.girder import build_girder_fe, read_girder_params
+from vbisim.bridge.girder import build_girder_fe
+from vbisim.bridge.girder_params import read_girder_params
 from vbisim.bridge.modal import solve_modes
 
 ops = optional_import(

@@ -13,12 +13,9 @@ import numpy as np
 
 from vbisim.bridge import cache
 from vbisim.bridge.fields import DeckGridField
-from vbisim.bridge.girder import (
-    GirderBridgeFE,
-    build_girder_fe,
-    classify_modes,
-    read_girder_params,
-)
+from vbisim.bridge.girder import GirderBridgeFE, build_girder_fe
+from vbisim.bridge.girder_modes import classify_modes
+from vbisim.bridge.girder_params import read_girder_params
 from vbisim.bridge.modal import (
     ModalSolution,
     rayleigh_coefficients,

@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from vbisim.bridge.build import solve_girder_bridge
-from vbisim.bridge.girder import classify_modes
+from vbisim.bridge.girder_modes import classify_modes
 
 CALIBRATION_FACTORS = ("girder_bending_scale", "torsion_scale", "deck_stiffness_scale")
 
