@@ -74,3 +74,41 @@ def test_cached_bridge_is_read_only():
     bridge = build_bridge(SIMPLE)
     with pytest.raises(ValueError):
         bridge.omega_rad_s[0] = 1.0
+
+
+def test_the_code_hash_covers_every_module_that_makes_modal_data():
+    sources = cache.modal_sources()
+    physics = ("beam", "plate", "sections", "assembly", "modal", "girder", "girder_params",
+               "girder_modes", "simple_beam", "fields", "modal_bridge", "build",
+               "cache")  # fmt: skip
+    for module in physics:
+        assert module in sources, f"{module}.py is not in the bridge cache key"
+    assert not set(cache.NOT_MODAL) & set(sources)
+    base = cache.source_hash(sources, "0.1.0")
+    assert cache.source_hash(sources, "0.1.1") != base  # another package version
+    for name in ("girder", "plate"):  # a one-byte edit of a physics module
+        edited = {**sources, name: sources[name] + b" "}
+        assert cache.source_hash(edited, "0.1.0") != base
+    assert cache.source_hash(dict(reversed(sources.items())), "0.1.0") == base
+
+
+def test_a_changed_code_hash_misses_the_cache(isolated_cache, monkeypatch):
+    first = build_bridge(SIMPLE)
+    assert len(list(isolated_cache.glob("bridge-*.npz"))) == 1
+    clear_memory_cache()
+    monkeypatch.setattr(cache, "code_hash", lambda: "other physics")
+    assert params_hash(SIMPLE) != first.params_hash
+    loads = []
+    monkeypatch.setattr(cache, "load", lambda path: loads.append(path))
+    rebuilt = build_bridge(SIMPLE)
+    assert loads == [] and rebuilt is not first  # nothing read: a miss, built anew
+    assert len(list(isolated_cache.glob("bridge-*.npz"))) == 2
+
+
+def test_a_file_written_by_other_code_is_not_loaded(tmp_path, monkeypatch):
+    bridge = build_bridge(SIMPLE, use_cache=False)
+    path = tmp_path / "b.npz"
+    cache.save(bridge, path)
+    monkeypatch.setattr(cache, "code_hash", lambda: "other physics")
+    with pytest.raises(ValueError, match="other code"):
+        cache.load(path)

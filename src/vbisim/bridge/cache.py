@@ -1,17 +1,22 @@
-"""Cache of modal bridges keyed by a hash of their parameters (memory and disk).
+"""Cache of modal bridges keyed by the code and the parameters (memory and disk).
 
-A sweep builds every bridge once: :func:`vbisim.bridge.build_bridge` looks up the hash of
-the canonicalised parameters (plus :data:`FORMAT_VERSION`) first in a process-wide dict, then
-in ``<cache dir>/bridge-<hash>.npz``. The directory is ``$VBISIM_CACHE_DIR`` if set, else
+A sweep builds every bridge once: :func:`vbisim.bridge.build_bridge` looks up
+:func:`params_hash` of the parameters first in a process-wide dict, then in
+``<cache dir>/bridge-<hash>.npz``. The directory is ``$VBISIM_CACHE_DIR`` if set, else
 ``~/.cache/vbisim``. Files are written atomically (temporary file + rename), so parallel
-workers of a sweep may share the directory; an unreadable file is rebuilt.
+workers of a sweep may share the directory; an unreadable or stale file is rebuilt.
 
-Bump :data:`FORMAT_VERSION` whenever a change to the code changes the modal data a given
-parameter set produces.
+The key is a hash of the canonicalised parameters and of :func:`code_hash`: the package
+version and the source of every module of ``vbisim.bridge`` except those listed in
+:data:`NOT_MODAL` (modules that cannot change the modal data: figures, the interface
+protocol, the package's re-exports). So a change to the physics (an element matrix, the mesh,
+the mode classification, this file's format) invalidates every cached bridge by itself,
+without a version to bump; the price is a rebuild after an edit that changes nothing.
 """
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -21,13 +26,41 @@ from pathlib import Path
 
 import numpy as np
 
+import vbisim
 from vbisim.bridge.fields import field_from_arrays
 from vbisim.bridge.modal_bridge import ModalBridge
 
-FORMAT_VERSION = 2
+#: Modules of ``vbisim.bridge`` whose source does not enter :func:`code_hash`.
+NOT_MODAL = ("__init__", "plots", "protocol")
 _MEMORY: dict[str, ModalBridge] = {}
 _ARRAYS = ("girder_y_m", "omega_rad_s", "damping_ratio", "mode_half_waves", "girder_midspan",
            "support_reactions", "participation")  # fmt: skip
+
+
+def modal_sources() -> dict[str, bytes]:
+    """Source of each module of ``vbisim.bridge`` that determines modal data: name -> bytes."""
+    folder = Path(__file__).resolve().parent
+    return {
+        path.stem: path.read_bytes()
+        for path in sorted(folder.glob("*.py"))
+        if path.stem not in NOT_MODAL
+    }
+
+
+def source_hash(sources: Mapping[str, bytes], version: str) -> str:
+    """Hex digest of ``version`` and the module sources (name and bytes of each, by name)."""
+    digest = hashlib.sha256(f"vbisim {version}".encode())
+    for name in sorted(sources):
+        digest.update(f"\0{name}\0{len(sources[name])}\0".encode())
+        digest.update(sources[name])
+    return digest.hexdigest()[:24]
+
+
+@functools.cache
+def code_hash() -> str:
+    """:func:`source_hash` of this installation (``vbisim.__version__``, :func:`modal_sources`);
+    computed once per process."""
+    return source_hash(modal_sources(), vbisim.__version__)
 
 
 def _canonical(value):
@@ -44,10 +77,12 @@ def _canonical(value):
     raise TypeError(f"bridge parameter of unsupported type {type(value).__name__}: {value!r}")
 
 
-def params_hash(params: Mapping) -> str:
-    """Hex digest identifying ``params`` (key order and int/float spelling do not matter)."""
+def params_hash(params: Mapping, code: str | None = None) -> str:
+    """Hex digest identifying ``params`` built by the code ``code`` (default
+    :func:`code_hash`); key order and int/float spelling of the parameters do not matter."""
     text = json.dumps(_canonical(params), sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(f"vbisim-bridge-v{FORMAT_VERSION}:{text}".encode()).hexdigest()[:24]
+    code = code_hash() if code is None else code
+    return hashlib.sha256(f"vbisim-bridge:{code}:{text}".encode()).hexdigest()[:24]
 
 
 def cache_dir() -> Path:
@@ -76,7 +111,7 @@ def cache_path(key: str, directory: Path | None = None) -> Path:
 def save(bridge: ModalBridge, path: Path) -> None:
     """Write ``bridge`` to ``path`` (npz) atomically."""
     meta = {
-        "format_version": FORMAT_VERSION,
+        "code_hash": code_hash(),
         "name": bridge.name,
         "model": bridge.model,
         "span_m": bridge.span_m,
@@ -106,13 +141,11 @@ def save(bridge: ModalBridge, path: Path) -> None:
 
 
 def load(path: Path) -> ModalBridge:
-    """Read a bridge written by :func:`save`."""
+    """Read a bridge written by :func:`save` with the same code (ValueError otherwise)."""
     with np.load(path, allow_pickle=False) as data:
         meta = json.loads(str(data["meta"]))
-        if meta.get("format_version") != FORMAT_VERSION:
-            raise ValueError(
-                f"{path}: cache format {meta.get('format_version')} != {FORMAT_VERSION}"
-            )
+        if meta.get("code_hash") != code_hash():
+            raise ValueError(f"{path}: written by other code ({meta.get('code_hash')})")
         arrays = {k: np.array(data[k]) for k in data.files if k != "meta"}
     field = field_from_arrays(
         meta["field_kind"],
