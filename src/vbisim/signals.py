@@ -59,7 +59,18 @@ def _finite_1d(x, name: str = "signal") -> np.ndarray:
 
 
 def rms(x) -> float:
-    """Root mean square of ``x`` [unit of x]."""
+    """Root mean square of ``x`` [unit of x].
+
+    Examples
+    --------
+    The RMS of A sin(2 pi f t) over whole periods is A / sqrt(2):
+
+    >>> t = np.arange(10_000) / 1000.0
+    >>> round(rms(2.0 * np.sin(2 * np.pi * 10.0 * t)), 6)
+    1.414214
+    >>> rms([3.0, -3.0, 3.0, -3.0])
+    3.0
+    """
     x = _finite_1d(x)
     if x.size == 0:
         raise ValueError("rms of an empty signal")
@@ -67,7 +78,13 @@ def rms(x) -> float:
 
 
 def dynamic_rms(load, static: float) -> float:
-    """RMS of the dynamic part ``load - static`` of a wheel load [unit of load]."""
+    """RMS of the dynamic part ``load - static`` of a wheel load [unit of load].
+
+    Examples
+    --------
+    >>> dynamic_rms([101.0, 99.0, 101.0, 99.0], static=100.0)
+    1.0
+    """
     return rms(np.asarray(load, dtype=float) - static)
 
 
@@ -160,6 +177,23 @@ def psd(
     1 / (2 T); ``df_hz`` [Hz] asks for a finer grid (``nfft`` = the power of two >=
     ``fs / df_hz``), e.g. for a smooth plot. Either way the true resolution is 1 / T
     (``resolution_hz``); the Hann window's -3 dB main-lobe width is 1.44 / T.
+
+    References
+    ----------
+    .. [1] P. D. Welch, "The use of fast Fourier transform for the estimation of power
+       spectra", IEEE Trans. Audio Electroacoustics 15(2):70-73 (1967).
+
+    Examples
+    --------
+    The PSD integrates to the variance: 2 sin(2 pi 10 t) over 10 s at 1 kHz has variance 2
+    and resolution 0.1 Hz:
+
+    >>> t = np.arange(10_000) / 1000.0
+    >>> spec = psd(2.0 * np.sin(2 * np.pi * 10.0 * t), fs=1000.0)
+    >>> spec.resolution_hz
+    0.1
+    >>> round(float(spec.psd.sum() * (spec.freq_hz[1] - spec.freq_hz[0])), 6)
+    2.0
     """
     x = _check(x, fs)
     nperseg = _segment_length(x.size, fs, segment_s)
@@ -193,6 +227,14 @@ def dominant_frequency(
     the (at most 8) local maxima that reach half the largest one. This gives the frequency an
     FFT of N points would give. Returns NaN when the signal has no variation (a flat PSD has no
     dominant frequency).
+
+    Examples
+    --------
+    A 12.5 Hz sine over 8 s at 1 kHz, within one fine-grid bin (0.0076 Hz):
+
+    >>> t = np.arange(8000) / 1000.0
+    >>> round(dominant_frequency(np.sin(2 * np.pi * 12.5 * t), fs=1000.0), 2)
+    12.5
     """
     x = _check(x, fs)
     spec = psd(x, fs, **psd_kwargs)
@@ -244,6 +286,11 @@ def dif(dynamic, static) -> float:
 
     Both are histories of the same response (e.g. midspan deflection, downward positive)
     under the moving dynamic loads and under the static wheel loads at the same positions.
+
+    Examples
+    --------
+    >>> dif([0.0, 1.1, 0.5], [0.0, 1.0, 0.9])
+    1.1
     """
     d = _finite_1d(dynamic, "dynamic response")
     s = _finite_1d(static, "static response")
@@ -254,7 +301,16 @@ def dif(dynamic, static) -> float:
 
 
 def pearson(x, y) -> float:
-    """Pearson correlation coefficient of two equally long series [-]."""
+    """Pearson correlation coefficient of two equally long series [-] (NaN when one of them
+    is constant).
+
+    Examples
+    --------
+    >>> pearson([1.0, 2.0, 3.0], [2.0, 4.0, 6.0])
+    1.0
+    >>> pearson([1.0, 2.0, 3.0, 4.0], [4.0, 3.0, 2.0, 1.0])
+    -1.0
+    """
     x = _finite_1d(x, "x")
     y = _finite_1d(y, "y")
     if x.size != y.size or x.size < 2:
