@@ -112,6 +112,19 @@ def build_bridge(
     Returns
     -------
     ModalBridge or None
+
+    References
+    ----------
+    .. [1] M. Kawatani and C. W. Kim, "Computer simulation for dynamic wheel loads of heavy
+       vehicles", Structural Engineering and Mechanics 12(4):409-428 (2001), Section 2 (the
+       modal bridge equations, Eqs. 1-3).
+    .. [2] K.-J. Bathe and E. N. Dvorkin, "A four-node plate bending element based on
+       Mindlin/Reissner plate theory and a mixed interpolation", International Journal for
+       Numerical Methods in Engineering 21(2):367-383 (1985) (the MITC4 deck element).
+    .. [3] R. B. Lehoucq, D. C. Sorensen and C. Yang, ARPACK Users' Guide, SIAM (1998) (the
+       Lanczos eigen-solution behind ``scipy.sparse.linalg.eigsh``).
+    .. [4] A. K. Chopra, Dynamics of Structures, Prentice Hall (Rayleigh damping from two
+       modes and ratios).
     """
     if not isinstance(params, Mapping):
         raise ValueError(f"bridge parameters must be a mapping, got {type(params).__name__}")

@@ -297,6 +297,16 @@ def iso8608(
 
     Implements the ISO 8608 PSD law; the paper's measured SCR/UER profiles (Figs. 5-8) are
     not available, which is why a synthetic stand-in is needed at all.
+
+    References
+    ----------
+    .. [1] ISO 8608:2016, Mechanical vibration - Road surface profiles - Reporting of measured
+       data. International Organization for Standardization, Geneva.
+    .. [2] M. Shinozuka and C.-M. Jan, "Digital simulation of random processes and its
+       applications", Journal of Sound and Vibration 25(1):111-128 (1972).
+    .. [3] D. Cebon, Handbook of Vehicle-Road Interaction, Swets & Zeitlinger, Lisse (1999).
+    .. [4] C. J. Dodds and J. D. Robson, "The description of road surface roughness", Journal
+       of Sound and Vibration 31(2):175-183 (1973) (the isotropic left/right coherence).
     """
     gd = _resolve_level(iso_class, gd_n0_m3)
     if not (dx > 0 and math.isfinite(dx)):
