@@ -114,6 +114,7 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
     if study == "parametric":
         study_files, study_metrics = parametric.report(cfg, sweep, items, card, out_dir)
         files += study_files
+        report.write_html(cfg, card, gates, items, out_dir, files)  # with the study's figures
     print(card.to_text(gates), flush=True)
     if tracker is not None:
         metrics = {**card.metrics(), **report.aggregate_metrics(sweep), **study_metrics}

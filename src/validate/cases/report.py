@@ -125,7 +125,8 @@ def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
 
 
 def write(cfg: Mapping, sweep: SweepResults, items, values, digitised, out_dir: Path):
-    """Score, check gates, write reports and plots; return (scorecard, gates, files)."""
+    """Score, check gates, write reports (scorecard.{txt,md,csv}, junit.xml, report.html) and
+    plots; return (scorecard, gates, files)."""
     case = cfg["case"]
     card = Scorecard.build(
         items,
@@ -150,4 +151,13 @@ def write(cfg: Mapping, sweep: SweepResults, items, values, digitised, out_dir: 
     files += [out_dir / "scorecard.csv", out_dir / "sweep_summary.csv"]
     if case.get("plots", True):
         files += case_plots(cfg, sweep, out_dir / "plots")
+    files.append(write_html(cfg, card, gates, items, out_dir, files))
     return card, gates, files
+
+
+def write_html(cfg: Mapping, card, gates, items, out_dir: Path, files) -> Path:
+    """(Re)write ``report.html`` with the figures among ``files`` (validate.html_report); a
+    study that draws figures after :func:`write` calls it again to include them."""
+    from validate import html_report
+
+    return html_report.write(cfg, card, gates, items, out_dir, files)

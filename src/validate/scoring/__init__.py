@@ -4,8 +4,13 @@
   trend and comparison scores, each in [0, 1].
 - :mod:`validate.scoring.curves`: ISO/TS 18571 rating, Sprague-Geers errors, log-spectral
   error, pointwise comparison.
+- :mod:`validate.scoring.results`: statuses, :class:`Seeds`, :class:`ItemResult`, the texts of
+  reference and simulated values (with units).
+- :mod:`validate.scoring.items`: :func:`score_item` (one item's rule applied to its value).
+- :mod:`validate.scoring.gates`: acceptance gates (:class:`GateReport`).
+- :mod:`validate.scoring.formats`: text / markdown / JUnit XML / HTML-table forms.
 - :mod:`validate.scoring.scorecard`: :class:`Scorecard` (items + simulated values -> scores,
-  total, gates, text / markdown / JUnit XML / DataFrame reports, MLflow-safe ``metrics()``).
+  total, gates, reports, DataFrame, MLflow-safe ``metrics()``).
 
 Plain Python in, plain objects out: nothing here knows about Hydra or MLflow.
 """
@@ -33,15 +38,10 @@ from validate.scoring.functions import (
     trend_score,
     trend_statistic,
 )
-from validate.scoring.scorecard import (
-    GateReport,
-    GateResult,
-    ItemResult,
-    Scorecard,
-    Seeds,
-    reduce_curve,
-    score_item,
-)
+from validate.scoring.gates import GateReport, GateResult
+from validate.scoring.items import reduce_curve, score_item
+from validate.scoring.results import ItemResult, Seeds
+from validate.scoring.scorecard import Scorecard
 
 __all__ = [
     "GateReport",

@@ -1,0 +1,262 @@
+"""The report forms of a scorecard: console text, markdown, JUnit XML and an HTML table.
+
+Every form shows the same columns: the item, its kind and status, the score, the paper's
+value and ours (both with their unit; a dimensionless quantity has none), the tolerance.
+Names are never shortened in the markdown and HTML forms; the console form wraps long cells
+onto continuation lines instead of cutting them.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+import textwrap
+import xml.etree.ElementTree as ET
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from validate.scoring.gates import GateReport
+from validate.scoring.results import INVALID, ItemResult
+
+if TYPE_CHECKING:
+    from validate.scoring.scorecard import Scorecard
+
+#: CSS class of each status in the HTML form (colours in :data:`STATUS_CSS`).
+STATUS_CLASS = {
+    "scored": "pass",
+    "invalid": "fail",
+    "no simulated value": "missing",
+    "no reference data": "missing",
+    "inconclusive": "inconclusive",
+    "calibration": "calibration",
+}
+#: A scored item's band: pass (score >= PASS_AT), partial (> 0), fail (0).
+PASS_AT = 0.9
+
+STATUS_CSS = """
+table.scorecard { border-collapse: collapse; font-size: 13px; }
+table.scorecard th, table.scorecard td { border: 1px solid #ccc; padding: 3px 6px;
+  vertical-align: top; text-align: left; }
+table.scorecard th { background: #eee; }
+table.scorecard td.num { text-align: right; font-variant-numeric: tabular-nums; }
+table.scorecard td.nowrap { white-space: nowrap; }
+tr.pass td.verdict { background: #c8e6c9; }
+tr.partial td.verdict { background: #fff3b0; }
+tr.fail td.verdict { background: #ffcdd2; }
+tr.inconclusive td.verdict { background: #e1d5f0; }
+tr.calibration td.verdict { background: #cfe3f7; }
+tr.missing td.verdict { background: #eeeeee; color: #555; }
+tr.gate-pass td.verdict { background: #c8e6c9; }
+tr.gate-fail td.verdict { background: #ffcdd2; }
+code { font-size: 12px; }
+"""
+
+
+def verdict(result: ItemResult) -> str:
+    """``pass`` / ``partial`` / ``fail`` for a scored item, else its status class."""
+    if result.status == "scored":
+        if result.score >= PASS_AT:
+            return "pass"
+        return "partial" if result.score > 0 else "fail"
+    return STATUS_CLASS.get(result.status, "missing")
+
+
+def _report(card: Scorecard, gates) -> GateReport | None:
+    if isinstance(gates, GateReport) or gates is None:
+        return gates
+    return card.evaluate_gates(gates)
+
+
+def _score(r: ItemResult) -> str:
+    return "" if r.score is None else f"{r.score:.3f}"
+
+
+def summary_lines(card: Scorecard, gate_report: GateReport | None) -> list[str]:
+    counts = ", ".join(f"{k} {v}" for k, v in sorted(card.status_counts().items()))
+    total = "n/a" if math.isnan(card.total) else f"{card.total:.3f}"
+    lines = [f"total score {total} over {len(card.counted)} items ({counts})"]
+    if gate_report is not None:
+        lines.append(f"gates: {'PASS' if gate_report.passed else 'FAIL'}")
+        lines += [
+            f"  [{'ok' if g.passed else 'FAILED'}] {g.name}: {g.message}" for g in gate_report.gates
+        ]
+    return lines
+
+
+# ----------------------------------------------------------------------------- text
+
+
+def to_text(card: Scorecard, gates=None, width: int = 30) -> str:
+    """A fixed-width table for the terminal, then the total and the gates. Cells longer than
+    ``width`` wrap onto continuation lines; item ids are never wrapped or cut."""
+    report = _report(card, gates)
+    headers = ("item", "kind", "role", "status", "score", "paper", "ours", "tolerance")
+    rows = [
+        (
+            r.item_id,
+            r.kind,
+            {"calibration": "cal", "validation": "val"}.get(r.role, r.role),
+            r.status,
+            _score(r),
+            r.reference,
+            r.simulated,
+            r.tolerance,
+        )
+        for r in card.results
+    ]
+    wrapped = [
+        [_wrap(c, width) if i >= 5 else [c] for i, c in enumerate(row)]
+        for row in rows
+    ]
+    widths = [
+        max([len(h)] + [len(line) for row in wrapped for line in row[i]])
+        for i, h in enumerate(headers)
+    ]
+    line = "  ".join(h.ljust(w) for h, w in zip(headers, widths, strict=True))
+    out = [card.title, line, "-" * len(line)]
+    for row in wrapped:
+        for k in range(max(len(cell) for cell in row)):
+            cells = [cell[k] if k < len(cell) else "" for cell in row]
+            out.append("  ".join(c.ljust(w) for c, w in zip(cells, widths, strict=True)).rstrip())
+    out += [""] + summary_lines(card, report)
+    return "\n".join(out) + "\n"
+
+
+def _wrap(text: str, width: int) -> list[str]:
+    """Lines of at most ``width`` characters, broken at spaces only (a name stays whole)."""
+    return textwrap.wrap(text, width, break_long_words=False, break_on_hyphens=False) or [""]
+
+
+# ----------------------------------------------------------------------------- markdown
+
+
+def _md(text: str) -> str:
+    from validate.text import md_escape
+
+    return md_escape(text)
+
+
+def to_markdown(card: Scorecard, gates=None) -> str:
+    """A markdown table (job summaries, MLflow artifacts); full item ids and texts."""
+    report = _report(card, gates)
+    out = [
+        f"## {card.title}",
+        "",
+        "| item | kind | role | status | score | paper | ours | tolerance |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in card.results:
+        out.append(
+            f"| `{r.item_id}` | {r.kind} | {r.role} | {r.status} | {_score(r)} | "
+            f"{_md(r.reference)} | {_md(r.simulated)} | {_md(r.tolerance)} |"
+        )
+    out += [""] + [f"- {line.strip()}" for line in summary_lines(card, report)]
+    return "\n".join(out) + "\n"
+
+
+# ----------------------------------------------------------------------------- JUnit
+
+
+def json_detail(detail: Mapping[str, Any]) -> str:
+    def default(value):
+        if isinstance(value, np.generic):
+            return value.item()
+        if isinstance(value, np.ndarray):
+            return value.tolist()
+        return str(value)
+
+    return json.dumps(detail, default=default, sort_keys=True)
+
+
+def to_junit_xml(card: Scorecard, gates=None) -> str:
+    """JUnit XML: one testcase per item (skipped when not scored, failed when invalid) and
+    one per gate (failed when the gate fails)."""
+    report = _report(card, gates)
+    gate_results = report.gates if report is not None else ()
+    suite = ET.Element("testsuite", name=card.title)
+    failures = skipped = 0
+    for r in card.results:
+        case = ET.SubElement(
+            suite, "testcase", classname="validation.items", name=r.item_id, time="0"
+        )
+        if r.status == INVALID:
+            failures += 1
+            ET.SubElement(case, "failure", message=r.message or "invalid", type="invalid")
+        elif not r.counted:
+            skipped += 1
+            ET.SubElement(case, "skipped", message=r.status)
+        else:
+            ET.SubElement(
+                case, "system-out"
+            ).text = f"score={r.score:.4f} weight={r.weight:g} {json_detail(r.detail)}"
+    for g in gate_results:
+        case = ET.SubElement(suite, "testcase", classname="validation.gates", name=g.name, time="0")
+        if not g.passed:
+            failures += 1
+            ET.SubElement(case, "failure", message=g.message, type="gate")
+        else:
+            ET.SubElement(case, "system-out").text = g.message
+    suite.set("tests", str(len(card.results) + len(gate_results)))
+    suite.set("failures", str(failures))
+    suite.set("errors", "0")
+    suite.set("skipped", str(skipped))
+    root = ET.Element("testsuites")
+    root.append(suite)
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
+
+
+# ----------------------------------------------------------------------------- HTML
+
+
+def anchor(item_id: str) -> str:
+    """The HTML id of an item's row (``item-<id>`` with unsafe characters replaced)."""
+    return "item-" + "".join(c if c.isalnum() or c in "-_." else "_" for c in item_id)
+
+
+def to_html_table(card: Scorecard, link: Callable[[ItemResult], str | None] | None = None) -> str:
+    """The scorecard as an HTML ``<table>`` (CSS classes of :data:`STATUS_CSS`): one row per
+    item with an ``id`` anchor; ``link(result)`` may return an href (its plot) for the row."""
+    esc = html.escape
+    head = ("item", "kind", "role", "status", "score", "paper", "ours", "tolerance", "note")
+    out = ['<table class="scorecard">', "<tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
+    for r in card.results:
+        href = link(r) if link else None
+        name = f"<code>{esc(r.item_id)}</code>"
+        if href:
+            name += f' <a href="{esc(href)}">plot</a>'
+        cells = [
+            f"<td>{name}</td>",
+            f"<td>{esc(r.kind)}</td>",
+            f"<td>{esc(r.role)}</td>",
+            f'<td class="verdict">{esc(r.status)}</td>',
+            f'<td class="num verdict">{_score(r)}</td>',
+            f"<td>{esc(r.reference)}</td>",
+            f"<td>{esc(r.simulated)}</td>",
+            f'<td class="nowrap">{esc(r.tolerance)}</td>',
+            f"<td>{esc(r.message)}</td>",
+        ]
+        out.append(f'<tr id="{anchor(r.item_id)}" class="{verdict(r)}">' + "".join(cells) + "</tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def gates_html_table(report: GateReport) -> str:
+    """The gates as an HTML table: name, PASS/FAIL, threshold, what was measured."""
+    esc = html.escape
+    out = [
+        '<table class="scorecard gates">',
+        "<tr><th>gate</th><th>result</th><th>threshold</th><th>measured</th></tr>",
+    ]
+    for g in report.gates:
+        threshold = "" if g.threshold is None else f"{g.threshold:g}"
+        out.append(
+            f'<tr class="gate-{"pass" if g.passed else "fail"}"><td><code>{esc(g.name)}</code>'
+            f'</td><td class="verdict">{"PASS" if g.passed else "FAIL"}</td>'
+            f'<td class="num">{threshold}</td><td>{esc(g.message)}</td></tr>'
+        )
+    out.append("</table>")
+    return "\n".join(out)

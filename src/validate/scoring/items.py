@@ -1,0 +1,466 @@
+"""Scoring one reference item: its simulated value -> an :class:`ItemResult`.
+
+The simulated value's form depends on the item's rule:
+
+================  ===========================================================================
+rule              simulated value
+================  ===========================================================================
+scalar, range     a float [item unit], or :class:`Seeds` of floats (synthetic roughness);
+                  for a figure item read per dataset: ``{channel: float | Seeds}``
+range_set         an array of values (every dominant frequency ...), or :class:`Seeds` of them
+trend             ``(x, y)`` arrays (or a :class:`~validate.reference.Curve`), or Seeds of them
+comparison        ``(a, b)`` or ``{"a": a, "b": b}``; either side may be :class:`Seeds`
+                  (paired seed by seed), or Seeds of pairs
+curve rules       a Curve / ``(x, y)``, or ``{channel: Curve}`` for multi-dataset figures,
+                  or Seeds of those
+================  ===========================================================================
+
+Seeds: scalars and ranges use the seed-spread rule (:func:`seed_spread_score`; range: the
+seeds' central interval against the range); the other rules score each seed and average.
+
+Statuses (:mod:`validate.scoring.results`): ``scored``; ``invalid`` (the value could not be
+scored - NaN, Inf, too few points: score 0, counted in the total, and a failed gate);
+``no simulated value``; ``no reference data`` (a figure item whose digitised file is absent);
+``inconclusive``; ``calibration``. Only ``scored`` and ``invalid`` are counted.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from validate.reference import CURVE_RULES, Curve, DigitisedFile, ReferenceItem
+from validate.scoring import curves as curve_scores
+from validate.scoring.functions import (
+    comparison_score,
+    decay,
+    range_score,
+    range_set_score,
+    scalar_score,
+    seed_interval,
+    seed_spread_score,
+    trend_score,
+    trend_statistic,
+)
+from validate.scoring.results import (
+    CALIBRATION,
+    INCONCLUSIVE,
+    INVALID,
+    NO_REFERENCE,
+    NO_SIMULATED,
+    SCORED,
+    ItemResult,
+    Seeds,
+    describe_value,
+    reference_text,
+    tolerance_text,
+    unit_label,
+)
+from vbisim.signals import pearson
+
+
+class _Unscorable(Exception):
+    """The value cannot be scored; the message says why (status ``invalid``)."""
+
+
+class _Missing(Exception):
+    """Data needed for the score are absent; ``status`` says which."""
+
+    def __init__(self, status: str, message: str):
+        super().__init__(message)
+        self.status = status
+
+
+# ----------------------------------------------------------------------------- item scoring
+
+
+def _finite_float(value: Any, what: str) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as error:
+        raise _Unscorable(f"{what} is not a number: {value!r}") from error
+    if not math.isfinite(number):
+        raise _Unscorable(f"{what} is not finite ({number})")
+    return number
+
+
+def _as_xy(value: Any, what: str) -> tuple[np.ndarray, np.ndarray]:
+    if isinstance(value, Curve):
+        return value.x, value.y
+    if isinstance(value, tuple | list) and len(value) == 2:
+        x = np.asarray(value[0], dtype=float)
+        y = np.asarray(value[1], dtype=float)
+        if x.shape != y.shape or x.ndim != 1:
+            raise _Unscorable(f"{what}: x and y must be 1-D arrays of equal length")
+        return x, y
+    raise _Unscorable(f"{what}: expected a Curve or an (x, y) pair, got {type(value).__name__}")
+
+
+_REDUCERS = {
+    "mean_x": lambda c: float(np.mean(c.x)),
+    "mean_y": lambda c: float(np.mean(c.y)),
+    "rms_y": lambda c: float(np.sqrt(np.mean((c.y - np.mean(c.y)) ** 2))),
+    "pearson_xy": lambda c: pearson(c.x, c.y),
+    "mean_abs_rel_diff_xy": lambda c: float(np.mean(np.abs(c.y - c.x) / np.abs(c.x))),
+    "weighted_mean_x": lambda c: float(np.sum(c.x * c.y) / np.sum(c.y)),
+    "argmax_x": lambda c: float(c.x[int(np.argmax(c.y))]),
+}
+
+
+def reduce_curve(reducer: str, curve: Curve) -> float:
+    """The reference scalar a figure item reads from a digitised curve (see REDUCERS)."""
+    value = _REDUCERS[reducer](curve)
+    if not math.isfinite(value):
+        raise ValueError(f"reducer {reducer} gives a non-finite value")
+    return value
+
+
+def _figure_file(
+    item: ReferenceItem, digitised: Mapping[str, DigitisedFile] | None
+) -> DigitisedFile:
+    name = item.figure_data.file
+    if not digitised or name not in digitised:
+        raise _Missing(NO_REFERENCE, f"digitised file {name} not present")
+    return digitised[name].in_units(item.x_unit, item.unit)
+
+
+def _reference_channels(item: ReferenceItem, file: DigitisedFile) -> dict[str, Curve]:
+    """The datasets an item is scored on, by dataset name.
+
+    A reducer item that names no datasets pools every dataset of the file into one curve
+    (a scatter digitised in groups), returned under the key ``""``.
+    """
+    if len(file.datasets) > 1 and not item.figure_data.datasets and item.figure_data.reducer:
+        pooled = Curve(
+            np.concatenate([c.x for c in file.datasets.values()]),
+            np.concatenate([c.y for c in file.datasets.values()]),
+        )
+        return {"": pooled}
+    return dict(file.datasets)
+
+
+def _match_channels(references: Mapping[str, Curve], simulated: Any):
+    """Pairs (channel, reference, simulated) and the reference channels left without a value.
+
+    A simulated value that is not a ``{channel: value}`` mapping pairs with a file holding one
+    dataset (or a pooled one); a mapping is matched to the dataset names, case-insensitively.
+    The channel of a single, unnamed pairing is ``None``.
+    """
+    is_mapping = isinstance(simulated, Mapping)
+    if not is_mapping:
+        if len(references) != 1:
+            raise _Unscorable(
+                f"the digitised file has datasets {list(references)}: pass {{channel: value}}"
+            )
+        return [(None, next(iter(references.values())), simulated)], []
+    lookup = {str(k).strip().lower(): v for k, v in simulated.items()}
+    pairs, missing = [], []
+    for channel, reference in references.items():
+        value = lookup.get(str(channel).strip().lower())
+        if value is None:
+            missing.append(channel)
+        else:
+            pairs.append((channel, reference, value))
+    if not pairs and len(references) == 1 and len(simulated) == 1:
+        # one curve on each side: pair them whatever their names
+        return [(None, next(iter(references.values())), next(iter(simulated.values())))], []
+    if not pairs:
+        raise _Missing(NO_SIMULATED, f"no simulated value for any dataset {list(references)}")
+    return pairs, missing
+
+
+def _mean_over_seeds(value: Any, score_one) -> tuple[float, dict[str, Any]]:
+    """Score each seed and average; the detail keeps the seeds' mean of each numeric detail
+    (a trend's statistic, a comparison's operands) and the first seed's text details."""
+    if isinstance(value, Seeds):
+        results = [score_one(v) for v in value.values]
+        scores = [r[0] for r in results]
+        detail: dict[str, Any] = {}
+        for key, first in results[0][1].items():
+            values = [r[1].get(key) for r in results]
+            if all(isinstance(v, int | float) and not isinstance(v, bool) for v in values):
+                detail[key] = float(np.mean(values))
+            elif isinstance(first, str):
+                detail[key] = first
+        detail.update({"n_seeds": len(scores), "seed_scores_min": float(np.min(scores))})
+        return float(np.mean(scores)), detail
+    return score_one(value)
+
+
+def _score_scalar_value(item: ReferenceItem, reference: float, value: Any) -> tuple[float, dict]:
+    tolerance = item.scoring.tolerance.absolute(reference, item.resolution)
+    zero_at = item.scoring.zero_at
+    if isinstance(value, Seeds):
+        array = np.array([_finite_float(v, "seed value") for v in value.values])
+        central = float(item.scoring.params.get("central", 0.9))
+        lo, hi = seed_interval(array, central)
+        score = seed_spread_score(array, reference, tolerance, zero_at, central)
+        detail = {
+            "reference": reference,
+            "tolerance": tolerance,
+            "seed_mean": float(array.mean()),
+            "seed_interval": [lo, hi],
+            "n_seeds": int(array.size),
+        }
+        if hi - lo > 2.0 * tolerance:
+            detail["inconclusive"] = (
+                f"seed interval [{lo:.4g}, {hi:.4g}] is wider than the acceptance band "
+                f"+-{tolerance:.4g} around {reference:.4g}"
+            )
+        return score, detail
+    simulated = _finite_float(value, "simulated value")
+    score = scalar_score(simulated, reference, tolerance, zero_at)
+    relative = (simulated - reference) / reference if reference != 0 else math.nan
+    return score, {"reference": reference, "tolerance": tolerance, "relative_error": relative}
+
+
+def _score_scalar(item, value, digitised):
+    if item.figure_data is None:
+        return _score_scalar_value(item, item.value, value)
+    file = _figure_file(item, digitised)
+    references = _reference_channels(item, file)
+    pairs, missing = _match_channels(references, value)
+    scores, detail = [], {"missing_channels": missing} if missing else {}
+    for channel, curve, simulated in pairs:
+        reference = reduce_curve(item.figure_data.reducer, curve)
+        score, sub = _score_scalar_value(item, reference, simulated)
+        scores.append(score)
+        detail[str(channel) if channel is not None else "value"] = {"score": score, **sub}
+    return float(np.mean(scores)), detail
+
+
+def _range_params(item):
+    params = item.scoring.params
+    return {
+        "widen": float(params.get("widen", 0.0)),
+        "decay_width": params.get("decay_width"),
+        "log": params.get("scale", "linear") == "log",
+    }
+
+
+def _score_range(item, value, digitised):
+    lo, hi = item.range
+    kwargs = _range_params(item)
+    if isinstance(value, Seeds):
+        array = [_finite_float(v, "seed value") for v in value.values]
+        interval = seed_interval(array, float(item.scoring.params.get("central", 0.9)))
+        return range_score(interval, lo, hi, **kwargs), {"seed_interval": list(interval)}
+    simulated = _finite_float(value, "simulated value")
+    return range_score(simulated, lo, hi, **kwargs), {"simulated": simulated}
+
+
+def _score_range_set(item, value, digitised):
+    lo, hi = item.range
+    kwargs = _range_params(item)
+    if isinstance(value, Seeds):
+        array = np.concatenate([np.ravel(np.asarray(v, dtype=float)) for v in value.values])
+    else:
+        array = np.ravel(np.asarray(value, dtype=float))
+    if array.size == 0 or not np.all(np.isfinite(array)):
+        raise _Unscorable("the set of simulated values is empty or not finite")
+    inside = float(
+        np.mean(
+            (array >= (lo if lo is not None else -np.inf))
+            & (array <= (hi if hi is not None else np.inf))
+        )
+    )
+    return range_set_score(array, lo, hi, **kwargs), {
+        "n_values": int(array.size),
+        "fraction_in_range": inside,
+    }
+
+
+def _score_trend(item, value, digitised):
+    params = item.scoring.params
+    statistic = params.get("statistic", "spearman")
+    full = float(params.get("full_strength", 0.5))
+
+    def one(v):
+        x, y = _as_xy(v, "trend data")
+        stat = trend_statistic(x, y, statistic)
+        score = trend_score(x, y, item.expected, statistic, full)
+        return score, {
+            "statistic": statistic,
+            "value": stat.value,
+            "p_value": stat.p_value,
+            "n": stat.n,
+        }
+
+    return _mean_over_seeds(value, one)
+
+
+def _comparison_pairs(value: Any) -> list[tuple[float, float]]:
+    if isinstance(value, Seeds):
+        return [pair for v in value.values for pair in _comparison_pairs(v)]
+    if isinstance(value, Mapping):
+        value = (value["a"], value["b"])
+    if not (isinstance(value, tuple | list) and len(value) == 2):
+        raise _Unscorable("a comparison needs (a, b)")
+    a, b = value
+    if isinstance(a, Seeds) or isinstance(b, Seeds):
+        a_values = a.values if isinstance(a, Seeds) else (a,) * len(b)
+        b_values = b.values if isinstance(b, Seeds) else (b,) * len(a)
+        if len(a_values) != len(b_values):
+            raise _Unscorable("a and b have different numbers of seeds")
+        return [
+            (_finite_float(x, "a"), _finite_float(y, "b"))
+            for x, y in zip(a_values, b_values, strict=True)
+        ]
+    return [(_finite_float(a, "a"), _finite_float(b, "b"))]
+
+
+def _score_comparison(item, value, digitised):
+    params = item.scoring.params
+    pairs = _comparison_pairs(value)
+    scores = [
+        comparison_score(
+            a,
+            b,
+            op=params["op"],
+            margin=float(params.get("margin", 0.1)),
+            scale=params.get("scale", "relative"),
+            offset=float(params.get("offset", 0.0)),
+        )
+        for a, b in pairs
+    ]
+    detail = {
+        "a": float(np.mean([p[0] for p in pairs])),
+        "b": float(np.mean([p[1] for p in pairs])),
+    }
+    if len(pairs) > 1:
+        detail["n_seeds"] = len(pairs)
+    return float(np.mean(scores)), detail
+
+
+def _curve_score(item: ReferenceItem, reference: Curve, simulated: Any) -> tuple[float, dict]:
+    rule = item.scoring.rule
+    params = item.scoring.params
+    x, y = _as_xy(simulated, "simulated curve")
+    normalise = params.get("normalise")
+    n_samples = params.get("n_samples")
+    if rule == "curve_iso18571":
+        rating = curve_scores.iso18571(
+            reference.x, reference.y, x, y, n_samples=n_samples, normalise=normalise
+        )
+        return rating.overall, rating.as_dict()
+    if rule == "curve_sprague_geers":
+        errors = curve_scores.sprague_geers(
+            reference.x, reference.y, x, y, n_samples=n_samples, normalise=normalise
+        )
+        tolerance = item.scoring.tolerance.absolute(0.0)
+        return decay(errors.comprehensive / tolerance, item.scoring.zero_at), errors.as_dict()
+    if rule == "curve_log_error":
+        error = curve_scores.log_spectral_error(
+            reference.x, reference.y, x, y, n_samples=int(n_samples or 200), normalise=normalise
+        )
+        tolerance = item.scoring.tolerance.absolute(0.0)
+        return decay(error / tolerance, item.scoring.zero_at), {"log10_rms_error": error}
+    if rule == "pointwise":
+        points = curve_scores.pointwise(reference.x, reference.y, x, y)
+        if points.x.size == 0:
+            raise _Unscorable("no digitised point lies inside the simulated x range")
+        scores = [
+            scalar_score(s, r, item.scoring.tolerance.absolute(r), item.scoring.zero_at)
+            for s, r in zip(points.simulated, points.reference, strict=True)
+        ]
+        return float(np.mean(scores)), {
+            "n_points": int(points.x.size),
+            "n_outside": points.n_outside,
+        }
+    raise ValueError(f"not a curve rule: {rule}")
+
+
+def _score_curve(item, value, digitised):
+    file = _figure_file(item, digitised)
+    references = _reference_channels(item, file)
+    pairs, missing = _match_channels(references, value)
+    scores, detail = [], ({"missing_channels": missing} if missing else {})
+    for channel, reference, simulated in pairs:
+        score, sub = _mean_over_seeds(
+            simulated, lambda v, ref=reference: _curve_score(item, ref, v)
+        )
+        scores.append(score)
+        detail[str(channel) if channel is not None else "curve"] = {"score": score, **sub}
+    return float(np.mean(scores)), detail
+
+
+_RULES = {
+    "scalar": _score_scalar,
+    "range": _score_range,
+    "range_set": _score_range_set,
+    "trend": _score_trend,
+    "comparison": _score_comparison,
+    **{rule: _score_curve for rule in CURVE_RULES},
+}
+
+
+def score_item(
+    item: ReferenceItem,
+    simulated: Any = None,
+    digitised: Mapping[str, DigitisedFile] | None = None,
+    weight: float | None = None,
+) -> ItemResult:
+    """Score one item (see the module docstring for the simulated value's form)."""
+    weight = item.weight if weight is None else float(weight)
+    base = {
+        "item_id": item.id,
+        "kind": item.kind,
+        "role": item.role,
+        "rule": item.scoring.rule,
+        "weight": weight,
+        "reference": reference_text(item),
+        "source": item.source_ref,
+        "quantity": item.quantity,
+        "unit": unit_label(item.unit),
+    }
+    value_unit = item.unit
+
+    def result(status, score, detail=None, message=""):
+        detail = detail or {}
+        return ItemResult(
+            **base,
+            status=status,
+            score=score,
+            detail=detail,
+            message=message,
+            simulated=describe_value(simulated, value_unit, detail),
+            tolerance=tolerance_text(item, detail),
+        )
+
+    try:
+        if item.is_figure_item:
+            _figure_file(item, digitised)  # absent data outranks an absent simulation
+        if simulated is None:
+            raise _Missing(NO_SIMULATED, "no simulated value given")
+        score, detail = _RULES[item.scoring.rule](item, simulated, digitised)
+    except _Missing as missing:
+        return result(missing.status, None, message=str(missing))
+    except (_Unscorable, ValueError, TypeError, KeyError) as error:
+        return result(INVALID, 0.0, message=str(error))
+    if not math.isfinite(score):
+        return result(INVALID, 0.0, message="non-finite score")
+    if item.role == "calibration":
+        message = "calibration target: the inputs were fitted to it, so it is not counted"
+        return result(CALIBRATION, float(score), detail, message)
+    if _inconclusive(detail):
+        return result(INCONCLUSIVE, float(score), detail, _inconclusive(detail))
+    return result(SCORED, float(score), detail)
+
+
+def _inconclusive(detail: Mapping[str, Any]) -> str:
+    """The reason a (possibly per-channel) seed-spread score is inconclusive, or ''."""
+    if not isinstance(detail, Mapping):
+        return ""
+    if isinstance(detail.get("inconclusive"), str):
+        return detail["inconclusive"]
+    subs = [v for v in detail.values() if isinstance(v, Mapping) and v.get("inconclusive")]
+    return (
+        subs[0]["inconclusive"]
+        if subs
+        and len(subs)
+        == len([v for v in detail.values() if isinstance(v, Mapping) and "score" in v])
+        else ""
+    )

@@ -1,0 +1,170 @@
+"""The scorecard's report forms (issue 12): units never ambiguous, range / figure items show
+their numbers, names never cut in markdown and HTML, the console form wraps instead."""
+
+from __future__ import annotations
+
+import re
+import textwrap
+
+import numpy as np
+import pytest
+
+from validate.reference import Curve, load_catalogue_file
+from validate.scoring import Scorecard, Seeds
+from validate.scoring.formats import anchor
+
+LONG_ID = "F10.umeda.acc.analysis.front_axle_vertical_acceleration_at_the_measured_speed"
+
+_ITEMS = textwrap.dedent(
+    f"""\
+    part: formats test
+    defaults: {{role: validation, conditions: {{study: model}}}}
+    items:
+      - id: V.daf
+        source: {{ref: Section 7, quote: "DAF 1.0482"}}
+        kind: MODEL
+        quantity: daf.mid
+        value: 1.0482
+        unit: "-"
+        scoring: {{rule: scalar, tolerance: {{abs: 0.005, reason: test}}}}
+      - id: V.ratio
+        source: {{ref: Section 7, quote: "ratio 0.5"}}
+        kind: MODEL
+        quantity: ratio
+        value: 0.5
+        unit: "1"
+        scoring: {{rule: scalar, tolerance: {{rel: 0.1, reason: test}}}}
+      - id: R.range
+        source: {{ref: Section 5.3, quote: "between 0.8 Hz and 3 Hz"}}
+        kind: ANAL
+        quantity: domfreq_hz.all_wheels
+        range: [0.8, 3.0]
+        unit: Hz
+        scoring: {{rule: range_set, reason: test}}
+      - id: S.range
+        source: {{ref: Section 5.3, quote: "between 1 and 3 Hz"}}
+        kind: ANAL
+        quantity: domfreq_hz.mean
+        range: [1.0, 3.0]
+        unit: Hz
+        scoring: {{rule: range, reason: test}}
+      - id: {LONG_ID}
+        source: {{ref: Fig. 10, quote: "acceleration"}}
+        kind: ANAL
+        quantity: acc_bounce
+        unit: m/s^2
+        x_quantity: t_s
+        x_unit: s
+        figure_data: {{file: {LONG_ID}.csv}}
+        scoring: {{rule: curve_iso18571, reason: test}}
+    """
+)
+
+
+@pytest.fixture()
+def items(tmp_path):
+    path = tmp_path / "items.yaml"
+    path.write_text(_ITEMS)
+    return load_catalogue_file(path)
+
+
+def _card(items):
+    rng = np.random.default_rng(3)
+    t = np.linspace(0.0, 2.0, 201)
+    values = {
+        "V.daf": 1.0501,
+        "V.ratio": 0.52,
+        "R.range": Seeds([[0.82, 1.4, 2.2], [1.1, 2.9, 2.0]]),
+        "S.range": Seeds([1.2, 1.9, 2.4, 2.1, 1.5]),
+        LONG_ID: Seeds([Curve(t, np.sin(5 * t) + 0.1 * rng.normal(size=t.size)) for _ in range(3)]),
+    }
+    return Scorecard.build(items, values, title="formats")
+
+
+def test_dimensionless_values_carry_no_unit(items):
+    card = _card(items)
+    for item_id in ("V.daf", "V.ratio"):
+        r = card[item_id]
+        assert r.unit == ""
+        for text in (r.reference, r.simulated, r.tolerance):
+            assert not re.search(r"\d -|\s-$|\s1$", text), text
+    assert card["V.daf"].reference == "1.0482"
+    assert card["V.daf"].simulated == "1.05"
+    assert card["V.daf"].tolerance == "+-0.005"
+    assert card["V.ratio"].tolerance == "+-0.05"
+    for form in (card.to_text(), card.to_markdown(), card.to_html_table()):
+        assert "1.0482 -" not in form and "1.05 -" not in form
+
+
+def test_units_shown_beside_both_values(tmp_path):
+    path = tmp_path / "one.yaml"
+    path.write_text(
+        textwrap.dedent(
+            """\
+            part: unit
+            defaults: {role: validation, conditions: {study: model}}
+            items:
+              - id: W.kN
+                source: {ref: Section 3, quote: "161.8 kN"}
+                kind: MODEL
+                quantity: static_kN.total
+                value: 161.8
+                unit: kN
+                scoring: {rule: scalar, tolerance: {rel: 0.002, reason: test}}
+            """
+        )
+    )
+    r = Scorecard.build(load_catalogue_file(path), {"W.kN": 161.96})["W.kN"]
+    assert (r.reference, r.simulated, r.unit) == ("161.8 kN", "162 kN", "kN")
+    assert r.tolerance == f"+-{0.002 * 161.8:.3g} kN"
+
+
+def test_range_items_show_their_numbers(items):
+    card = _card(items)
+    # a set pooled over seeds: its extent, the number of seeds and how much lies inside
+    text = card["R.range"].simulated
+    assert text.startswith("[0.82, 2.9] Hz over 2 seeds"), text
+    assert "6 values" in text and "100 % inside" in text
+    # a scalar range item over seeds: the seeds' central interval with the unit
+    lo, hi = card["S.range"].detail["seed_interval"]
+    assert card["S.range"].simulated.startswith(f"[{lo:.3g}, {hi:.3g}] Hz"), card[
+        "S.range"
+    ].simulated
+    assert "5 seeds" in card["S.range"].simulated
+    assert card["S.range"].reference == "[1, 3] Hz"
+
+
+def test_figure_items_show_their_numbers_and_full_names(items):
+    card = _card(items)
+    r = card[LONG_ID]
+    assert r.status == "no reference data"
+    assert r.simulated.startswith("3 seeds of curve (201 points, y in [")
+    assert r.simulated.endswith("m/s^2) (first seed)")
+    markdown = card.to_markdown()
+    html = card.to_html_table()
+    assert f"`{LONG_ID}`" in markdown and f"figure ({LONG_ID}.csv)" in markdown
+    assert f"<code>{LONG_ID}</code>" in html and f'id="{anchor(LONG_ID)}"' in html
+    assert "..." not in markdown and "..." not in html
+
+
+def test_console_form_wraps_long_cells_without_cutting(items):
+    card = _card(items)
+    text = card.to_text(width=20)
+    assert "..." not in text
+    assert LONG_ID in text  # ids are never wrapped
+    # the reference wraps onto a continuation line, its file name whole
+    assert f"({LONG_ID}.csv)" in text
+    row = [i for i, line in enumerate(text.splitlines()) if line.startswith(LONG_ID)][0]
+    continuation = text.splitlines()[row + 1]
+    assert continuation.startswith(" ") and f"({LONG_ID}.csv)" in continuation
+
+
+def test_html_table_colours_by_verdict(items):
+    card = _card(items)
+    html = card.to_html_table(link=lambda r: "#fig-x" if r.item_id == "V.daf" else None)
+    rows = dict(re.findall(r'<tr id="item-([^"]+)" class="([a-z]+)"', html))
+    assert rows["V.daf"] in {"pass", "partial", "fail"}
+    assert rows[anchor(LONG_ID)[5:]] == "missing"
+    score = card["V.daf"].score
+    assert rows["V.daf"] == ("pass" if score >= 0.9 else "partial" if score > 0 else "fail")
+    assert html.count('href="#fig-x"') == 1
