@@ -65,28 +65,104 @@ def wheel_loads(results: Sequence[SimulationResult], labels: Sequence[str], titl
     )
 
 
+#: Decades of a PSD's log axis below the highest plotted value: the band that carries power;
+#: the numerical floor beyond the road's band limit would otherwise set the scale.
+PSD_DECADES = 6.0
+
+
+def road_band_limit_hz(road: Mapping | None, speed_kmh: float) -> float | None:
+    """The highest frequency the road puts into the vehicle at ``speed_kmh`` [Hz]: speed x
+    ``n_max`` [cycle/m] for a random road (ISO 8608 synthesis), speed / wavelength for a
+    sine; None when the config does not say (a measured file, a shape)."""
+    if not road:
+        return None
+    speed = float(speed_kmh) / 3.6
+    if road.get("n_max") is not None and road.get("type", "iso8608") == "iso8608":
+        return speed * float(road["n_max"])
+    if road.get("type") == "sine" and road.get("wavelength_m"):
+        return speed / float(road["wavelength_m"])
+    return None
+
+
+def psd_ylim(ax, tops: Sequence[float], decades: float = PSD_DECADES) -> None:
+    """Limit a log PSD axis to ``decades`` below the highest of ``tops`` (0 Hz excluded)."""
+    tops = [t for t in tops if np.isfinite(t) and t > 0]
+    if tops:
+        top = max(tops)
+        ax.set_ylim(top * 10.0**-decades, top * 2.0)
+
+
+def _mark_band_limits(ax, limits, colours, fmax_hz: float) -> None:
+    for limit, colour in zip(limits, colours, strict=True):
+        if limit is None or not np.isfinite(limit):
+            continue
+        if limit <= fmax_hz:
+            ax.axvline(limit, color=colour, ls=":", lw=1.0, label=f"road band limit {limit:.1f} Hz")
+        else:  # say so in the legend rather than stretch the axis
+            ax.plot(
+                [], [], color=colour, ls=":", label=f"road band limit {limit:.1f} Hz (off axis)"
+            )
+
+
+def _group_psd(group: Sequence[SimulationResult], wid: str, fmax_hz: float):
+    """(f, mean, lo, hi) of the wheel's dynamic-load PSD over the runs of ``group`` [kN^2/Hz],
+    or None when the load does not vary."""
+    curves = []
+    for res in group:
+        dyn = res.dynamic_load_N(wid)[res.wheel_window(wid)]
+        if np.ptp(dyn) == 0:
+            continue
+        spec = signals.psd(dyn / 1e3, res.fs_hz, df_hz=0.05)  # a smooth curve to look at
+        sel = spec.freq_hz <= fmax_hz
+        curves.append((spec.freq_hz[sel], spec.psd[sel]))
+    if not curves:
+        return None
+    f = curves[0][0]
+    stack = np.array([c[1] if c[0].size == f.size else np.interp(f, *c) for c in curves])
+    return f, stack.mean(axis=0), stack.min(axis=0), stack.max(axis=0), len(curves)
+
+
 def wheel_load_psds(
-    results: Sequence[SimulationResult],
+    results: Sequence[SimulationResult | Sequence[SimulationResult]],
     labels: Sequence[str],
     title: str = "",
     fmax_hz: float = 25.0,
+    band_limits_hz: Sequence[float | None] | None = None,
 ):
-    """Welch PSD of each wheel's dynamic load over its window (as Figs. 24-29)."""
+    """Welch PSD of each wheel's dynamic load over its window (as Figs. 24-29).
+
+    Each entry of ``results`` is one run or a group of runs (the seeds of one speed): a group
+    is drawn as its mean with the range over its runs shaded. The log axis spans
+    :data:`PSD_DECADES` below the highest value; ``band_limits_hz`` (one per label, None where
+    unknown, see :func:`road_band_limit_hz`) are marked as dotted lines."""
+    groups = [[r] if isinstance(r, SimulationResult) else list(r) for r in results]
+    limits = list(band_limits_hz) if band_limits_hz is not None else [None] * len(groups)
+    first = groups[0][0]
+    colours = [f"C{i % 10}" for i in range(len(groups))]
 
     def draw(ax, w, wid):
-        for res, lab in zip(results, labels, strict=True):
-            dyn = res.dynamic_load_N(wid)[res.wheel_window(wid)]
-            if np.ptp(dyn) == 0:
+        tops = []
+        for group, lab, colour in zip(groups, labels, colours, strict=True):
+            curve = _group_psd(group, wid, fmax_hz)
+            if curve is None:
                 continue
-            spec = signals.psd(dyn / 1e3, res.fs_hz, df_hz=0.05)  # a smooth curve to look at
-            sel = spec.freq_hz <= fmax_hz
-            ax.semilogy(spec.freq_hz[sel], spec.psd[sel], lw=0.9, label=lab)
+            f, mean, lo, hi, n = curve
+            seeds = f" (mean of {n} seeds)" if n > 1 else ""
+            ax.semilogy(f, mean, lw=0.9, color=colour, label=lab + seeds)
+            if n > 1:
+                shade = "range over seeds" if colour == colours[0] else None
+                ax.fill_between(
+                    f, np.maximum(lo, 1e-300), hi, color=colour, alpha=0.18, lw=0, label=shade
+                )
+            tops.append(np.nanmax(hi[f > 0]) if np.any(f > 0) else np.nanmax(hi))
+        psd_ylim(ax, tops)
+        if w == 0:
+            _mark_band_limits(ax, limits, colours, fmax_hz)
+        ax.set_xlim(0.0, fmax_hz)
         ax.set_title(wid, fontsize=9)
         ax.set_ylabel("PSD [kN^2/Hz]")
 
-    return panels(
-        results[0].wheel_ids, draw, "frequency [Hz]", title or "PSD of dynamic wheel loads"
-    )
+    return panels(first.wheel_ids, draw, "frequency [Hz]", title or "PSD of dynamic wheel loads")
 
 
 def metric_vs_speed(

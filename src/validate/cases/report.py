@@ -36,8 +36,30 @@ def _first_seed_runs(sweep: SweepResults):
     ]
 
 
+def psd_plot(cfg: Mapping, sweep: SweepResults, where: str):
+    """Wheel-load PSDs per speed: the mean over the seeds with their range shaded, and the
+    road's band limit at each speed (from the road config) marked."""
+    from validate import plots
+
+    by_speed: dict[float, list] = {}
+    for sim, out in zip(sweep.sims, sweep.outputs, strict=True):
+        by_speed.setdefault(float(sim.labels["speed_kmh"]), []).append(out.result)
+    speeds = sorted(by_speed)
+    road = cfg.get("road") or {}
+    nseeds = max(len(g) for g in by_speed.values())
+    seeds = f" over {nseeds} seeds" if nseeds > 1 else ""
+    where = where.rsplit(", seed", 1)[0]  # all seeds are drawn
+    return plots.wheel_load_psds(
+        [by_speed[v] for v in speeds],
+        [f"{v:g} km/h" for v in speeds],
+        f"{cfg['case']['name']}: PSD of dynamic wheel loads{seeds}, {where}",
+        band_limits_hz=[plots.road_band_limit_hz(road, v) for v in speeds],
+    )
+
+
 def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
-    """Wheel loads and PSDs per speed (first seed), RMS / dominant frequency / DIF vs speed."""
+    """Wheel loads per speed (first seed), their PSDs (every seed), RMS / dominant frequency /
+    DIF vs speed."""
     from validate import plots  # matplotlib only when a case draws its figures
 
     case = cfg["case"]
@@ -54,12 +76,7 @@ def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
             plots.wheel_loads(results, labels, f"{case['name']}: dynamic wheel loads, {where}"),
             plot_dir / "wheel_loads.png",
         ),
-        plots.save(
-            plots.wheel_load_psds(
-                results, labels, f"{case['name']}: PSD of dynamic wheel loads, {where}"
-            ),
-            plot_dir / "wheel_load_psd.png",
-        ),
+        plots.save(psd_plot(cfg, sweep, where), plot_dir / "wheel_load_psd.png"),
     ]
     table = sweep.table
     nseeds = table["seed"].nunique() if "seed" in table else 1

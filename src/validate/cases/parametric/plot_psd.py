@@ -1,5 +1,7 @@
 """Figs. 24-29 of the parametric study: PSDs of the dynamic wheel load and of the girder
-deflection at 30, 50 and 70 km/h (validate.cases.parametric.plots)."""
+deflection at 30, 50 and 70 km/h (validate.cases.parametric.plots). Log axes span the top
+PSD_DECADES decades; the seeds' range is shaded; the road's band limit (speed x n_max of the
+road preset) is marked, or named in the legend when it lies beyond the axis."""
 
 from collections.abc import Mapping, Sequence
 from functools import lru_cache
@@ -81,14 +83,35 @@ def _psd_panel(ax, curve, colour, ylabel, what: str, marks: Sequence[tuple[str, 
         label=f"axle hop band {HOP_BAND_HZ[0]:g}-{HOP_BAND_HZ[1]:g} Hz",
     )
     for label, freq, style in marks:
-        if np.isfinite(freq):
+        if not np.isfinite(freq):
+            continue
+        if freq <= PSD_FMAX_HZ:
             ax.axvline(freq, color="k", ls=style, lw=0.9, label=f"{label} {freq:.2f} Hz")
+        else:  # named in the legend rather than stretching the axis
+            ax.plot([], [], color="k", ls=style, lw=0.9, label=f"{label} {freq:.1f} Hz (off axis)")
     ax.set_xlim(0.0, PSD_FMAX_HZ)
     # decade grid only: the 50-odd minor ticks of six decades cost more to draw than the curves
     ax.yaxis.set_minor_locator(NullLocator())
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=6.5, loc="upper right")
+
+
+@lru_cache(maxsize=16)
+def _road_n_max(road: str) -> float:
+    """``n_max`` [cycle/m] of a road preset (NaN when it has none or is not a preset)."""
+    from validate.presets import load_preset
+
+    try:
+        value = load_preset("road", road).get("n_max")
+    except (FileNotFoundError, KeyError, ValueError):
+        return float("nan")
+    return float("nan") if value is None else float(value)
+
+
+def road_band_limit_hz(road: str, speed_kmh: float) -> float:
+    """The road's highest frequency at ``speed_kmh``: speed x n_max [Hz] (NaN if unknown)."""
+    return float(speed_kmh) / 3.6 * _road_n_max(road)
 
 
 def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
@@ -136,7 +159,11 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
                                 wheel,
                                 "PSD of wheel load [kN$^2$/Hz]",
                                 "wheels",
-                                [("bounce eigenfreq.", f_bounce, "--"), *hops],
+                                [
+                                    ("bounce eigenfreq.", f_bounce, "--"),
+                                    *hops,
+                                    ("road band limit", road_band_limit_hz(road, speed), ":"),
+                                ],
                             ),
                             (
                                 girder,
