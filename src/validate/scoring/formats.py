@@ -107,10 +107,7 @@ def to_text(card: Scorecard, gates=None, width: int = 30) -> str:
         )
         for r in card.results
     ]
-    wrapped = [
-        [_wrap(c, width) if i >= 5 else [c] for i, c in enumerate(row)]
-        for row in rows
-    ]
+    wrapped = [[_wrap(c, width) if i >= 5 else [c] for i, c in enumerate(row)] for row in rows]
     widths = [
         max([len(h)] + [len(line) for row in wrapped for line in row[i]])
         for i, h in enumerate(headers)
