@@ -98,6 +98,20 @@ UNIT_GROUPS = (
 )
 
 
+#: Catalogue units that mean "dimensionless": shown as no unit at all, never as ``-``.
+DIMENSIONLESS = ("1", "-", "")
+
+
+def unit_label(unit: str | None) -> str:
+    """The unit as shown after a number: ``""`` for a dimensionless quantity.
+
+    >>> unit_label("Hz"), unit_label("-"), unit_label(None)
+    ('Hz', '', '')
+    """
+    unit = (unit or "").strip()
+    return "" if unit in DIMENSIONLESS else unit
+
+
 def convert(value, from_unit: str, to_unit: str):
     """Convert ``value`` [from_unit] to [to_unit] (scalars or arrays).
 

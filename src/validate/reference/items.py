@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from validate.keys import mlflow_key
+from vbisim.units import unit_label
 
 KINDS = ("EXP", "ANAL", "MODEL", "CLAIM")
 ROLES = ("calibration", "validation")
@@ -161,7 +162,8 @@ class ReferenceItem:
 
     def reference_text(self) -> str:
         """The reference value as a short string (value, range or 'figure'/'claim')."""
-        unit = "" if self.unit in ("1", "") else f" {self.unit}"
+        label = unit_label(self.unit)
+        unit = f" {label}" if label else ""
         if self.value is not None:
             return f"{self.value:g}{unit}"
         if self.range is not None:

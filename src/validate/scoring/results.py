@@ -17,6 +17,7 @@ import numpy as np
 
 from validate.keys import mlflow_key
 from validate.reference import Curve, ReferenceItem
+from vbisim.units import DIMENSIONLESS, unit_label  # noqa: F401 - re-exported
 
 SCORED = "scored"
 INVALID = "invalid"
@@ -28,9 +29,6 @@ INCONCLUSIVE = "inconclusive"
 #: An item the case's inputs were fitted to (``role: calibration``): shown, never counted.
 CALIBRATION = "calibration"
 COUNTED = (SCORED, INVALID)
-
-#: Catalogue units that mean "dimensionless".
-DIMENSIONLESS = ("1", "-", "")
 
 
 @dataclass(frozen=True)
@@ -82,12 +80,6 @@ class ItemResult:
 
 
 # ----------------------------------------------------------------------------- texts
-
-
-def unit_label(unit: str | None) -> str:
-    """The unit as shown after a number: ``""`` for a dimensionless quantity."""
-    unit = (unit or "").strip()
-    return "" if unit in DIMENSIONLESS else unit
 
 
 def with_unit(text: str, unit: str | None) -> str:
