@@ -12,6 +12,7 @@ the suite that scores them). See README.md for the command line and docs/archite
 
 from __future__ import annotations
 
+import contextlib
 import logging
 from pathlib import Path
 
@@ -35,17 +36,23 @@ def _output_dir() -> Path:
 def run_single(cfg: dict, out_dir: Path) -> None:
     """One simulation; logged as one run (a child of the sweep's parent in a multirun).
 
-    The run directory and the metrics come first; the per-run plots (``output.plots``) are
-    drawn after the metrics are logged, and added to the same run.
+    The console (:mod:`validate.console`) says what runs, each stage as it starts (and every
+    few seconds while it lasts), the results as soon as the metrics exist (wheel loads, DIF
+    per girder, lift-off) and, last, where the run went in MLflow and how to open it. The
+    run directory and the metrics come first; the per-run plots (``output.plots``) are drawn
+    after the metrics are logged, and added to the same run.
     """
-    from validate import tracking_glue
+    from validate import console, tracking_glue
 
+    progress = console.Progress()
+    progress.note(f"single run: {console.describe(cfg)}")
     background = tracking_glue.start_background(cfg)  # MLflow's import beside ours
     try:
-        from validate.build import build_models
-        from validate.run import draw_run_plots, simulate_config
+        with progress.stage(_build_stage(cfg)):
+            from validate.build import build_models
+            from validate.run import draw_run_plots, simulate_config
 
-        models = build_models(cfg)
+            models = build_models(cfg)
         advice = models.time_step
         if advice is not None:
             if advice.auto:
@@ -54,28 +61,45 @@ def run_single(cfg: dict, out_dir: Path) -> None:
                     log.info("%s", advice.message)
             elif advice.message:
                 log.warning("%s", advice.message)
-        out = simulate_config(cfg, out_dir, make_plots=False, models=models)
+        out = simulate_config(cfg, out_dir, make_plots=False, models=models, progress=progress)
     except BaseException:
         if background is not None:
             background.finish("FAILED")  # no run was opened: this only stops the worker
         raise
-    log.info("run directory %s (%.2f s)", out.run_dir, out.seconds)
-    for wid in out.result.wheel_ids:
-        log.info(
-            "  %-4s static %7.2f kN  rms %7.3f kN  dominant %6.2f Hz",
-            wid,
-            out.summary[f"static_kN.{wid}"],
-            out.summary[f"rms_kN.{wid}"],
-            out.summary[f"domfreq_hz.{wid}"],
-        )
+    result = out.result
+    for line in console.summary_lines(cfg, out.summary, result.wheel_ids, result.response_ids):
+        log.info("%s", line)
+    log.info("run directory %s (simulated in %.2f s)", out.run_dir, out.seconds)
     plots_wanted = (cfg.get("output") or {}).get("plots")
     if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
         plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
-    tracking_glue.log_single(
-        cfg,
-        out,
-        draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None,
-        background=background,
+    work = [w for w, on in (("drawing the plots", plots_wanted),) if on]
+    if tracking_glue.enabled(cfg):
+        work.append("logging to MLflow")
+    with progress.stage(" and ".join(work)) if work else contextlib.nullcontext():
+        run_id = tracking_glue.log_single(
+            cfg,
+            out,
+            draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None,
+            background=background,
+        )
+    if run_id and tracking_glue.tracking.multirun_parent_id() is None:
+        store = tracking_glue.tracking.resolve_store((cfg.get("tracking") or {}).get("uri"))
+        experiment = tracking_glue.tracking.experiment_name(cfg)
+        for line in console.tracking_lines(store.tracking_uri, experiment, run_id):
+            log.info("%s", line)
+    elif run_id:
+        log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
+
+
+def _build_stage(cfg: dict) -> str:
+    bridge = cfg.get("bridge") or {}
+    if bridge.get("model") in (None, "rigid"):
+        return "building the models (vehicle, road)"
+    name = bridge.get("name") or bridge.get("model")
+    return (
+        f"building the models (vehicle, road, bridge {name}: its modes come from the cache, "
+        "or from the FE model's eigen-analysis on first use)"
     )
 
 
@@ -84,8 +108,11 @@ def main(cfg: DictConfig) -> None:
     # Bad input found while the job runs: in a sweep the job is recorded FAILED and the others
     # go on; a single run removes the run directory Hydra made for it and leaves by Refused,
     # which Hydra does not catch, so ``python -m validate`` prints one line and exits 2.
+    from validate.console import echo_to_log
+
     try:
-        _main(cfg)
+        with echo_to_log():  # app.log holds what the console shows
+            _main(cfg)
     except ConfigError as exc:
         if HydraConfig.get().mode == RunMode.MULTIRUN:
             raise

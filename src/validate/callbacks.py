@@ -1,4 +1,4 @@
-"""Hydra callbacks: input checks before anything exists, and one MLflow parent run per sweep.
+"""Hydra callbacks: one MLflow parent run per sweep (and the input checks, re-exported).
 
 Registered under ``hydra.callbacks`` in ``conf/config.yaml`` (in this order)::
 
@@ -9,12 +9,9 @@ Registered under ``hydra.callbacks`` in ``conf/config.yaml`` (in this order)::
         mlflow_sweep:
           _target_: validate.callbacks.MlflowSweepCallback
 
-:class:`PreflightCallback` checks the composed config (:func:`validate.schema.check_config`)
-in :meth:`~PreflightCallback.on_run_start`, before Hydra creates the run directory, and every
-job of a sweep in :meth:`~PreflightCallback.on_multirun_start`, before the sweep directory or
-any tracking record exists; so bad input exits 2 leaving nothing behind. Input found bad only
-while a single run runs (a malformed profile file, a bridge the generator refuses) still exits
-2, and the app removes the run directory Hydra made for it (:func:`remove_run_dir`).
+:class:`PreflightCallback` checks every input before a directory or a run exists; it lives
+in :mod:`validate.preflight` with the jobs a basic sweep will launch (:func:`job_overrides`,
+:func:`count_jobs`) and :func:`remove_run_dir`, and is re-exported here.
 
 In the launching process, before any job starts, :meth:`MlflowSweepCallback.on_multirun_start`
 creates the store and the experiment once (:func:`validate.tracking.prepare`), opens the
@@ -53,15 +50,30 @@ from hydra.core.utils import JobReturn, JobStatus
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-from validate import tracking
-from validate.errors import ConfigError, Refused
+from validate import tracking, tracking_glue
+from validate.preflight import (
+    BASIC_SWEEPER,
+    PreflightCallback,
+    _task_overrides,
+    count_jobs,
+    job_overrides,
+    remove_run_dir,
+)
+
+__all__ = [
+    "BASIC_SWEEPER",
+    "MlflowSweepCallback",
+    "PreflightCallback",
+    "count_jobs",
+    "job_overrides",
+    "remove_run_dir",
+]
 
 SWEEP_FILE = ".mlflow_sweep.json"
 JOBS_DIR = ".sweep_jobs"
 SUMMARY_FILE = "sweep_summary.csv"
 #: Metric families summarised over a sweep (the metric keys of docs/architecture.md).
 DEFAULT_SUMMARY_PREFIXES = ("rms_kN.", "static_kN.", "dif.", "domfreq_hz.", "score.")
-BASIC_SWEEPER = "hydra._internal.core_plugins.basic_sweeper.BasicSweeper"
 
 
 def _sweep_dir(config: DictConfig) -> Path:
@@ -72,145 +84,6 @@ def _is_multirun(config: DictConfig) -> bool:
     from hydra.types import RunMode
 
     return OmegaConf.select(config, "hydra.mode") == RunMode.MULTIRUN
-
-
-def _task_overrides(config: DictConfig) -> list[str]:
-    return [str(o) for o in OmegaConf.select(config, "hydra.overrides.task", default=[]) or []]
-
-
-def _basic_sweep_arguments(config: DictConfig) -> list[str] | None:
-    """The override strings the basic sweeper splits (``hydra.sweeper.params`` first, the
-    command line after), or None for another sweeper."""
-    sweeper = OmegaConf.select(config, "hydra.sweeper._target_")
-    if sweeper not in (None, BASIC_SWEEPER):
-        return None
-    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
-    return [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
-
-
-def job_overrides(config: DictConfig) -> list[list[str]] | None:
-    """The task overrides of every job the basic sweeper will launch, or None when they cannot
-    be known here (another sweeper, a glob or range sweep, an override Hydra will refuse)."""
-    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
-    from hydra.core.override_parser.overrides_parser import OverridesParser
-
-    arguments = _basic_sweep_arguments(config)
-    if arguments is None:
-        return None
-    try:
-        parsed = OverridesParser.create().parse_overrides(arguments)
-        batches = BasicSweeper.split_arguments(parsed, None)
-    except Exception:  # noqa: BLE001 - Hydra reports these itself when it sweeps
-        return None
-    return [list(job) for batch in batches for job in batch]
-
-
-# -------------------------------------------------------------------------- input checks
-
-_RUN_DIR: dict[str, Path | None] = {}
-
-
-def _note_run_dir(config: DictConfig) -> None:
-    """Remember the run directory and the first of its folders that does not exist yet."""
-    run_dir = Path(str(OmegaConf.select(config, "hydra.run.dir"))).absolute()
-    first_new, folder = None, run_dir
-    while not folder.exists() and folder != folder.parent:
-        first_new, folder = folder, folder.parent
-    _RUN_DIR.update(path=run_dir, first_new=first_new)
-
-
-def remove_run_dir() -> None:
-    """Remove what a single run that failed on bad input created in its run directory.
-
-    If the directory did not exist before the run, it goes entirely, with the parent folders
-    the run created while they are empty (never a folder another process has written to
-    meanwhile); if it existed, only Hydra's ``.hydra/`` files of this run are removed.
-    """
-    import logging
-    import shutil
-
-    run_dir, first_new = _RUN_DIR.get("path"), _RUN_DIR.get("first_new")
-    if run_dir is None or not run_dir.exists():
-        return
-    for handler in list(logging.getLogger().handlers):
-        filename = getattr(handler, "baseFilename", None)
-        if filename and Path(filename).is_relative_to(run_dir):
-            logging.getLogger().removeHandler(handler)
-            handler.close()
-    if first_new is None:
-        hydra_dir = run_dir / ".hydra"
-        for name in ("config.yaml", "hydra.yaml", "overrides.yaml"):
-            (hydra_dir / name).unlink(missing_ok=True)
-        with contextlib.suppress(OSError):
-            hydra_dir.rmdir()
-        return
-    shutil.rmtree(run_dir, ignore_errors=True)
-    folder = run_dir.parent
-    while folder.is_relative_to(first_new):
-        try:
-            folder.rmdir()
-        except OSError:
-            break
-        folder = folder.parent
-
-
-class PreflightCallback(Callback):
-    """Check every input before Hydra creates a directory or the sweep opens a run."""
-
-    def on_run_start(self, config: DictConfig, **kwargs: Any) -> None:
-        _note_run_dir(config)
-        from validate import schema
-
-        try:
-            schema.check_config(config)
-        except ConfigError as exc:
-            raise Refused(exc) from None
-
-    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
-        from hydra import compose
-
-        from validate import schema
-
-        jobs = job_overrides(config)
-        if jobs is None:
-            return
-        config_name = kwargs.get("config_name") or "config"
-        for num, overrides in enumerate(jobs):
-            try:
-                job_cfg = compose(config_name=config_name, overrides=overrides)
-            except Exception:  # noqa: BLE001 - Hydra reports composition errors itself
-                return
-            try:
-                schema.check_config(job_cfg, check_tracking=num == 0)
-            except ConfigError as exc:
-                raise Refused(exc) from None
-
-
-def count_jobs(config: DictConfig) -> int | None:
-    """Number of jobs the basic sweeper will launch, or None when it cannot be known here.
-
-    Mirrors ``BasicSweeper.split_arguments``: the product over keys of the number of values
-    of each discrete sweep (``hydra.sweeper.params`` first, command-line overrides after, the
-    last override of a key winning). Glob sweeps and other sweepers give None.
-    """
-    from hydra.core.override_parser.overrides_parser import OverridesParser
-
-    arguments = _basic_sweep_arguments(config)
-    if arguments is None:
-        return None
-    try:
-        values_per_key: dict[str, int] = {}
-        for override in OverridesParser.create().parse_overrides(arguments):
-            key = override.get_key_element()
-            if not override.is_sweep_override():
-                values_per_key[key] = 1
-            elif override.is_discrete_sweep():
-                values_per_key[key] = sum(1 for _ in override.sweep_string_iterator())
-            else:
-                return None
-    except Exception:  # noqa: BLE001 - a glob needs the config loader; the count is cosmetic
-        return None
-    return math.prod(values_per_key.values())
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -230,6 +103,58 @@ def _read_job_records(sweep_dir: Path) -> list[dict]:
     folder = sweep_dir / JOBS_DIR
     records = [_read_json(p) for p in sorted(folder.glob("*.json"))] if folder.is_dir() else []
     return sorted((r for r in records if r), key=lambda r: r.get("num", 0))
+
+
+def _job_error(job_return: JobReturn) -> BaseException | None:
+    """The exception a failed job raised: the public ``JobReturn.return_value`` re-raises it
+    (and writes Hydra's "Error executing job" line, which Hydra prints itself when it
+    re-raises the job's error: muted here so it shows once)."""
+    import io
+
+    try:
+        with contextlib.redirect_stderr(io.StringIO()):
+            job_return.return_value  # noqa: B018 - the property raises the job's exception
+    except Exception as exc:  # noqa: BLE001 - any job error is recorded, none is raised here
+        return exc
+    return None
+
+
+def _sweep_note(overrides: list[str], total: int | None, tags: dict) -> str:
+    """A sweep parent's description at its start (the outcome is added at its end)."""
+    jobs = f"{total} jobs" if total is not None else "its jobs"
+    return (
+        f"**Multirun sweep** ({tags.get('launcher') or 'basic'} launcher), {jobs}: "
+        f"`{' '.join(overrides) or '(no overrides)'}`. One child run per job; "
+        f"`sweep_summary.csv` lists them."
+    )
+
+
+def _outcome_tags(
+    status: str, records: list[dict], total: int | None, finished: int, interrupted: bool
+) -> dict:
+    """The sweep parent's closing description and, when it ends FAILED, the first job's
+    error (tag ``error``)."""
+    failed = [r for r in records if r.get("status") != JobStatus.COMPLETED.name]
+    expected = total if total is not None else len(records)
+    lines = [
+        f"**Sweep {status}**: {len(records) - len(failed)} of {expected} jobs completed, "
+        f"{len(failed)} failed; {finished} child runs FINISHED."
+    ]
+    tags: dict[str, str] = {}
+    if interrupted:
+        lines.append("Interrupted (SIGINT or SIGTERM).")
+    elif status == "FAILED":
+        first = next((r for r in failed if r.get("error")), None)
+        if first is not None:
+            job = " ".join(first.get("overrides") or []) or f"job {first.get('num')}"
+            tags[tracking_glue.ERROR_TAG] = f"{first['error']} (job {job})"
+            lines.append(f"First failure, job `{job}`: `{first['error']}`.")
+        elif len(records) < expected:
+            lines.append(
+                f"{expected - len(records)} job(s) never reported: the sweep stopped early."
+            )
+    tags[tracking_glue.NOTE_TAG] = "\n\n".join(lines)
+    return tags
 
 
 def _format_seconds(seconds: float) -> str:
@@ -301,6 +226,7 @@ class MlflowSweepCallback(Callback):
             "sweep_overrides": " ".join(overrides),
             "launcher": launcher.rsplit(".", 1)[-1],
         }
+        tags[tracking_glue.NOTE_TAG] = _sweep_note(overrides, sweep["total_jobs"], tags)
         run_name = f"sweep {' '.join(overrides)}" if overrides else f"sweep {sweep_dir.name}"
         tracker = tracking.Tracker(store)
         parent_id = tracker.start_parent(experiment, run_name[:200], tags)
@@ -330,7 +256,7 @@ class MlflowSweepCallback(Callback):
         sweep_dir = _sweep_dir(config)
         num = OmegaConf.select(config, "hydra.job.num", default=0)
         failed = job_return.status != JobStatus.COMPLETED
-        error = getattr(job_return, "_return_value", None) if failed else None
+        error = _job_error(job_return) if failed else None
         record = {
             "num": num,
             "overrides": list(job_return.overrides or []),
@@ -434,7 +360,8 @@ class MlflowSweepCallback(Callback):
         artifacts = [self._write_summary(sweep_dir, children)]
         if (sweep_dir / "multirun.yaml").is_file():
             artifacts.append(sweep_dir / "multirun.yaml")
-        tracker.finish(parent_id, status, metrics=metrics, artifacts=artifacts)
+        tags = _outcome_tags(status, records, total, len(finished), self._interrupted)
+        tracker.finish(parent_id, status, metrics=metrics, artifacts=artifacts, tags=tags)
 
     def _key_metric(self, key: str) -> bool:
         return key.startswith(self.summary_prefixes)

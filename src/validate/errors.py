@@ -104,6 +104,9 @@ def one_line(exc: BaseException) -> tuple[int, str]:
             text += f"; allowed: {allowed}"
         return EXIT_BAD_INPUT, text
     if isinstance(exc, HydraException):
+        hint = _append_hint(str(exc))
+        if hint is not None:
+            return EXIT_BAD_INPUT, f"error: {hint}"
         return EXIT_BAD_INPUT, f"error: {flat(str(exc).strip().splitlines()[0])}"
     return EXIT_INTERNAL, (
         f"error: unexpected {type(exc).__name__}: {flat(str(exc))[:300]} "
@@ -129,6 +132,27 @@ def _unknown_key(cause, key: str):
     import dataclasses
 
     schema = getattr(cause, "object_type", None)
-    if not (isinstance(schema, type) and dataclasses.is_dataclass(schema)):
+    if isinstance(schema, type) and dataclasses.is_dataclass(schema):
+        return UnknownKeyError(key, [f.name for f in dataclasses.fields(schema)])
+    # A node without a schema (a case's settings, conf/case/*.yaml) in struct mode: its keys
+    # as composed are the allowed ones.
+    parent = getattr(cause, "parent_node", None)
+    if "not in struct" in str(cause) and hasattr(parent, "keys"):
+        return UnknownKeyError(key, [str(k) for k in parent.keys()])
+    return None
+
+
+def _append_hint(message: str) -> str | None:
+    """The hint for an override of a group the defaults list does not hold (``case=tno``,
+    where a case is added with ``+case=tno``), from Hydra's ConfigCompositionException."""
+    import re
+
+    head = re.match(r"Could not override '([^']+)'\. No match in the defaults list", message)
+    tail = re.search(r"use (\+\S+)", message)
+    if head is None or tail is None:
         return None
-    return UnknownKeyError(key, [f.name for f in dataclasses.fields(schema)])
+    group, suggestion = head.group(1), tail.group(1)
+    return (
+        f"{suggestion.removeprefix('+')}: no {group} in the defaults list to override; "
+        f"did you mean {suggestion}?"
+    )

@@ -9,6 +9,7 @@ summary figures). matplotlib is imported only when a plot is drawn.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -50,37 +51,47 @@ def run_summary(models: Models, result: SimulationResult, spectra=None) -> dict:
 
 
 def simulate_config(
-    cfg: Mapping, run_dir: Path, make_plots: bool = True, models: Models | None = None
+    cfg: Mapping,
+    run_dir: Path,
+    make_plots: bool = True,
+    models: Models | None = None,
+    progress=None,
 ) -> RunOutput:
     """Run the simulation described by the resolved config ``cfg`` into ``run_dir``.
 
     ``make_plots`` draws the per-run plots right away (when ``output.plots`` is not false);
     the app passes False and calls :func:`draw_run_plots` after logging the metrics.
     ``output.timeseries_dtype`` (``float64`` default, or ``float32``) sets the precision of
-    the channels stored in ``timeseries.parquet``.
+    the channels stored in ``timeseries.parquet``. ``progress`` (a
+    :class:`validate.console.Progress`, optional) reports the stages: the simulation (its
+    steps and modes), the metrics, the run directory.
     """
     from threadpoolctl import threadpool_limits
 
     t0 = time.perf_counter()
     models = models or build_models(cfg)
+    stage = progress.stage if progress is not None else _quiet
     # One BLAS thread while simulating (the per-step algebra is far too small to share, and
     # extra threads only contend with the tracking worker and parallel jobs); an interrupt is
     # deferred to the end of the simulation: no KeyboardInterrupt inside a compiled kernel.
     with threadpool_limits(limits=1, user_api="blas"), interrupts.deferred():
-        result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
-        spectra = channel_psds(result)  # once, for the summary and for psd.npz
-        summary = run_summary(models, result, spectra)
+        with stage(simulation_stage(models)):
+            result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
+        with stage("computing the metrics and spectra"):
+            spectra = channel_psds(result)  # once, for the summary and for psd.npz
+            summary = run_summary(models, result, spectra)
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots") is not False
     kept = result.cropped(-float(output.get("record_before_m", 20.0)))
-    files = write_run_dir(
-        kept,
-        run_dir,
-        summary,
-        dtype=str(output.get("timeseries_dtype", "float64")),
-        timeseries=bool(output.get("timeseries", True)),
-    )
+    with stage("writing the run directory"):
+        files = write_run_dir(
+            kept,
+            run_dir,
+            summary,
+            dtype=str(output.get("timeseries_dtype", "float64")),
+            timeseries=bool(output.get("timeseries", True)),
+        )
     config_path = run_dir / "config_resolved.yaml"
     config_path.write_text(yaml.safe_dump(_plain(cfg), sort_keys=False))
     artifacts = [*files.values(), config_path]
@@ -91,6 +102,26 @@ def simulate_config(
         draw_run_plots(out)
     out.seconds = time.perf_counter() - t0
     return out
+
+
+def simulation_stage(models: Models) -> str:
+    """The simulation stage's line: steps, time step, crossing time, modes."""
+    scenario, vehicle = models.scenario, models.vehicle
+    steps = scenario.front_axle_path(vehicle.length_m).size
+    dt = float(scenario.dt_s)
+    where = "rigid surface"
+    if models.bridge is not None:
+        n_modes = len(models.bridge.omega_rad_s)
+        where = f"bridge {models.bridge.name} with {n_modes} modes"
+    return (
+        f"simulating {steps} steps of {dt:g} s ({steps * dt:.1f} s of crossing; "
+        f"{vehicle.n_dof}-DOF {vehicle.name}, {where})"
+    )
+
+
+@contextlib.contextmanager
+def _quiet(text: str):
+    yield
 
 
 def draw_run_plots(out: RunOutput) -> list[Path]:

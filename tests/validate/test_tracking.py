@@ -115,7 +115,7 @@ def test_experiment_name_precedence():
         == "tno"
     )
     assert (
-        tracking.experiment_name(OmegaConf.create({"tracking": {"experiment": None}})) == "default"
+        tracking.experiment_name(OmegaConf.create({"tracking": {"experiment": None}})) == "Default"
     )
 
 

@@ -8,6 +8,9 @@ defaults:
   - solver: newmark
   - scenario: default
   - tracking: mlflow
+  # the console and app.log (conf/hydra/job_logging), --help (conf/hydra/help)
+  - override hydra/job_logging: vbisim
+  - override hydra/help: vbisim
   - _self_
 
 speed_kmh: 60.0   # vehicle speed [km/h]

@@ -1,0 +1,298 @@
+"""What a single run shows its user: staged progress while it works, a summary when it ends.
+
+Progress: :class:`Progress` writes one line when a stage starts ("building models ...",
+"simulating 10371 steps ...") and, while a stage lasts, one line every ``every_s`` seconds
+with the time spent so far, so a long run (a bridge's first eigen-analysis, the first run's
+kernel compilation) says what it is doing within a second or two of starting. The simulation
+itself is one call into a compiled kernel that cannot report from inside; the stage line
+gives its size (steps, modes) instead of a bar. The lines go through the ``validate`` logger,
+so they reach the console (stdout: standard error is kept for warnings and the one-line
+error of bad input) and the run's ``app.log`` alike (``conf/hydra/job_logging/vbisim.yaml``).
+
+Summary: :func:`summary_lines` (wheel loads, DIF per girder, lift-off) and
+:func:`tracking_lines` (the MLflow run id, the ``mlflow ui`` command that opens the store and
+the experiment's runs page). No MLflow import here: the experiment id is read through the
+store's public REST API (a server) or MLflow's ``experiments`` table (a SQLite file).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import math
+import threading
+import time
+from collections.abc import Iterator, Mapping
+
+log = logging.getLogger("validate")
+
+#: Host and port of the ``mlflow ui`` command the summary prints.
+UI_HOST, UI_PORT = "127.0.0.1", 5000
+
+
+class ConsoleFormatter(logging.Formatter):
+    """Plain messages; warnings and errors prefixed ``warning:`` / ``error:``."""
+
+    def format(self, record: logging.LogRecord) -> str:
+        text = super().format(record)
+        if record.levelno >= logging.ERROR:
+            return f"error: {text}"
+        if record.levelno >= logging.WARNING:
+            return f"warning: {text}"
+        return text
+
+
+class BelowWarning(logging.Filter):
+    """Pass records below WARNING (the stdout handler; warnings go to stderr)."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return record.levelno < logging.WARNING
+
+
+class Progress:
+    """Stage lines and periodic "still working" lines of a single run.
+
+    Parameters
+    ----------
+    every_s : float
+        Seconds between two lines while one stage lasts [s].
+    logger : logging.Logger, optional
+        Where the lines go (default the ``validate`` logger).
+    """
+
+    def __init__(self, every_s: float = 5.0, logger: logging.Logger | None = None):
+        self.every_s = float(every_s)
+        self.log = logger or log
+        self.t0 = time.perf_counter()
+
+    def elapsed(self) -> float:
+        """Seconds since this object was made [s]."""
+        return time.perf_counter() - self.t0
+
+    def note(self, text: str) -> None:
+        """One line, now."""
+        self.log.info("%s", text)
+
+    @contextlib.contextmanager
+    def stage(self, text: str) -> Iterator[None]:
+        """``with progress.stage("simulating ..."):`` one line now, then one every
+        :attr:`every_s` seconds until the block ends."""
+        self.log.info("%s ...", text)
+        done = threading.Event()
+        started = time.perf_counter()
+
+        def tick() -> None:
+            while not done.wait(self.every_s):
+                self.log.info("  ... %s: %.0f s so far", text, time.perf_counter() - started)
+
+        ticker = threading.Thread(target=tick, name="vbisim-progress", daemon=True)
+        ticker.start()
+        try:
+            yield
+        finally:
+            done.set()
+            ticker.join()
+
+
+def _number(value, fmt: str, missing: str = "-") -> str:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return missing
+    return format(number, fmt) if math.isfinite(number) else missing
+
+
+def describe(cfg: Mapping) -> str:
+    """What the run is: vehicle, road (and seed), bridge or rigid surface, speed."""
+    road = cfg.get("road") or {}
+    seed = f" (seed {road['seed']})" if road.get("seed") is not None else ""
+    bridge = cfg.get("bridge") or {}
+    where = (
+        "a rigid surface"
+        if bridge.get("model") == "rigid"
+        else f"bridge {bridge.get('name') or bridge.get('model')}"
+    )
+    vehicle = (cfg.get("vehicle") or {}).get("name") or (cfg.get("vehicle") or {}).get("model")
+    return (
+        f"{vehicle} on road {road.get('name') or road.get('type')}{seed}, {where}, "
+        f"{float(cfg.get('speed_kmh', math.nan)):g} km/h"
+    )
+
+
+def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list[str]:
+    """The end-of-run summary: a wheel table, DIF per girder, lift-off.
+
+    A run whose wheel loads do not vary (a smooth road on a rigid surface) says so and what
+    to change, instead of printing zero RMS values and undefined dominant frequencies.
+    """
+    lines = ["wheel  static kN   rms kN  max kN  min kN  dominant Hz"]
+    for wid in wheel_ids:
+        lines.append(
+            f"{wid:<5} {_number(summary.get(f'static_kN.{wid}'), '9.2f'):>9} "
+            f"{_number(summary.get(f'rms_kN.{wid}'), '8.3f'):>8} "
+            f"{_number(summary.get(f'max_kN.{wid}'), '7.2f'):>7} "
+            f"{_number(summary.get(f'min_kN.{wid}'), '7.2f'):>7} "
+            f"{_number(summary.get(f'domfreq_hz.{wid}'), '12.2f'):>12}"
+        )
+    rms = [summary.get(f"rms_kN.{w}") for w in wheel_ids]
+    if all(_number(v, "g", "0") in ("0", "-0") for v in rms):
+        bridge = (cfg.get("bridge") or {}).get("model")
+        lines.append(
+            "no dynamic wheel load: the wheel loads stay static"
+            + (
+                " (a smooth road on a rigid surface); for a dynamic response choose a rough "
+                "road (road=scr, road=iso8608 road.iso_class=B) or a bridge "
+                "(bridge=pc_18m, bridge=umeda_steel_40m)"
+                if bridge == "rigid"
+                else ""
+            )
+        )
+    if girder_ids:
+        difs = "  ".join(f"{g} {_number(summary.get(f'dif.{g}'), '.3f')}" for g in girder_ids)
+        lines.append(f"DIF per girder: {difs}")
+        if summary.get("dif_external.max") is not None:
+            lines.append(
+                f"DIF max external {_number(summary.get('dif_external.max'), '.3f')}, "
+                f"internal {_number(summary.get('dif_internal.max'), '.3f')}"
+            )
+    else:
+        lines.append("DIF: none (no bridge: the vehicle runs on a rigid surface)")
+    liftoff = summary.get("liftoff")
+    if liftoff is not None:
+        lines.append(
+            "lift-off: YES, a wheel load reached zero (the linear contact is not valid there)"
+            if float(liftoff) > 0
+            else "lift-off: none (every wheel load stayed positive)"
+        )
+    return lines
+
+
+def experiment_id(tracking_uri: str, name: str, timeout_s: float = 2.0) -> str | None:
+    """The id of experiment ``name`` in the store, or None when it cannot be read cheaply.
+
+    A server: ``GET /api/2.0/mlflow/experiments/get-by-name`` (MLflow's public REST API). A
+    SQLite file: MLflow's ``experiments`` table, read-only (importing MLflow here would add
+    2-3 s to the end of every run). Anything else, or any failure: None.
+    """
+    if tracking_uri.startswith(("http://", "https://")):
+        import json
+        import urllib.parse
+        import urllib.request
+
+        url = (
+            tracking_uri.rstrip("/")
+            + "/api/2.0/mlflow/experiments/get-by-name?"
+            + urllib.parse.urlencode({"experiment_name": name})
+        )
+        try:
+            with urllib.request.urlopen(url, timeout=timeout_s) as response:  # noqa: S310
+                return str(json.load(response)["experiment"]["experiment_id"])
+        except Exception:  # noqa: BLE001 - the link is a convenience
+            return None
+    if tracking_uri.startswith("sqlite:///"):
+        import sqlite3
+
+        path = tracking_uri.removeprefix("sqlite:///").split("?", 1)[0]
+        try:
+            with contextlib.closing(
+                sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=timeout_s)
+            ) as db:
+                row = db.execute(
+                    "SELECT experiment_id FROM experiments WHERE name = ?", (name,)
+                ).fetchone()
+        except sqlite3.Error:
+            return None
+        return None if row is None else str(row[0])
+    return None
+
+
+def runs_page(experiment: str | None, base: str = f"http://{UI_HOST}:{UI_PORT}") -> str:
+    """The MLflow UI's runs page of an experiment (``<base>/#/experiments/<id>/runs``)."""
+    return f"{base}/#/experiments/{experiment if experiment is not None else '<id>'}/runs"
+
+
+def tracking_lines(tracking_uri: str, experiment: str, run_id: str | None) -> list[str]:
+    """Where the run went in MLflow and how to open it: run id, ``mlflow ui`` command, link."""
+    if not run_id:
+        return []
+    exp_id = experiment_id(tracking_uri, experiment)
+    lines = [f"MLflow run {run_id} (experiment {experiment!r})"]
+    if tracking_uri.startswith(("http://", "https://")):
+        base = tracking_uri.rstrip("/")
+    else:
+        base = f"http://{UI_HOST}:{UI_PORT}"
+        lines.append(
+            f"  open it: mlflow ui --backend-store-uri {tracking_uri} "
+            f"--host {UI_HOST} --port {UI_PORT}"
+        )
+    page = runs_page(exp_id, base)
+    lines.append(f"  runs page: {page}")
+    if exp_id is not None:
+        lines.append(f"  this run: {page}/{run_id}")
+    lines.append('  (if MLflow opens its GenAI view, pick "Model training")')
+    return lines
+
+
+class _Echo:
+    """A text stream that writes to ``console`` and also to a log handler's file."""
+
+    def __init__(self, console, handler: logging.StreamHandler):
+        self._console, self._handler = console, handler
+
+    def write(self, text: str) -> int:
+        written = self._console.write(text)
+        with self._handler.lock:
+            stream = self._handler.stream
+            if stream is not None and not stream.closed:
+                stream.write(text)
+                stream.flush()
+        return written
+
+    def __getattr__(self, name: str):  # flush, isatty, fileno, encoding ...
+        return getattr(self._console, name)
+
+
+def _file_handler() -> logging.FileHandler | None:
+    for handler in logging.getLogger().handlers:
+        if isinstance(handler, logging.FileHandler):
+            return handler
+    return None
+
+
+@contextlib.contextmanager
+def echo_to_log() -> Iterator[None]:
+    """Within the block, what is printed to stdout and stderr also goes to the job's log file
+    (Hydra's ``app.log``), so a case's progress lines and scorecard are there like a single
+    run's log lines. An exception leaving the block is written there as the one line the
+    command line shows (:func:`validate.errors.one_line`), unless it is a clean exit."""
+    import sys
+
+    handler = _file_handler()
+    if handler is None:
+        yield
+        return
+    saved = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = _Echo(saved[0], handler), _Echo(saved[1], handler)
+    try:
+        yield
+    except BaseException as exc:
+        if not (isinstance(exc, SystemExit) and exc.code in (0, None)):
+            _log_error(handler, exc)
+        raise
+    finally:
+        sys.stdout, sys.stderr = saved
+
+
+def _log_error(handler: logging.FileHandler, exc: BaseException) -> None:
+    from validate.errors import one_line
+
+    if isinstance(exc, SystemExit):
+        return  # a gate failed (exit 1): the scorecard above says which
+    if isinstance(exc, KeyboardInterrupt):
+        line = "interrupted"
+    else:
+        line = one_line(exc)[1]
+    with handler.lock:
+        if handler.stream is not None and not handler.stream.closed:
+            handler.stream.write(line + "\n")
+            handler.stream.flush()
