@@ -227,6 +227,11 @@ def test_failing_job_fails_the_parent_and_leaves_nothing_running(toy):
     assert [p.info.status for p in parents] == ["FAILED"]
     assert [c.info.status for c in children] == ["FINISHED"]  # the good job is kept
     assert parents[0].data.metrics["sweep.jobs_failed"] == 1
+    # the failure is on the parent: the job's exception and a description saying FAILED
+    error = parents[0].data.tags["error"]
+    assert error.startswith("ValueError: speed_kmh=-1.0 must be positive"), error
+    note = parents[0].data.tags["mlflow.note.content"]
+    assert "Sweep FAILED" in note and "1 of 2 jobs completed, 1 failed" in note, note
     assert no_run_left_running(toy) == []
 
 

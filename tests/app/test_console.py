@@ -1,0 +1,200 @@
+"""What the user sees: --help, a single run's progress and summary, hints for common slips.
+
+The app runs in a subprocess as a user would run it (``python -m validate``); the store is a
+fresh one under the test's scratch project root.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+import time
+from importlib import resources
+from pathlib import Path
+
+import pytest
+from app_helpers import run_validate
+
+from validate import console
+
+CONF = Path(str(resources.files("validate") / "conf"))
+USER_GROUPS = ("vehicle", "road", "bridge", "solver", "scenario", "tracking")
+
+
+def options(group: str) -> list[str]:
+    return sorted(p.stem for p in (CONF / group).glob("*.yaml"))
+
+
+# ------------------------------------------------------------------------------------ --help
+
+
+def test_help_lists_groups_options_cases_and_no_schema(project):
+    done = run_validate(project, "--help")
+    assert done.returncode == 0, done.stderr
+    text = done.stdout
+    assert "_schema" not in text and "powered by Hydra" not in text
+    lines = text.splitlines()
+    for group in USER_GROUPS:
+        row = next((ln for ln in lines if ln.strip().startswith(group + " ")), None)
+        assert row is not None, f"group {group} not listed"
+        for option in options(group):  # every option the group really has, on its row
+            assert re.search(rf"\b{option}\b", row), f"{group}={option} missing: {row!r}"
+    for case in options("case"):
+        row = next((ln for ln in lines if ln.strip().startswith(case + " ")), None)
+        assert row is not None and len(row.split()) > 3, f"+case={case} has no line of its own"
+    assert "+case=NAME" in text
+    for key in ("speed_kmh=", "road.seed=", "solver.dt_s=", "tracking.uri=", "tracking=off"):
+        assert key in text or key.split("=")[0] in text, key
+    assert not (project / "outputs").exists()  # --help runs nothing
+
+
+# ------------------------------------------------------------------ a single run's console
+
+
+def _run_streaming(project: Path, *args: str, timeout: float = 300.0):
+    """Run the app; return ([(seconds since start, line) of stdout], stderr, exit code)."""
+    env = {**os.environ, "VBISIM_ROOT": str(project)}
+    env.pop("HYDRA_FULL_ERROR", None)
+    started = time.perf_counter()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "validate", *args],
+        cwd=project,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    lines = []
+    try:
+        for line in proc.stdout:
+            lines.append((time.perf_counter() - started, line.rstrip("\n")))
+        stderr = proc.stderr.read()
+        proc.wait(timeout=timeout)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return lines, stderr, proc.returncode
+
+
+def test_bridge_run_shows_progress_then_dif_per_girder_and_the_run_id(project):
+    """Progress first (before the results exist), then the summary: DIF per girder, lift-off
+    and where the run is in MLflow (its id, the ``mlflow ui`` command, the runs page)."""
+    lines, stderr, code = _run_streaming(
+        project,
+        "vehicle=sprung_mass",
+        "bridge=simple_beam",
+        "bridge.n_modes=10",
+        "road=smooth",
+        "speed_kmh=90",
+        "output.plots=false",
+    )
+    text = "\n".join(line for _, line in lines)
+    assert code == 0, stderr[-3000:]
+    assert lines[0][1].startswith("single run: sprung_mass on road smooth"), text
+    simulating = next(t for t, line in lines if line.startswith("simulating "))
+    dif = next((t for t, line in lines if line.startswith("DIF per girder: mid ")), None)
+    assert dif is not None, text
+    assert lines[0][0] <= simulating <= dif  # stage lines come before the results
+    assert re.search(r"^simulating \d+ steps of ", text, re.M), text
+    assert re.search(r"^DIF per girder: mid \d+\.\d{3}$", text, re.M), text
+    assert "lift-off: none" in text
+
+    # no library chatter from the first creation of the store
+    assert "Creating initial MLflow database tables" not in text + stderr
+    assert "alembic" not in (text + stderr).lower()
+
+    found = re.search(r"^MLflow run ([0-9a-f]{32}) \(experiment 'Default'\)$", text, re.M)
+    assert found, text
+    run_id = found.group(1)
+    db = project / "mlruns" / "mlflow.db"
+    assert f"mlflow ui --backend-store-uri sqlite:///{db}" in text
+    page = re.search(r"runs page: (http://127\.0\.0\.1:5000/#/experiments/(\w+)/runs)$", text, re.M)
+    assert page, text
+    assert "Model training" in text
+
+    from mlflow import MlflowClient
+
+    client = MlflowClient(f"sqlite:///{db}")
+    run = client.get_run(run_id)
+    assert run.info.experiment_id == page.group(2)  # the link opens this run's experiment
+    names = sorted(e.name for e in client.search_experiments())
+    assert names == ["Default"], names  # no look-alike "default" beside MLflow's own
+    note = run.data.tags["mlflow.note.content"]
+    assert "Single simulation" in note and "simple_beam" in note and "90 km/h" in note
+    assert f"mid {run.data.metrics['dif.mid']:.3f}" in note
+
+    # app.log holds what the console showed
+    run_dir = Path(re.search(r"^run directory (\S+) ", text, re.M).group(1))
+    logged = (run_dir / "app.log").read_text()
+    for _, line in lines:
+        if line.strip() and not line.startswith("  ... "):
+            assert line in logged, line
+
+
+def test_bare_run_says_what_is_missing_instead_of_nan(project):
+    done = run_validate(project, "tracking=off", "output.plots=false")
+    assert done.returncode == 0, done.stderr[-2000:]
+    out = done.stdout
+    assert not re.search(r"\bnan\b", out, re.I), out
+    assert "no dynamic wheel load" in out and "road=scr" in out, out
+    assert "DIF: none (no bridge" in out
+    assert "MLflow run" not in out  # tracking=off: nothing was logged
+
+
+# --------------------------------------------------------------------------------- hints
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (("case=tno",), "did you mean +case=tno?"),
+        (("+case=tno", "case.seedz=[1]"), "case.seedz is not a config key; allowed: a key of case"),
+    ],
+)
+def test_common_slips_get_one_line_and_exit_2(project, args, says):
+    done = run_validate(project, *args)
+    assert done.returncode == 2, done.stderr
+    lines = [ln for ln in done.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: "), done.stderr
+    assert says in lines[0], lines[0]
+    if "seedz" in says:
+        assert "seeds" in lines[0] and "speeds_kmh" in lines[0]  # the case's own keys
+    assert "Traceback" not in done.stderr and not (project / "outputs").exists()
+
+
+# ----------------------------------------------------------------------- summary functions
+
+
+def test_summary_lines_of_a_bridge_and_of_a_rigid_run():
+    summary = {
+        "static_kN.FL": 30.0,
+        "rms_kN.FL": 0.25,
+        "max_kN.FL": 31.0,
+        "min_kN.FL": 29.0,
+        "domfreq_hz.FL": 3.1,
+        "dif.G1": 1.1234,
+        "dif.G2": 1.05,
+        "dif_external.max": 1.1234,
+        "dif_internal.max": 1.05,
+        "liftoff": 1.0,
+    }
+    lines = console.summary_lines({"bridge": {"model": "girder"}}, summary, ["FL"], ["G1", "G2"])
+    assert "DIF per girder: G1 1.123  G2 1.050" in lines
+    assert any(line.startswith("lift-off: YES") for line in lines)
+    rigid = {"static_kN.FL": 30.0, "rms_kN.FL": 0.0, "domfreq_hz.FL": float("nan")}
+    lines = console.summary_lines({"bridge": {"model": "rigid"}}, rigid, ["FL"], [])
+    assert not any(re.search(r"\bnan\b", line, re.I) for line in lines)
+    assert any(line.startswith("no dynamic wheel load") for line in lines)
+
+
+def test_experiment_id_is_read_from_the_store(tmp_path):
+    from validate import tracking
+
+    store = tracking.resolve_store(f"sqlite:///{tmp_path / 'mlflow.db'}")
+    made = tracking.prepare(store, "tno")
+    assert console.experiment_id(store.tracking_uri, "tno") == made
+    assert console.experiment_id(store.tracking_uri, "Default") == "0"
+    assert console.experiment_id(store.tracking_uri, "absent") is None
+    assert console.experiment_id(f"sqlite:///{tmp_path / 'none.db'}", "tno") is None
