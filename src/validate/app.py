@@ -92,6 +92,21 @@ def run_single(cfg: dict, out_dir: Path) -> None:
         log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
 
 
+def _point_at_runs_page(cfg: dict) -> None:
+    """After a tracked case: the experiment's runs page and the command that serves it."""
+    from validate import console, tracking_glue
+
+    if not tracking_glue.enabled(cfg):
+        return
+    store = tracking_glue.tracking.resolve_store((cfg.get("tracking") or {}).get("uri"))
+    experiment = tracking_glue.tracking.experiment_name(cfg)
+    log.info(
+        "MLflow: the case's parent run and one child per simulation, experiment %r", experiment
+    )
+    for line in console.experiment_lines(store.tracking_uri, experiment):
+        log.info("%s", line)
+
+
 def _build_stage(cfg: dict) -> str:
     bridge = cfg.get("bridge") or {}
     if bridge.get("model") in (None, "rigid"):
@@ -130,6 +145,7 @@ def _main(cfg: DictConfig) -> None:
         from validate.cases import run_case
 
         code = run_case(plain, out_dir)
+        _point_at_runs_page(plain)
         if code:
             raise SystemExit(code)
     else:

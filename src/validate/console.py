@@ -215,8 +215,15 @@ def tracking_lines(tracking_uri: str, experiment: str, run_id: str | None) -> li
     """Where the run went in MLflow and how to open it: run id, ``mlflow ui`` command, link."""
     if not run_id:
         return []
+    return [f"MLflow run {run_id} (experiment {experiment!r})"] + experiment_lines(
+        tracking_uri, experiment, run_id
+    )
+
+
+def experiment_lines(tracking_uri: str, experiment: str, run_id: str | None = None) -> list[str]:
+    """How to open an experiment's runs (and one run) in the MLflow UI."""
     exp_id = experiment_id(tracking_uri, experiment)
-    lines = [f"MLflow run {run_id} (experiment {experiment!r})"]
+    lines = []
     if tracking_uri.startswith(("http://", "https://")):
         base = tracking_uri.rstrip("/")
     else:
@@ -226,8 +233,8 @@ def tracking_lines(tracking_uri: str, experiment: str, run_id: str | None) -> li
             f"--host {UI_HOST} --port {UI_PORT}"
         )
     page = runs_page(exp_id, base)
-    lines.append(f"  runs page: {page}")
-    if exp_id is not None:
+    lines.append(f"  runs page: {page}" + ("" if run_id else f" (experiment {experiment!r})"))
+    if exp_id is not None and run_id:
         lines.append(f"  this run: {page}/{run_id}")
     lines.append('  (if MLflow opens its GenAI view, pick "Model training")')
     return lines
