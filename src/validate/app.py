@@ -44,7 +44,8 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     """
     from validate import console, tracking_glue
 
-    progress = console.Progress()
+    # a multirun's jobs show their results only: the sweep prints a progress line per job
+    progress = console.Progress(enabled=HydraConfig.get().mode != RunMode.MULTIRUN)
     progress.note(f"single run: {console.describe(cfg)}")
     background = tracking_glue.start_background(cfg)  # MLflow's import beside ours
     try:

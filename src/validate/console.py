@@ -58,11 +58,16 @@ class Progress:
         Seconds between two lines while one stage lasts [s].
     logger : logging.Logger, optional
         Where the lines go (default the ``validate`` logger).
+    enabled : bool
+        False: no lines at all (a multirun's jobs, whose sweep prints a line per job).
     """
 
-    def __init__(self, every_s: float = 5.0, logger: logging.Logger | None = None):
+    def __init__(
+        self, every_s: float = 5.0, logger: logging.Logger | None = None, enabled: bool = True
+    ):
         self.every_s = float(every_s)
         self.log = logger or log
+        self.enabled = bool(enabled)
         self.t0 = time.perf_counter()
 
     def elapsed(self) -> float:
@@ -71,19 +76,24 @@ class Progress:
 
     def note(self, text: str) -> None:
         """One line, now."""
-        self.log.info("%s", text)
+        if self.enabled:
+            self.log.info("%s", text)
 
     @contextlib.contextmanager
     def stage(self, text: str) -> Iterator[None]:
         """``with progress.stage("simulating ..."):`` one line now, then one every
         :attr:`every_s` seconds until the block ends."""
+        if not self.enabled:
+            yield
+            return
         self.log.info("%s ...", text)
         done = threading.Event()
         started = time.perf_counter()
+        short = text.split(" (", 1)[0]
 
         def tick() -> None:
             while not done.wait(self.every_s):
-                self.log.info("  ... %s: %.0f s so far", text, time.perf_counter() - started)
+                self.log.info("  ... %s: %.0f s so far", short, time.perf_counter() - started)
 
         ticker = threading.Thread(target=tick, name="vbisim-progress", daemon=True)
         ticker.start()
