@@ -13,7 +13,6 @@ import warnings
 def main() -> None:
     warnings.filterwarnings("ignore", category=DeprecationWarning, module="sqlalchemy")
     user_wants_traceback = os.environ.get("HYDRA_FULL_ERROR", "") == "1"
-    os.environ["VBISIM_TRACEBACK"] = "1" if user_wants_traceback else ""
     # Let Hydra re-raise instead of printing a multi-line report; we print one line below.
     os.environ["HYDRA_FULL_ERROR"] = "1"
     from validate import interrupts

@@ -23,7 +23,9 @@ job prints one progress line to stderr and leaves a small record in
 ``<sweep dir>/sweep_summary.csv`` (one row per child: the params that vary over the sweep and
 the key metrics), logs it with ``multirun.yaml`` and the mean/min/max of each key metric over
 the FINISHED children on the parent, and ends the parent FINISHED when every job completed
-and every child FINISHED, else FAILED.
+and every child FINISHED, else FAILED. The parent's description (``mlflow.note.content``)
+names the sweep's overrides and jobs and, at its end, how many completed and failed; a FAILED
+parent carries the first failed job's error (``type: message``) in the tag ``error``.
 
 Hydra does not call ``on_multirun_end`` when a job raises (the sweeper re-raises first) or
 when the sweep is interrupted, so the parent is also closed at interpreter exit: FAILED, or

@@ -198,3 +198,17 @@ def test_experiment_id_is_read_from_the_store(tmp_path):
     assert console.experiment_id(store.tracking_uri, "Default") == "0"
     assert console.experiment_id(store.tracking_uri, "absent") is None
     assert console.experiment_id(f"sqlite:///{tmp_path / 'none.db'}", "tno") is None
+
+
+def test_a_case_app_log_holds_what_its_console_showed(project):
+    done = run_validate(
+        project, "+case=tno", "case.seeds=[1]", "case.speeds_kmh=[64.96]", "tracking=off"
+    )
+    assert done.returncode in (0, 1), done.stderr[-3000:]
+    logs = list((project / "outputs" / "tno").glob("*/app.log"))
+    assert len(logs) == 1
+    logged = logs[0].read_text()
+    shown = [ln for ln in (done.stdout + done.stderr).splitlines() if ln.strip()]
+    assert any("total score" in ln for ln in shown)  # the scorecard was on the console ...
+    missing = [ln for ln in shown if ln not in logged]
+    assert missing == [], missing  # ... and every line shown is in app.log
