@@ -19,7 +19,7 @@ def test_coarse_step_on_the_short_span_warns_and_runs(project):
     )
     assert proc.returncode == 0, proc.stderr[-3000:]
     out = proc.stdout + proc.stderr
-    warnings = [line for line in out.splitlines() if "WARNING" in line]
+    warnings = [line for line in out.splitlines() if line.startswith("warning: ")]
     assert len(warnings) == 1, out
     assert "bridge mode" in warnings[0] and "static midspan response" in warnings[0]
     summary = json.loads((run_dir / "summary.json").read_text())
