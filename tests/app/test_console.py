@@ -212,3 +212,22 @@ def test_a_case_app_log_holds_what_its_console_showed(project):
     assert any("total score" in ln for ln in shown)  # the scorecard was on the console ...
     missing = [ln for ln in shown if ln not in logged]
     assert missing == [], missing  # ... and every line shown is in app.log
+
+
+def test_progress_prints_a_line_per_stage_and_while_it_lasts(caplog):
+    import logging
+
+    logger = logging.getLogger("test.progress")
+    with caplog.at_level(logging.INFO, logger="test.progress"):
+        progress = console.Progress(every_s=0.05, logger=logger)
+        with progress.stage("simulating 100 steps (a detail)"):
+            time.sleep(0.3)
+        quiet = console.Progress(every_s=0.05, logger=logger, enabled=False)
+        with quiet.stage("hidden"):
+            time.sleep(0.12)
+        quiet.note("hidden too")
+    messages = [r.getMessage() for r in caplog.records]
+    assert messages[0] == "simulating 100 steps (a detail) ..."
+    ticks = [m for m in messages if m.startswith("  ... simulating 100 steps: ")]
+    assert len(ticks) >= 2 and len(ticks) == len(messages) - 1, messages
+    assert not any("hidden" in m for m in messages)
