@@ -231,3 +231,33 @@ def test_progress_prints_a_line_per_stage_and_while_it_lasts(caplog):
     ticks = [m for m in messages if m.startswith("  ... simulating 100 steps: ")]
     assert len(ticks) >= 2 and len(ticks) == len(messages) - 1, messages
     assert not any("hidden" in m for m in messages)
+
+
+def test_case_note_and_failure_tags():
+    from validate import tracking_glue
+
+    cfg = {
+        "case": {
+            "name": "tno",
+            "suite": "tno",
+            "description": "7-DOF truck",
+            "speeds_kmh": [64.96, 75.68],
+            "seeds": [1, 2],
+        },
+        "vehicle": {"name": "tno_7dof"},
+        "road": {"name": "scr", "type": "iso8608"},
+        "bridge": {"name": "rigid", "model": "rigid"},
+        "speed_kmh": 60.0,
+    }
+    scores = {"score.total": 0.456, "score.a": 0.9, "score.b": 0.1, "score.claim.c": 0.0}
+    tags = tracking_glue.case_tags(cfg, gate=False, scores=scores)
+    note = tags[tracking_glue.NOTE_TAG]
+    assert tags["gate"] == "fail" and "Gates: **FAIL**" in note
+    assert "speeds 64.96, 75.68 km/h; seeds 1, 2" in note and "road scr" in note
+    assert "Total score 0.456 over 2 scored items" in note and "Lowest: b 0.10, a 0.90" in note
+    assert tracking_glue.NOTE_TAG not in tracking_glue.case_tags(cfg)  # children: no note
+
+    failed = tracking_glue.failure_tags(ValueError("bad profile"), "case")
+    assert failed["error"] == "ValueError: bad profile"
+    assert "FAILED" in failed[tracking_glue.NOTE_TAG]
+    assert tracking_glue.failure_tags(KeyboardInterrupt()) == {}  # KILLED needs no error
