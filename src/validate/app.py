@@ -74,7 +74,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     plots_wanted = (cfg.get("output") or {}).get("plots")
     if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
         plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
-    work = [w for w, on in (("drawing the plots", plots_wanted),) if on]
+    work = ["drawing the plots"] if plots_wanted else []
     if tracking_glue.enabled(cfg):
         work.append("logging to MLflow")
     with progress.stage(" and ".join(work)) if work else contextlib.nullcontext():
@@ -132,7 +132,7 @@ def main(cfg: DictConfig) -> None:
     except ConfigError as exc:
         if HydraConfig.get().mode == RunMode.MULTIRUN:
             raise
-        from validate.callbacks import remove_run_dir
+        from validate.preflight import remove_run_dir
 
         remove_run_dir()
         raise Refused(exc) from None
