@@ -19,6 +19,7 @@ import yaml
 
 from validate import interrupts
 from validate.build import Models, build_models
+from validate.config_tools import to_plain
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
 from vbisim.spectral import channel_psds, spectral_metrics, write_psds
@@ -94,7 +95,7 @@ def simulate_config(
             timeseries=bool(output.get("timeseries", True)),
         )
     config_path = run_dir / "config_resolved.yaml"
-    config_path.write_text(yaml.safe_dump(_plain(cfg), sort_keys=False))
+    config_path.write_text(yaml.safe_dump(to_plain(cfg), sort_keys=False))
     artifacts = [*files.values(), config_path]
     if output.get("psd", False):
         artifacts.append(write_psds(result, run_dir / "psd.npz", spectra=spectra))
@@ -149,11 +150,3 @@ def draw_run_plots(out: RunOutput) -> list[Path]:
         )
     out.artifacts.extend(drawn)
     return drawn
-
-
-def _plain(cfg):
-    if isinstance(cfg, Mapping):
-        return {str(k): _plain(v) for k, v in cfg.items() if k != "hydra"}
-    if isinstance(cfg, list | tuple):
-        return [_plain(v) for v in cfg]
-    return cfg

@@ -11,6 +11,7 @@ import json
 from collections.abc import Mapping
 from typing import Any
 
+from validate.config_tools import to_plain
 from validate.keys import MAX_KEY_LENGTH, mlflow_key
 
 #: MLflow's limits (``mlflow.utils.validation``): a param value, a tag value and a key.
@@ -40,16 +41,6 @@ def _value_text(value: Any) -> str:
 
 def _truncate(text: str, limit: int) -> str:
     return text if len(text) <= limit else text[: limit - len(_TRUNCATION_MARK)] + _TRUNCATION_MARK
-
-
-def _to_plain(cfg: Any) -> Any:
-    try:
-        from omegaconf import DictConfig, ListConfig, OmegaConf
-    except ImportError:  # pragma: no cover - omegaconf ships with hydra, a dependency
-        return cfg
-    if isinstance(cfg, DictConfig | ListConfig):
-        return OmegaConf.to_container(cfg, resolve=True, throw_on_missing=False)
-    return cfg
 
 
 def flatten(cfg: Mapping) -> dict[str, str]:
@@ -83,7 +74,7 @@ def flatten(cfg: Mapping) -> dict[str, str]:
             unique = f"{key[: MAX_KEY_LENGTH - 8]}_{n}"
         out[unique] = _truncate(text, MAX_PARAM_VALUE_LENGTH)
 
-    walk(_to_plain(cfg), "")
+    walk(to_plain(cfg, drop=()), "")
     return out
 
 
@@ -98,7 +89,7 @@ def _flat_numbers(metrics: Mapping | None) -> dict[str, Any]:
             else:
                 out[mlflow_key(name)] = value
 
-    walk(_to_plain(metrics) or {}, "")
+    walk(to_plain(metrics, drop=()) or {}, "")
     return out
 
 
