@@ -1,0 +1,171 @@
+"""Contact modal vectors of the moving wheels, evaluated step by step (Eq. 17).
+
+``phi_w`` and its slope ``phi'_w`` of every wheel, from a compact representation of the mode
+shapes along the wheel lines (:mod:`vbisim.bridge.wheel_lines`): linear tables of the girder
+bridge's plate field, cubic Hermite tables of an FE beam, or the closed-form sines of the
+simple beam. Used inside the coupled kernel (:mod:`vbisim.solve.coupled_kernel`), so a run
+never holds ``n_w x n_t x n_modes`` arrays.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vbisim._jit import KERNEL, njit
+from vbisim.vehicle.model import Vehicle
+
+LANES = 8
+"""The kernel pads the mode axis to a multiple of this (zero modes), so that its loops over
+modes run as whole SIMD vectors (8 doubles = one AVX-512 register)."""
+
+RESYNC_STEPS = 256
+"""Sine modes: the contact angles advance by a fixed rotation each step and are recomputed
+exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
+
+
+@njit(**KERNEL)
+def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP):
+    """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
+    first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
+
+    ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1)).
+    ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
+    ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes by rotation:
+    n = 1..8 one after the other, then in blocks of 8 (one vector rotation by 8 theta).
+    ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied) or -1.
+    """
+    nw, nm = P.shape
+    nk = X.size
+    for w in range(nw):
+        twin = same[w]
+        if twin >= 0:  # an earlier wheel at the same point of the same line: same rows
+            for i in range(nm):
+                P[w, i] = P[twin, i]
+                dP[w, i] = dP[twin, i]
+            ptr[w] = ptr[twin]
+            continue
+        xw = xf + offset[w]
+        if xw < 0.0 or xw > span:
+            for i in range(nm):
+                P[w, i] = 0.0
+                dP[w, i] = 0.0
+            continue
+        if kind == 2:
+            kx = np.pi / span
+            c1 = cth[w]
+            s1 = sth[w]
+            cn = c1
+            sn = s1
+            head = min(nmodes, 8)
+            for i in range(head):
+                P[w, i] = sn
+                dP[w, i] = cn
+                cn, sn = cn * c1 - sn * s1, sn * c1 + cn * s1
+            # (cn, sn) is now (cos, sin) of 9 theta; rotate by 8 theta in blocks of 8
+            c8 = cn * c1 + sn * s1
+            s8 = sn * c1 - cn * s1
+            for i in range(8, nmodes):
+                P[w, i] = P[w, i - 8] * c8 + dP[w, i - 8] * s8
+                dP[w, i] = dP[w, i - 8] * c8 - P[w, i - 8] * s8
+            for i in range(nmodes):
+                P[w, i] = amp * P[w, i]
+                dP[w, i] = amp * kx * (i + 1) * dP[w, i]
+            continue
+        p = ptr[w]
+        while p > 0 and xw < X[p]:
+            p -= 1
+        while p < nk - 2 and xw >= X[p + 1]:
+            p += 1
+        ptr[w] = p
+        h = X[p + 1] - X[p]
+        s = (xw - X[p]) / h
+        ln = line[w]
+        if kind == 0:  # bilinear plate field along a line: linear, element slope ahead
+            for i in range(nm):
+                v0 = V[ln, p, i]
+                P[w, i] = v0 + s * (V[ln, p + 1, i] - v0)
+            for i in range(nm):
+                dP[w, i] = S[ln, p, i]
+        else:  # cubic Hermite
+            s2 = s * s
+            s3 = s2 * s
+            h00 = 2.0 * s3 - 3.0 * s2 + 1.0
+            h10 = (s3 - 2.0 * s2 + s) * h
+            h01 = 3.0 * s2 - 2.0 * s3
+            h11 = (s3 - s2) * h
+            d00 = (6.0 * s2 - 6.0 * s) / h
+            d10 = 3.0 * s2 - 4.0 * s + 1.0
+            d01 = -d00
+            d11 = 3.0 * s2 - 2.0 * s
+            for i in range(nm):
+                v0 = V[ln, p, i]
+                t0 = S[ln, p, i]
+                v1 = V[ln, p + 1, i]
+                t1 = S[ln, p + 1, i]
+                P[w, i] = h00 * v0 + h10 * t0 + h01 * v1 + h11 * t1
+                dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
+
+
+@njit(**KERNEL)
+def _angles(span, offset, xf, cth, sth):  # pragma: no cover
+    """``cos``, ``sin`` of every wheel's angle ``pi x_w / L`` (sine modes)."""
+    for w in range(offset.size):
+        th = np.pi * (xf + offset[w]) / span
+        cth[w] = np.cos(th)
+        sth[w] = np.sin(th)
+
+
+def _twins(line_of_wheel, offset) -> np.ndarray:
+    """For each wheel, an earlier wheel on the same line at the same offset (identical contact
+    rows), or -1."""
+    out = np.full(len(offset), -1, dtype=np.int64)
+    for w in range(len(offset)):
+        for e in range(w):
+            if line_of_wheel[e] == line_of_wheel[w] and offset[e] == offset[w]:
+                out[w] = e
+                break
+    return out
+
+
+def _pad(array, n_pad, axis=-1):
+    """``array`` with zeros appended along ``axis`` up to ``n_pad`` entries, C-contiguous."""
+    array = np.asarray(array, dtype=float)
+    width = [(0, 0)] * array.ndim
+    width[axis] = (0, n_pad - array.shape[axis])
+    return np.ascontiguousarray(np.pad(array, width))
+
+
+def wheel_line_tables(bridge, vehicle: Vehicle, lateral_offset_m: float):
+    """The bridge's mode shapes along the vehicle's wheel lines and each wheel's line index.
+
+    Returns ``(lines, line_of_wheel)``: a :class:`~vbisim.bridge.wheel_lines.WheelLines`
+    (exact for a :class:`~vbisim.bridge.ModalBridge`, sampled to a measured tolerance for
+    any other :class:`~vbisim.bridge.protocol.ModalDeck`) and (n_w,) indices into it.
+    """
+    from vbisim.bridge.wheel_lines import wheel_lines  # not at import: vbisim.bridge pulls scipy
+
+    yw = lateral_offset_m + np.asarray(vehicle.wheel_y_m, dtype=float)
+    lines = wheel_lines(bridge, yw)
+    index = np.array([lines.line_index(y) for y in yw], dtype=np.int64)
+    if lines.kind == "sine":
+        index[:] = 0
+    return lines, index
+
+
+def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
+    """Contact modal vectors and slopes (n_w, n_m) with the first axle at ``x_front`` [m],
+    evaluated exactly as the kernel does."""
+    nw = len(line_of_wheel)
+    offset = np.asarray(offset_m, dtype=float)
+    P = np.zeros((nw, lines.n_modes))
+    dP = np.zeros_like(P)
+    cth, sth = np.empty(nw), np.empty(nw)
+    if lines.kind == "sine":
+        _angles(lines.span_m, offset, float(x_front), cth, sth)
+    _contact_rows(
+        lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
+        lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), _twins(line_of_wheel, offset),
+        offset, float(x_front),
+        np.zeros(nw, dtype=np.int64), cth, sth, P, dP,
+    )  # fmt: skip
+    return P, dP

@@ -1,0 +1,309 @@
+"""The compiled coupled Newmark step (:mod:`vbisim.solve.coupled`, module docstring).
+
+:func:`_coupled_kernel` advances the vehicle DOFs and the bridge's modal coordinates through
+a whole run, eliminating through the ``n_w`` contact variables (one ``n_w x n_w`` solve per
+step), and computes the outputs (wheel loads, contact displacements, girder responses) as it
+goes. Its inputs are prepared by :func:`vbisim.solve.coupled.kernel_setup`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vbisim._jit import KERNEL, njit
+from vbisim.solve.contact import RESYNC_STEPS, _angles, _contact_rows
+
+
+@njit(**KERNEL)
+def _solve_in_place(A, b):  # pragma: no cover
+    """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
+    whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
+    Whole-row operations keep every update one SIMD instruction wide."""
+    n = b.size
+    width = A.shape[1]
+    for col in range(n):
+        piv = col
+        big = abs(A[col, col])
+        for r in range(col + 1, n):
+            if abs(A[r, col]) > big:
+                piv = r
+                big = abs(A[r, col])
+        if piv != col:
+            for j in range(width):
+                A[col, j], A[piv, j] = A[piv, j], A[col, j]
+            b[col], b[piv] = b[piv], b[col]
+        inv = 1.0 / A[col, col]
+        for j in range(width):
+            A[col, j] *= inv
+        b[col] *= inv
+        for r in range(n):
+            if r != col:
+                f = A[r, col]
+                for j in range(width):
+                    A[r, j] -= f * A[col, j]
+                b[r] -= f * b[col]
+
+
+@njit(**KERNEL)
+def _coupled_kernel(
+    TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
+    xi, Dinv, speed,
+    kind, X, V, S, amp, span, line, same, offset,
+    x, r, rd, Gm, Gs,
+    c0, c1, c2, c3, c4, c5, dt, gamma,
+    q, qd, qdd, a, ad, add,
+    wc_out, load_out, racc_out, rstat_out,
+):  # pragma: no cover  # fmt: skip
+    """Newmark steps 1..n_t-1 of the coupled system (module docstring), in place.
+
+    Inputs: the constant vehicle operators, transposed: ``TqT, TqdT, TqddT`` (predictor
+    ``Sv^-1 (a_k M + a_l C)``), ``YT = (Sv^-1 B)^T``; ``B`` (n_v, n_wp) and ``F = I - diag(g)
+    B^T Y`` (n_w, n_wp) with the wheel axis padded by zero columns to ``n_wp``, a multiple of
+    ``LANES``; tyre ``k, c``, ``g = k + a1 c``, static loads ``Ps``; bridge
+    ``xi = 2 zeta omega``, ``Dinv = 1/(omega^2 + a0 + a1 xi)``; the wheel-line tables;
+    the first-axle path ``x`` (``x[m] = x[0] + m v dt``) and road input
+    ``r, rd`` (n_t, n_w); output projections ``Gm`` (girder midspan per mode) and
+    ``Gs = Gm / omega^2``. Every per-mode array (``xi, Dinv, V, S, Gm, Gs, ad, add``) is
+    padded with zero modes to ``n_pad``, a multiple of ``LANES``.
+    State: ``q, qd, qdd`` (n_t, n_v) and ``a`` (n_t, n_m) hold row 0 on entry and are filled;
+    ``ad, add`` (n_pad,) are the current bridge velocity and acceleration.
+    Outputs per step: contact deflection ``wc_out`` and wheel load ``load_out`` (n_t, n_w),
+    girder acceleration ``racc_out`` and static deflection ``rstat_out`` (n_t, n_g).
+    """
+    n_t = x.size
+    nv = q.shape[1]
+    nmodes = a.shape[1]
+    nm = Dinv.size
+    nw = k.size
+    nwp = B.shape[1]
+    ng = Gm.shape[0]
+    vc = speed * c
+    P = np.zeros((nw, nm))
+    dP = np.zeros((nw, nm))
+    PD = np.empty((nw, nm))
+    H = np.empty((nw, nm))
+    ptr = np.zeros(nw, dtype=np.int64)
+    cur = np.zeros(nm)
+    ca = np.empty(nm)
+    rbD = np.empty(nm)
+    fs = np.empty(nm)
+    qv = np.empty(nv)
+    u = np.empty(nw)
+    phic = np.empty(nw)
+    road = np.empty(nw)
+    beta_ = np.empty(nw)
+    sigma = np.zeros(nwp)
+    sn = np.zeros(nwp)
+    bq = np.zeros(nwp)
+    zz = np.empty(nw)
+    E = np.empty((nw, nw))
+    A = np.zeros((nw, nwp))
+    z = np.empty(nw)
+    cth = np.empty(nw)
+    sth = np.empty(nw)
+    for i in range(nmodes):
+        cur[i] = a[0, i]
+    dth = np.pi * (x[1] - x[0]) / span if n_t > 1 else 0.0
+    cd = np.cos(dth)
+    sd = np.sin(dth)
+
+    # row 0 of the outputs, from the initial state
+    if kind == 2:
+        _angles(span, offset, x[0], cth, sth)
+    _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP)
+    _outputs_at(0, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
+                wc_out, load_out, racc_out, rstat_out)  # fmt: skip
+
+    for n in range(n_t - 1):
+        m = n + 1
+        if kind == 2:
+            if m % RESYNC_STEPS == 0:
+                _angles(span, offset, x[m], cth, sth)
+            else:
+                for w in range(nw):
+                    ct = cth[w]
+                    cth[w] = ct * cd - sth[w] * sd
+                    sth[w] = sth[w] * cd + ct * sd
+        _contact_rows(
+            kind,
+            X,
+            V,
+            S,
+            amp,
+            span,
+            nmodes,
+            line,
+            same,
+            offset,
+            x[m],
+            ptr,
+            cth,
+            sth,
+            P,
+            dP,
+        )
+        # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
+        for w in range(nwp):
+            bq[w] = 0.0
+        for i in range(nv):
+            cqi = c1 * q[n, i] + c4 * qd[n, i] + c5 * qdd[n, i]
+            for w in range(nwp):
+                bq[w] += B[i, w] * cqi  # b_w . cq
+        for i in range(nm):
+            cai = c1 * cur[i] + c4 * ad[i] + c5 * add[i]
+            ca[i] = cai
+            rbD[i] = c0 * cur[i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
+            fs[i] = 0.0
+        # per wheel: road input, the history part of the contact rate, modal load weights,
+        # P / D and the contact rows h_w = g_w phi_w + v c_w phi'_w
+        for w in range(nw):
+            rw = k[w] * r[m, w] + c[w] * rd[m, w]
+            s = 0.0
+            for i in range(nm):
+                s += P[w, i] * ca[i]
+            bcq = bq[w]
+            road[w] = rw
+            phic[w] = s
+            u[w] = rw + c[w] * s
+            f = Ps[w] + rw + c[w] * (s - bcq)
+            ps = Ps[w]
+            gw = g[w]
+            vw = vc[w]
+            for i in range(nm):
+                pwi = P[w, i]
+                rbD[i] += pwi * f
+                fs[i] += pwi * ps
+                PD[w, i] = pwi * Dinv[i]
+                H[w, i] = gw * pwi + vw * dP[w, i]
+        for i in range(nm):
+            rbD[i] *= Dinv[i]
+        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
+        for j in range(nw):
+            s = 0.0
+            for i in range(nm):
+                s += H[j, i] * rbD[i]
+            beta_[j] = s
+            for w in range(nw):
+                t = 0.0
+                for i in range(nm):
+                    t += H[j, i] * PD[w, i]
+                E[j, w] = t
+        # vehicle predictor qv = Tq q + Tqd q' + Tqdd q'' - Y u (axpy form)
+        for i in range(nv):
+            qv[i] = 0.0
+        for j in range(nv):
+            qj = q[n, j]
+            vj = qd[n, j]
+            aj = qdd[n, j]
+            for i in range(nv):
+                qv[i] += TqT[j, i] * qj + TqdT[j, i] * vj + TqddT[j, i] * aj
+        for w in range(nw):
+            uw = u[w]
+            for i in range(nv):
+                qv[i] -= YT[w, i] * uw
+        for w in range(nwp):
+            sigma[w] = 0.0
+        for i in range(nv):
+            qi = qv[i]
+            for w in range(nwp):
+                sigma[w] += B[i, w] * qi
+        # A = I + E F (whole padded rows), rhs = beta + E diag(g) sigma
+        for j in range(nw):
+            for w in range(nwp):
+                A[j, w] = 0.0
+            A[j, j] = 1.0
+            s = beta_[j]
+            for l in range(nw):
+                e = E[j, l]
+                s += e * g[l] * sigma[l]
+                for w in range(nwp):
+                    A[j, w] += e * F[l, w]
+            z[j] = s
+        _solve_in_place(A, z)
+        for i in range(nv):
+            q[m, i] = qv[i]
+        for w in range(nw):
+            zw = z[w]
+            for i in range(nv):
+                q[m, i] += YT[w, i] * zw
+        for w in range(nwp):
+            sn[w] = 0.0
+        for i in range(nv):
+            qi = q[m, i]
+            for w in range(nwp):
+                sn[w] += B[i, w] * qi
+        for w in range(nw):
+            zz[w] = z[w] - g[w] * sn[w]
+        # new modal coordinates; Newmark updates of the bridge (ad, add) in place
+        for i in range(nm):
+            ca[i] = cur[i]  # a at step n
+            cur[i] = rbD[i]
+        for w in range(nw):
+            zw = zz[w]
+            for i in range(nm):
+                cur[i] -= PD[w, i] * zw
+        for i in range(nm):
+            acc = c0 * (cur[i] - ca[i]) - c2 * ad[i] - c3 * add[i]
+            ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
+            add[i] = acc
+        for i in range(nmodes):
+            a[m, i] = cur[i]
+        for i in range(nv):
+            acc = c0 * (q[m, i] - q[n, i]) - c2 * qd[n, i] - c3 * qdd[n, i]
+            qd[m, i] = qd[n, i] + dt * ((1.0 - gamma) * qdd[n, i] + gamma * acc)
+            qdd[m, i] = acc
+        # outputs: contact deflection, wheel load (Eqs. 14-19), girder responses
+        for w in range(nwp):
+            bq[w] = 0.0
+        for i in range(nv):
+            vi = qd[m, i]
+            for w in range(nwp):
+                bq[w] += B[i, w] * vi  # b_w . q'
+        for w in range(nw):
+            s = 0.0
+            for i in range(nm):
+                s += P[w, i] * cur[i]
+            wc_out[m, w] = s
+            bqd = bq[w]
+            # k Z0 + c Z0' = z - c phic - road  (Z0' = phi.a' + v phi'.a - r', a' = a1 a - ca)
+            load_out[m, w] = Ps[w] + k[w] * sn[w] + c[w] * bqd - (z[w] - c[w] * phic[w] - road[w])
+        for j in range(ng):
+            s = 0.0
+            t = 0.0
+            for i in range(nm):
+                s += Gm[j, i] * add[i]
+                t += Gs[j, i] * fs[i]
+            racc_out[m, j] = s
+            rstat_out[m, j] = t
+
+
+@njit(**KERNEL)
+def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, acur, ad, add, r, rd,
+                wc_out, load_out, racc_out, rstat_out):  # pragma: no cover  # fmt: skip
+    """Outputs of row ``m`` from the state directly (used for the initial row)."""
+    nw, nm = P.shape
+    nv = q.shape[1]
+    for w in range(nw):
+        wc = 0.0
+        wd = 0.0
+        for i in range(nm):
+            wc += P[w, i] * acur[i]
+            wd += P[w, i] * ad[i] + speed * dP[w, i] * acur[i]
+        bq = 0.0
+        bqd = 0.0
+        for i in range(nv):
+            bq += B[i, w] * q[m, i]
+            bqd += B[i, w] * qd[m, i]
+        wc_out[m, w] = wc
+        load_out[m, w] = Ps[w] + k[w] * (bq - wc + r[m, w]) + c[w] * (bqd - wd + rd[m, w])
+    for j in range(Gm.shape[0]):
+        s = 0.0
+        t = 0.0
+        for i in range(nm):
+            s += Gm[j, i] * add[i]
+            f = 0.0
+            for w in range(nw):
+                f += P[w, i] * Ps[w]
+            t += Gs[j, i] * f
+        racc_out[m, j] = s
+        rstat_out[m, j] = t
