@@ -18,6 +18,30 @@ import numpy as np  # noqa: E402
 from vbisim import signals  # noqa: E402
 from vbisim.result import SimulationResult  # noqa: E402
 
+MAX_POINTS = 4000
+"""Most points drawn per line: a panel is about 600 pixels wide at the saved resolution."""
+
+
+def envelope(x, y, max_points: int = MAX_POINTS):
+    """``(x, y)`` reduced to at most ``max_points`` points that draw the same line: the
+    samples are cut into about ``max_points / 2`` consecutive bins and each bin keeps its
+    smallest and its largest value, in their order, besides the first and last sample (every
+    peak and trough is kept, the line's envelope is exact at the bins' resolution). A long
+    run (10^5 samples) then draws in milliseconds."""
+    x, y = np.asarray(x), np.asarray(y)
+    n = y.size
+    if n <= max_points:
+        return x, y
+    bins = (max_points - 2) // 2
+    width = -(-n // bins)
+    padded = np.concatenate([y, np.full(bins * width - n, y[-1])]).reshape(bins, width)
+    start = np.arange(bins) * width
+    i_min = start + padded.argmin(axis=1)
+    i_max = start + padded.argmax(axis=1)
+    idx = np.minimum(np.stack([np.minimum(i_min, i_max), np.maximum(i_min, i_max)], 1), n - 1)
+    idx = np.concatenate([[0], idx.ravel(), [n - 1]])  # the line's two ends
+    return x[idx], y[idx]
+
 
 def save(fig, path: Path) -> Path:
     """Write ``fig`` as PNG and close it. The figures are laid out by ``tight_layout`` when
@@ -56,7 +80,11 @@ def wheel_loads(results: Sequence[SimulationResult], labels: Sequence[str], titl
     def draw(ax, w, wid):
         for res, lab in zip(results, labels, strict=True):
             m = res.wheel_window(wid)
-            ax.plot(res.wheel_x_m(wid)[m], res.dynamic_load_N(wid)[m] / 1e3, lw=0.9, label=lab)
+            ax.plot(
+                *envelope(res.wheel_x_m(wid)[m], res.dynamic_load_N(wid)[m] / 1e3),
+                lw=0.9,
+                label=lab,
+            )
         ax.set_title(f"{wid} (static {results[0].static_load_N[w] / 1e3:.1f} kN)", fontsize=9)
         ax.set_ylabel("P - P_static [kN]")
 
@@ -129,11 +157,11 @@ def bridge_response(results: Sequence[SimulationResult], labels: Sequence[str], 
     def draw(ax, r, rid):
         for res, lab in zip(results, labels, strict=True):
             m = res.x_m >= -5.0  # from just before the bridge entrance
-            line = ax.plot(res.x_m[m], res.response_w_m[m, r] * 1e3, lw=0.9, label=lab)[0]
+            w_mm = envelope(res.x_m[m], res.response_w_m[m, r] * 1e3)
+            line = ax.plot(*w_mm, lw=0.9, label=lab)[0]
             if res.static_response_w_m is not None:
                 ax.plot(
-                    res.x_m[m],
-                    res.static_response_w_m[m, r] * 1e3,
+                    *envelope(res.x_m[m], res.static_response_w_m[m, r] * 1e3),
                     lw=0.7,
                     ls="--",
                     color=line.get_color(),
@@ -155,7 +183,7 @@ def vehicle_accelerations(
     def draw(ax, i, dof):
         for res, lab in zip(results, labels, strict=True):
             m = res.vehicle_window()
-            ax.plot(res.t_s[m] - res.t_s[m][0], res.qdd[m, i], lw=0.8, label=lab)
+            ax.plot(*envelope(res.t_s[m] - res.t_s[m][0], res.qdd[m, i]), lw=0.8, label=lab)
         rotation = dof in ("roll", "pitch") or dof.endswith(("tramp", "windup"))
         ax.set_title(dof, fontsize=9)
         ax.set_ylabel("[rad/s^2]" if rotation else "[m/s^2]")

@@ -135,18 +135,10 @@ class SimulationResult:
         return replace(self, **arrays)
 
     # -- export ----------------------------------------------------------------------------
-    def columns(self, dtype: str = "float64") -> dict[str, np.ndarray]:
-        """The channels of ``timeseries.parquet`` by column name, in file order
-        (docs/architecture.md, File contract).
-
-        ``dtype`` (``float64`` or ``float32``) is the precision of every channel except the
-        axes ``t_s`` and ``x_m``, which stay float64 (float32 keeps about 7 significant
-        digits: ample for loads, motions and deflections, not for a time axis of 10^5 steps).
-        Columns are contiguous copies of the histories' columns.
-        """
-        if dtype not in ("float64", "float32"):
-            raise ValueError(f"dtype must be float64 or float32, got {dtype!r}")
-        cols: dict[str, np.ndarray] = {}
+    def channel_views(self) -> dict[str, np.ndarray]:
+        """The channels of ``timeseries.parquet`` by column name, in file order, as views of
+        the histories (no copies; columns of 2-D histories are strided)."""
+        cols: dict[str, np.ndarray] = {"t_s": self.t_s, "x_m": self.x_m}
         for w, wid in enumerate(self.wheel_ids):
             cols[f"P_{wid}_N"] = self.wheel_load_N[:, w]
         for w, wid in enumerate(self.wheel_ids):
@@ -165,8 +157,23 @@ class SimulationResult:
                 continue
             for r, rid in enumerate(self.response_ids):
                 cols[name.format(rid)] = arr[:, r]
-        cols = {k: np.ascontiguousarray(v, dtype=dtype) for k, v in cols.items()}
-        return {"t_s": np.asarray(self.t_s, float), "x_m": np.asarray(self.x_m, float), **cols}
+        return cols
+
+    def columns(self, dtype: str = "float64", rows: slice = slice(None)) -> dict[str, np.ndarray]:
+        """The channels of ``timeseries.parquet`` by column name, in file order
+        (docs/architecture.md, File contract), for the instants ``rows``.
+
+        ``dtype`` (``float64`` or ``float32``) is the precision of every channel except the
+        axes ``t_s`` and ``x_m``, which stay float64 (float32 keeps about 7 significant
+        digits: ample for loads, motions and deflections, not for a time axis of 10^5 steps).
+        Columns are contiguous copies of the histories' columns.
+        """
+        if dtype not in ("float64", "float32"):
+            raise ValueError(f"dtype must be float64 or float32, got {dtype!r}")
+        return {
+            k: np.ascontiguousarray(v[rows], dtype=float if k in ("t_s", "x_m") else dtype)
+            for k, v in self.channel_views().items()
+        }
 
     def to_frame(self, dtype: str = "float64") -> pd.DataFrame:
         """The time-series table of ``timeseries.parquet`` as a DataFrame (see
@@ -271,11 +278,7 @@ def write_run_dir(
     if timeseries:
         ts = path / "timeseries.parquet"
         tmp = path / ".timeseries.parquet.tmp"
-        # pyarrow directly: a run needs no pandas (a 0.4-0.7 s import) to write its table
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-
-        pq.write_table(pa.table(result.columns(dtype)), tmp)
+        _write_parquet(result, tmp, dtype)
         tmp.replace(ts)
         files["timeseries"] = ts
     sm = path / "summary.json"
@@ -284,3 +287,30 @@ def write_run_dir(
     tmp.replace(sm)
     files["summary"] = sm
     return files
+
+
+ROW_GROUP = 16_384
+"""Rows per row group of ``timeseries.parquet``: the table is converted and written one row
+group at a time, so writing adds about ``ROW_GROUP x n_columns x 8`` bytes (some 7 MB for 50
+channels), not a copy of the whole table."""
+
+
+def _write_parquet(result: SimulationResult, path: Path, dtype: str) -> None:
+    """``result``'s channels into the Parquet file ``path``, a row group at a time.
+
+    pyarrow directly (a run needs no pandas, a 0.4-0.7 s import). No dictionary encoding: the
+    channels are floating-point histories, whose dictionaries grow to the 1 MB page limit and
+    are then abandoned (twice the CPU time and memory of plain encoding, a larger file).
+    """
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    n = result.t_s.size
+    first = result.columns(dtype, slice(0, min(n, ROW_GROUP)))
+    schema = pa.table(first).schema
+    with pq.ParquetWriter(path, schema, use_dictionary=False) as writer:
+        writer.write_table(pa.table(first, schema=schema))
+        del first
+        for start in range(ROW_GROUP, n, ROW_GROUP):
+            chunk = result.columns(dtype, slice(start, start + ROW_GROUP))
+            writer.write_table(pa.table(chunk, schema=schema))

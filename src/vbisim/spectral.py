@@ -39,11 +39,14 @@ def channel_psds(result) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
     """``({channel: f [Hz]}, {channel: PSD})`` of every channel of :func:`channels` (channels
     that are constant or too short are left out)."""
     freqs, psds = {}, {}
+    grids: dict[int, np.ndarray] = {}  # channels of the same length share one frequency axis
     for name, x in channels(result).items():
         if x.size < 8 or np.ptp(x) == 0:
             continue
         spectrum = signals.psd(x, result.fs_hz)
-        freqs[name], psds[name] = np.asarray(spectrum.freq_hz), np.asarray(spectrum.psd)
+        f = np.asarray(spectrum.freq_hz)
+        freqs[name] = grids.setdefault(f.size, f)
+        psds[name] = np.asarray(spectrum.psd)
     return freqs, psds
 
 

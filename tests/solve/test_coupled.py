@@ -130,7 +130,8 @@ def test_kernel_equals_dense_reference(dump_params):
     x0, x1 = sc.road_range(veh.length_m)
     x = np.arange(x0 - 1, x1 + 1, 0.02)
     road = RoadProfile(x, 0.003 * np.sin(0.9 * x), 0.002 * np.cos(1.3 * x))
-    res = simulate(veh, road, sc, bridge=beam)
+    res = simulate(veh, road, sc, bridge=beam, modal_history=True)
+    assert simulate(veh, road, sc, bridge=beam).modal_coordinates is None  # kept on request
     xf = sc.front_axle_path(veh.length_m)
     r, rd = wheel_road_input(veh, road, xf, sc.speed_m_s)
     phi, dphi = wheel_paths(beam, veh, xf, 0.0)
@@ -146,6 +147,13 @@ def test_kernel_equals_dense_reference(dump_params):
     scale_q, scale_a = np.abs(ref.u[:, :8]).max(), np.abs(ref.u[:, 8:]).max()
     np.testing.assert_allclose(res.q, ref.u[:, :8], rtol=0, atol=1e-10 * scale_q)
     np.testing.assert_allclose(res.modal_coordinates, ref.u[:, 8:], rtol=0, atol=1e-10 * scale_a)
+    # the girder responses the kernel projects step by step, against the reference's modes
+    for got, modes in (
+        (res.response_w_m, beam.girder_midspan_modes()),
+        (res.response_strain, beam.girder_midspan_strain_modes()),
+    ):
+        want = ref.u[:, 8:] @ np.asarray(modes).T
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-10 * np.abs(want).max())
 
 
 def test_stiff_bridge_matches_rigid_surface(tno_params):

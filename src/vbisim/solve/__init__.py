@@ -9,20 +9,21 @@ from vbisim.solve.rigid import LiftOffWarning, simulate_rigid, wheel_road_input
 from vbisim.solve.scenario import Scenario
 
 
-def simulate(vehicle, road, scenario, bridge=None):
+def simulate(vehicle, road, scenario, bridge=None, modal_history=False):
     """Simulate one crossing and return a :class:`~vbisim.result.SimulationResult`.
 
     ``bridge=None`` is the rigid road surface (:func:`simulate_rigid`); a modal bridge model
     gives the coupled solution (:func:`simulate_coupled`). Raises
     :class:`~vbisim.solve.checks.OffDeckError` if a wheel would run off the deck. BLAS runs on
     one thread inside (the matrices are small: more threads only add synchronisation, 5-15x
-    slower with 100 modes).
+    slower with 100 modes). ``modal_history=True`` also keeps the bridge's modal coordinates
+    (``result.modal_coordinates``, n_t x n_modes; ``None`` otherwise).
     """
     check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
     with threadpool_limits(limits=1, user_api="blas"):
         if bridge is None:
             return simulate_rigid(vehicle, road, scenario)
-        return simulate_coupled(vehicle, road, scenario, bridge)
+        return simulate_coupled(vehicle, road, scenario, bridge, modal_history=modal_history)
 
 
 __all__ = [

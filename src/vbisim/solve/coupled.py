@@ -55,11 +55,13 @@ from vbisim.solve.scenario import Scenario
 from vbisim.vehicle.model import Vehicle
 
 
-def kernel_setup(vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge):
+def kernel_setup(
+    vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge, modal_history: bool = False
+):
     """Everything :func:`_coupled_kernel` needs for one crossing: ``(args, out)`` with the
     kernel's positional arguments and a dict of the arrays it fills (and the inputs the
     result needs). Separate from :func:`simulate_coupled` so benchmarks can time the kernel
-    alone."""
+    alone. ``modal_history``: also keep the (n_t, n_modes) modal coordinates."""
     x = scenario.front_axle_path(vehicle.length_m)
     road.require(*scenario.road_range(vehicle.length_m), what="the run (approach + span + exit)")
     v = float(scenario.speed_m_s)
@@ -74,14 +76,14 @@ def kernel_setup(vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
     q = np.zeros((nt, nv))
     qd = np.zeros_like(q)
     qdd = np.zeros_like(q)
-    a = np.zeros((nt, nm))
+    a0 = np.zeros(nm)  # the bridge at rest
     # Initial state: bridge at rest; vehicle in static equilibrium on the road at the start.
     P0, dP0 = contact_rows(lines, line_of_wheel, offset, x[0])
     if nv and scenario.initial_state == "road":
-        z00 = P0 @ a[0] - r[0]
+        z00 = P0 @ a0 - r[0]
         q[0] = np.linalg.solve(vehicle.K, vehicle.tyre_b @ (vehicle.tyre_k * z00))
     M0, C0, K0 = coupled_matrices(vehicle, omega, xi, P0, dP0, v)
-    u0 = np.concatenate([q[0], a[0]])
+    u0 = np.concatenate([q[0], a0])
     acc0 = np.linalg.solve(M0, coupled_force(vehicle, P0, r[0], rd[0]) - K0 @ u0)
     qdd[0] = acc0[:nv]
     n_pad = -(-nm // LANES) * LANES
@@ -107,65 +109,70 @@ def kernel_setup(vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
 
     girders = np.ascontiguousarray(bridge.girder_midspan_modes(), dtype=float)  # (n_g, n_m)
     ng = girders.shape[0]
+    has_strain = getattr(bridge, "has_strain", True)
+    strain = np.asarray(bridge.girder_midspan_strain_modes(), float) if has_strain else None
+    a = np.zeros((nt if modal_history else 0, nm))
     wc = np.empty((nt, k.size))
     load = np.empty((nt, k.size))
     racc = np.empty((nt, ng))
     rstat = np.empty((nt, ng))
+    w_g = np.empty((nt, ng))
+    e_g = np.empty((nt if strain is not None else 0, ng))
     args = (
         _pad(Tq.T, nv), _pad(Tqd.T, nv), _pad(Tqdd.T, nv), _pad(Y.T, nv), _pad(B, n_wpad), F,
         k, c, g, np.ascontiguousarray(vehicle.static_load_N, dtype=float),
         _pad(xi, n_pad), Dinv, v,
         lines.code, lines.knots_m, _pad(lines.values, n_pad), _pad(lines.slopes, n_pad),
         lines.amplitude, lines.span_m, line_of_wheel, _twins(line_of_wheel, offset), offset,
-        x, r, rd, _pad(girders, n_pad), _pad(girders / omega**2, n_pad),
+        x, r, rd, _pad(girders, n_pad), _pad(girders / omega**2, n_pad), _pad(girders, n_pad),
+        _pad(np.zeros_like(girders) if strain is None else strain, n_pad),
         c0, c1, c2, c3, c4, c5, float(scenario.dt_s), float(scenario.gamma),
-        q, qd, qdd, a, ad, add,
-        wc, load, racc, rstat,
+        q, qd, qdd, _pad(a0, n_pad), ad, add, a,
+        wc, load, racc, rstat, w_g, e_g,
     )  # fmt: skip
-    out = dict(x=x, r=r, q=q, qd=qd, qdd=qdd, a=a, wc=wc, load=load, racc=racc, rstat=rstat,
-               girders=girders, n_modes=nm)  # fmt: skip
+    out = dict(x=x, r=r, q=q, qd=qd, qdd=qdd, a=a if modal_history else None, wc=wc, load=load,
+               racc=racc, rstat=rstat, w=w_g, strain=None if strain is None else e_g,
+               n_modes=nm)  # fmt: skip
     return args, out
 
 
 def simulate_coupled(
-    vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge
+    vehicle: Vehicle,
+    road: RoadProfile,
+    scenario: Scenario,
+    bridge,
+    modal_history: bool = False,
 ) -> SimulationResult:
     """Simulate ``vehicle`` crossing ``bridge`` (a :class:`~vbisim.bridge.protocol.ModalDeck`,
     e.g. a ``ModalBridge``) on ``road``.
 
     The bridge starts at rest; the vehicle in static equilibrium on the approach
     (``scenario.initial_state``). The evaluation window is the span. Memory: the wheel-line
-    tables (independent of the run length) plus the output histories.
+    tables (independent of the run length) plus the output histories; the girders' midspan
+    responses are projected in the kernel, so the (n_t, n_modes) modal coordinates are kept
+    (``result.modal_coordinates``) only with ``modal_history=True``.
     """
-    args, out = kernel_setup(vehicle, road, scenario, bridge)
+    args, out = kernel_setup(vehicle, road, scenario, bridge, modal_history=modal_history)
     _coupled_kernel(*args)
-    x, r, q, qd, qdd, a = (out[name] for name in ("x", "r", "q", "qd", "qdd", "a"))
-    wc, load, racc, rstat, girders = (out[n] for n in ("wc", "load", "racc", "rstat", "girders"))
-    nm = out["n_modes"]
-
-    has_strain = getattr(bridge, "has_strain", True)
-    strain_modes = np.asarray(bridge.girder_midspan_strain_modes()) if has_strain else None
-    check_lift_off(vehicle.wheel_ids, load)
-    wc -= r  # the contact relative displacement Z0 = w - r (Eq. 16)
-
+    check_lift_off(vehicle.wheel_ids, out["load"])
     return crossing_result(
         vehicle,
         road,
         scenario,
-        x,
-        q,
-        qd,
-        qdd,
-        load,
-        r,
-        wc,
+        out["x"],
+        out["q"],
+        out["qd"],
+        out["qdd"],
+        out["load"],
+        out["r"],
+        out["wc"],  # the contact relative displacement Z0 = w - r (Eq. 16)
         run_m=bridge.span_m,
         bridge_name=bridge.name,
-        meta={"n_modes": nm},
+        meta={"n_modes": out["n_modes"]},
         response_ids=tuple(bridge.girder_ids),
-        response_w_m=a @ girders.T,
-        response_acc_m_s2=racc,
-        response_strain=None if strain_modes is None else a @ strain_modes.T,
-        static_response_w_m=rstat,
-        modal_coordinates=a,
+        response_w_m=out["w"],
+        response_acc_m_s2=out["racc"],
+        response_strain=out["strain"],
+        static_response_w_m=out["rstat"],
+        modal_coordinates=out["a"],
     )

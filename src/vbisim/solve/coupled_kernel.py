@@ -49,10 +49,10 @@ def _coupled_kernel(
     TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
     kind, X, V, S, amp, span, line, same, offset,
-    x, r, rd, Gm, Gs,
+    x, r, rd, Gm, Gs, Gw, Ge,
     c0, c1, c2, c3, c4, c5, dt, gamma,
-    q, qd, qdd, a, ad, add,
-    wc_out, load_out, racc_out, rstat_out,
+    q, qd, qdd, a0, ad, add, a,
+    wc_out, load_out, racc_out, rstat_out, w_out, e_out,
 ):  # pragma: no cover  # fmt: skip
     """Newmark steps 1..n_t-1 of the coupled system (module docstring), in place.
 
@@ -62,13 +62,19 @@ def _coupled_kernel(
     ``LANES``; tyre ``k, c``, ``g = k + a1 c``, static loads ``Ps``; bridge
     ``xi = 2 zeta omega``, ``Dinv = 1/(omega^2 + a0 + a1 xi)``; the wheel-line tables;
     the first-axle path ``x`` (``x[m] = x[0] + m v dt``) and road input
-    ``r, rd`` (n_t, n_w); output projections ``Gm`` (girder midspan per mode) and
-    ``Gs = Gm / omega^2``. Every per-mode array (``xi, Dinv, V, S, Gm, Gs, ad, add``) is
-    padded with zero modes to ``n_pad``, a multiple of ``LANES``.
-    State: ``q, qd, qdd`` (n_t, n_v) and ``a`` (n_t, n_m) hold row 0 on entry and are filled;
-    ``ad, add`` (n_pad,) are the current bridge velocity and acceleration.
-    Outputs per step: contact deflection ``wc_out`` and wheel load ``load_out`` (n_t, n_w),
-    girder acceleration ``racc_out`` and static deflection ``rstat_out`` (n_t, n_g).
+    ``r, rd`` (n_t, n_w); output projections ``Gm`` (girder midspan deflection per mode),
+    ``Gs = Gm / omega^2`` and ``Gw = Gm``, ``Ge`` (midspan strain per mode; zeros if none).
+    Every per-mode array (``xi, Dinv, V, S, Gm, Gs, Gw, Ge, a0, ad, add``) is padded with zero
+    modes to ``n_pad``, a multiple of ``LANES``.
+    State: ``q, qd, qdd`` (n_t, n_v) hold row 0 on entry and are filled; ``a0, ad, add``
+    (n_pad,) are the initial modal coordinates and the current bridge velocity and
+    acceleration. ``a`` (n_t, n_m) receives the modal coordinates' history, or is (0, n_m)
+    to keep none (the girder responses are projected step by step, so a run needs no
+    n_t x n_m history).
+    Outputs per step: contact relative displacement ``wc_out`` (Z0 = w - r, Eq. 16) and wheel
+    load ``load_out`` (n_t, n_w), girder acceleration ``racc_out``, static deflection
+    ``rstat_out``, deflection ``w_out`` and strain ``e_out`` (n_t, n_g; ``e_out`` may be
+    (0, n_g): no strain).
     """
     n_t = x.size
     nv = q.shape[1]
@@ -101,8 +107,10 @@ def _coupled_kernel(
     z = np.empty(nw)
     cth = np.empty(nw)
     sth = np.empty(nw)
-    for i in range(nmodes):
-        cur[i] = a[0, i]
+    for i in range(nm):
+        cur[i] = a0[i]
+    keep_a = a.shape[0] == n_t
+    keep_e = e_out.shape[0] == n_t
     dth = np.pi * (x[1] - x[0]) / span if n_t > 1 else 0.0
     cd = np.cos(dth)
     sd = np.sin(dth)
@@ -111,8 +119,11 @@ def _coupled_kernel(
     if kind == 2:
         _angles(span, offset, x[0], cth, sth)
     _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP)
-    _outputs_at(0, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
-                wc_out, load_out, racc_out, rstat_out)  # fmt: skip
+    _outputs_at(0, P, dP, Gm, Gs, Gw, Ge, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
+                wc_out, load_out, racc_out, rstat_out, w_out, e_out)  # fmt: skip
+    if keep_a:
+        for i in range(nmodes):
+            a[0, i] = cur[i]
 
     for n in range(n_t - 1):
         m = n + 1
@@ -246,8 +257,9 @@ def _coupled_kernel(
             acc = c0 * (cur[i] - ca[i]) - c2 * ad[i] - c3 * add[i]
             ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
             add[i] = acc
-        for i in range(nmodes):
-            a[m, i] = cur[i]
+        if keep_a:
+            for i in range(nmodes):
+                a[m, i] = cur[i]
         for i in range(nv):
             acc = c0 * (q[m, i] - q[n, i]) - c2 * qd[n, i] - c3 * qdd[n, i]
             qd[m, i] = qd[n, i] + dt * ((1.0 - gamma) * qdd[n, i] + gamma * acc)
@@ -263,23 +275,32 @@ def _coupled_kernel(
             s = 0.0
             for i in range(nm):
                 s += P[w, i] * cur[i]
-            wc_out[m, w] = s
+            wc_out[m, w] = s - r[m, w]
             bqd = bq[w]
             # k Z0 + c Z0' = z - c phic - road  (Z0' = phi.a' + v phi'.a - r', a' = a1 a - ca)
             load_out[m, w] = Ps[w] + k[w] * sn[w] + c[w] * bqd - (z[w] - c[w] * phic[w] - road[w])
         for j in range(ng):
             s = 0.0
             t = 0.0
+            wj = 0.0
+            ej = 0.0
             for i in range(nm):
                 s += Gm[j, i] * add[i]
                 t += Gs[j, i] * fs[i]
+                wj += Gw[j, i] * cur[i]
+                ej += Ge[j, i] * cur[i]
             racc_out[m, j] = s
             rstat_out[m, j] = t
+            w_out[m, j] = wj
+            if keep_e:
+                e_out[m, j] = ej
 
 
 @njit(**KERNEL)
-def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, acur, ad, add, r, rd,
-                wc_out, load_out, racc_out, rstat_out):  # pragma: no cover  # fmt: skip
+def _outputs_at(
+    m, P, dP, Gm, Gs, Gw, Ge, B, k, c, Ps, speed, q, qd, acur, ad, add, r, rd,
+    wc_out, load_out, racc_out, rstat_out, w_out, e_out,
+):  # pragma: no cover  # fmt: skip
     """Outputs of row ``m`` from the state directly (used for the initial row)."""
     nw, nm = P.shape
     nv = q.shape[1]
@@ -294,16 +315,23 @@ def _outputs_at(m, P, dP, Gm, Gs, B, k, c, Ps, speed, q, qd, acur, ad, add, r, r
         for i in range(nv):
             bq += B[i, w] * q[m, i]
             bqd += B[i, w] * qd[m, i]
-        wc_out[m, w] = wc
+        wc_out[m, w] = wc - r[m, w]
         load_out[m, w] = Ps[w] + k[w] * (bq - wc + r[m, w]) + c[w] * (bqd - wd + rd[m, w])
     for j in range(Gm.shape[0]):
         s = 0.0
         t = 0.0
+        wj = 0.0
+        ej = 0.0
         for i in range(nm):
             s += Gm[j, i] * add[i]
+            wj += Gw[j, i] * acur[i]
+            ej += Ge[j, i] * acur[i]
             f = 0.0
             for w in range(nw):
                 f += P[w, i] * Ps[w]
             t += Gs[j, i] * f
         racc_out[m, j] = s
         rstat_out[m, j] = t
+        w_out[m, j] = wj
+        if e_out.shape[0] > m:
+            e_out[m, j] = ej
