@@ -78,7 +78,10 @@ def kernel_setup(
     qdd = np.zeros_like(q)
     a0 = np.zeros(nm)  # the bridge at rest
     # Initial state: bridge at rest; vehicle in static equilibrium on the road at the start.
-    P0, dP0 = contact_rows(lines, line_of_wheel, offset, x[0])
+    # (the bridge's own modal_load: the tables reproduce it, and a Python call of the compiled
+    # contact_rows would load it from numba's cache, 0.2 s, for one row)
+    phi0, dphi0 = wheel_paths(bridge, vehicle, x[:1], scenario.lateral_offset_m)
+    P0, dP0 = phi0[:, 0], dphi0[:, 0]
     if nv and scenario.initial_state == "road":
         z00 = P0 @ a0 - r[0]
         q[0] = np.linalg.solve(vehicle.K, vehicle.tyre_b @ (vehicle.tyre_k * z00))

@@ -64,3 +64,77 @@ def coupled_force(vehicle: Vehicle, phi_w, r, rd):
     f_v = -vehicle.tyre_b @ road
     f_b = phi_w.T @ (vehicle.static_load_N + road)
     return np.concatenate([f_v, f_b])
+
+
+def plain_loop(vehicle: Vehicle, road, scenario, bridge, start: int = 0, n_steps=None):
+    """The coupled crossing as a plain per-step numpy loop of the same equations: at every
+    step the contact modal vectors and slopes from the bridge itself (``modal_load``,
+    ``modal_load_slope``, Eq. 17) and the road under each wheel, the dense coupled ``M, C, K``
+    and force (:func:`coupled_matrices`, :func:`coupled_force`), one Newmark step
+    (average acceleration by default) by ``np.linalg.solve`` of the effective system, and the
+    wheel loads (Eqs. 14-19) and girder midspan deflections.
+
+    This is what the compiled solver is timed against (``benchmarks/bench_crossing.py``,
+    ``bench_coupled.py``) and tested equal to. It runs the steps ``start .. start + n_steps``
+    of the scenario's path (default: all), starting there from the bridge at rest and the
+    vehicle in static equilibrium on the road (the solver's initial state when ``start`` is
+    0). Returns ``(load, w)``: wheel loads [N] (n, n_w) and girder deflections [m] (n, n_g).
+    """
+    from vbisim.solve.newmark import newmark_coefficients
+
+    x = scenario.front_axle_path(vehicle.length_m)[start:]
+    if n_steps is not None:
+        x = x[: n_steps + 1]
+    v, dt = float(scenario.speed_m_s), float(scenario.dt_s)
+    omega = np.asarray(bridge.omega_rad_s, dtype=float)
+    xi = 2.0 * np.asarray(bridge.damping_ratio, dtype=float) * omega
+    G = np.asarray(bridge.girder_midspan_modes(), dtype=float)
+    nv, nm, nw = vehicle.n_dof, omega.size, vehicle.n_wheels
+    y = scenario.lateral_offset_m + np.asarray(vehicle.wheel_y_m, dtype=float)
+    B, k, c = vehicle.tyre_b, vehicle.tyre_k, vehicle.tyre_c
+    c0, c1, c2, c3, c4, c5 = newmark_coefficients(dt, scenario.beta, scenario.gamma)
+    gamma = scenario.gamma
+
+    def contact(xf):
+        phi, dphi = np.zeros((nw, nm)), np.zeros((nw, nm))
+        r, rd = np.empty(nw), np.empty(nw)
+        for w in range(nw):
+            xw = np.array([xf + vehicle.wheel_offset_m[w]])
+            if 0.0 <= xw[0] <= bridge.span_m:
+                phi[w] = bridge.modal_load(xw, y[w])[0]
+                dphi[w] = bridge.modal_load_slope(xw, y[w])[0]
+            r[w] = road.elevation(xw, vehicle.wheel_sides[w])[0]
+            rd[w] = v * road.slope(xw, vehicle.wheel_sides[w])[0]
+        return phi, dphi, r, rd
+
+    def outputs(i, u, ud, phi, dphi, r, rd):
+        q, a, qd, ad = u[:nv], u[nv:], ud[:nv], ud[nv:]
+        z0 = phi @ a - r
+        z0d = phi @ ad + v * (dphi @ a) - rd
+        load[i] = vehicle.static_load_N + k * (B.T @ q - z0) + c * (B.T @ qd - z0d)
+        w_g[i] = G @ a
+
+    n = x.size
+    load, w_g = np.empty((n, nw)), np.empty((n, G.shape[0]))
+    phi, dphi, r, rd = contact(x[0])
+    u = np.zeros(nv + nm)
+    if nv and scenario.initial_state == "road":
+        u[:nv] = np.linalg.solve(vehicle.K, B @ (k * -r))
+    ud = np.zeros_like(u)
+    M, C, K = coupled_matrices(vehicle, omega, xi, phi, dphi, v)
+    udd = np.linalg.solve(M, coupled_force(vehicle, phi, r, rd) - C @ ud - K @ u)
+    outputs(0, u, ud, phi, dphi, r, rd)
+    for i in range(1, n):
+        phi, dphi, r, rd = contact(x[i])
+        M, C, K = coupled_matrices(vehicle, omega, xi, phi, dphi, v)
+        rhs = (
+            coupled_force(vehicle, phi, r, rd)
+            + M @ (c0 * u + c2 * ud + c3 * udd)
+            + C @ (c1 * u + c4 * ud + c5 * udd)
+        )
+        u_new = np.linalg.solve(K + c0 * M + c1 * C, rhs)
+        udd_new = c0 * (u_new - u) - c2 * ud - c3 * udd
+        ud = ud + dt * ((1.0 - gamma) * udd + gamma * udd_new)
+        u, udd = u_new, udd_new
+        outputs(i, u, ud, phi, dphi, r, rd)
+    return load, w_g

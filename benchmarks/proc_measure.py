@@ -1,0 +1,167 @@
+"""Time and memory of a whole ``python -m validate`` process, its worker processes included.
+
+    python benchmarks/proc_measure.py [--repeats 3] [--] ARG ...      e.g.  -- +case=verify
+
+Runs ``python -m validate ARG ...`` (the code of this checkout, or of ``VBISIM_BENCH_SRC``) in a
+scratch project root (``VBISIM_ROOT``; numba's cache
+and the bridge-mode cache are the user's, so a warm-up run fills them), ``--repeats`` times,
+and prints for each run and the best:
+
+* wall time, and the CPU time of the whole process tree (``RUSAGE_CHILDREN``: user + system
+  of every process that ended, workers included);
+* ``peak RSS, largest process``: the largest ``ru_maxrss`` of any one process of the tree
+  (exact, from the kernel);
+* ``peak RSS, tree``: the largest sum of the resident sizes of every process of the tree at
+  one instant, sampled every ``--interval`` s (shared library pages are counted once per
+  process, so this over-counts what the tree really holds);
+* ``peak anon, tree``: the same sum of anonymous (non-file-backed) resident memory, i.e.
+  without the pages of shared libraries (numba/LLVM, scipy, pyarrow, matplotlib), which the
+  processes share with each other and with the page cache.
+
+The app's own process is the one Python starts; the case runner's workers fork from a server
+process and MLflow's tracking worker is spawned: all are descendants and are counted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import psutil
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = Path(os.environ.get("VBISIM_BENCH_SRC", ROOT / "src")).resolve()
+"""The checkout whose code is measured (``VBISIM_BENCH_SRC`` for another one, e.g. main before
+a change); put first on ``PYTHONPATH`` as an absolute path, ahead of any installed copy."""
+PAGE = os.sysconf("SC_PAGE_SIZE")
+
+
+def _tree_memory(proc: psutil.Process) -> tuple[int, int]:
+    """``(rss, anon)`` bytes summed over ``proc`` and its descendants at this instant."""
+    rss = anon = 0
+    try:
+        procs = [proc, *proc.children(recursive=True)]
+    except psutil.NoSuchProcess:
+        return 0, 0
+    for p in procs:
+        try:
+            with open(f"/proc/{p.pid}/statm") as f:
+                fields = f.read().split()
+        except OSError:
+            continue
+        resident, shared = int(fields[1]) * PAGE, int(fields[2]) * PAGE
+        rss += resident
+        anon += resident - shared
+    return rss, anon
+
+
+def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable) -> dict:
+    """Run ``python -m validate *args`` once; returns wall, cpu, returncode and the peaks."""
+    env = {**os.environ, **(env or {})}
+    env["PYTHONPATH"] = str(SRC)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    child = subprocess.Popen(
+        [python, "-m", "validate", *args],
+        cwd=cwd,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    proc = psutil.Process(child.pid)
+    peak = {"rss": 0, "anon": 0}
+    done = threading.Event()
+
+    def sample():
+        while not done.is_set():
+            rss, anon = _tree_memory(proc)
+            peak["rss"] = max(peak["rss"], rss)
+            peak["anon"] = max(peak["anon"], anon)
+            time.sleep(interval)
+
+    sampler = threading.Thread(target=sample, daemon=True)
+    sampler.start()
+    _, err = child.communicate()
+    wall = time.perf_counter() - t0
+    done.set()
+    sampler.join()
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    # RUSAGE_CHILDREN's ru_maxrss: the largest of any waited-for descendant (KiB), cumulative
+    # over this process's life: a run's own value is only reliable when it is the largest yet.
+    return {
+        "wall_s": wall,
+        "cpu_s": cpu,
+        "returncode": child.returncode,
+        "max_process_rss_mb": after.ru_maxrss / 1024,
+        "tree_rss_mb": peak["rss"] / 1e6,
+        "tree_anon_mb": peak["anon"] / 1e6,
+        "stderr_tail": err.strip().splitlines()[-3:],
+    }
+
+
+def measure(args, repeats=3, warmup=True, interval=0.01, label=None, python=sys.executable):
+    """``repeats`` measured runs (after one warm-up run) in a fresh scratch project root;
+    prints each and returns the list of results. Each run is a fresh ``python`` so that
+    ``max_process_rss_mb`` is that run's (``RUSAGE_CHILDREN`` is per measuring process: the
+    runs are measured one per short-lived helper process)."""
+    label = label or " ".join(args)
+    with tempfile.TemporaryDirectory(prefix="vbisim-bench-") as root:
+        env = {"VBISIM_ROOT": root}
+        if warmup:
+            _isolated(args, root, env, interval, python)
+        results = [_isolated(args, root, env, interval, python) for _ in range(repeats)]
+    for r in results:
+        print(
+            f"  {label}: exit {r['returncode']}, {r['wall_s']:.2f} s wall, {r['cpu_s']:.2f} s CPU "
+            f"(tree), peak RSS {r['max_process_rss_mb']:.0f} MB (largest process), "
+            f"{r['tree_rss_mb']:.0f} MB (tree, sampled), anon {r['tree_anon_mb']:.0f} MB (tree)"
+        )
+    return results
+
+
+def _isolated(args, root, env, interval, python):
+    """One measured run inside a helper process of its own (its RUSAGE_CHILDREN is fresh)."""
+    cmd = [sys.executable, __file__, "--one", "--root", root, "--interval", str(interval)]
+    cmd += ["--python", python, "--", *args]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True, env={**os.environ, **env})
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def best(results, key):
+    return min(r[key] for r in results)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--interval", type=float, default=0.01, help="sampling period [s]")
+    ap.add_argument("--one", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--root", help=argparse.SUPPRESS)
+    ap.add_argument("--python", default=sys.executable, help=argparse.SUPPRESS)
+    ap.add_argument("args", nargs="*", help="arguments of python -m validate")
+    a = ap.parse_args()
+    if a.one:  # a helper: one run, its figures as JSON
+        res = run_measured(a.args, cwd=a.root, interval=a.interval, python=a.python)
+        print(json.dumps(res))
+        return
+    res = measure(a.args, repeats=a.repeats, interval=a.interval)
+    print(
+        f"best: {best(res, 'wall_s'):.2f} s wall, {best(res, 'cpu_s'):.2f} s CPU; peak RSS "
+        f"{max(r['max_process_rss_mb'] for r in res):.0f} MB (largest process), "
+        f"{max(r['tree_rss_mb'] for r in res):.0f} MB (tree), "
+        f"{max(r['tree_anon_mb'] for r in res):.0f} MB anon (tree)"
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,46 @@
+"""The plain per-step loop the benchmarks time the solver against (vbisim.solve.dense.plain_loop)
+solves the same equations: same wheel loads and girder deflections as ``simulate``."""
+
+import numpy as np
+import pytest
+
+from vbisim.bridge import build_bridge
+from vbisim.road.profile import RoadProfile
+from vbisim.solve import Scenario, simulate
+from vbisim.solve.dense import plain_loop
+from vbisim.vehicle import build_vehicle
+
+
+def rough(sc, length_m, seed):
+    x0, x1 = sc.road_range(length_m)
+    x = np.arange(x0 - 1.0, x1 + 1.0, 0.05)
+    rng = np.random.default_rng(seed)
+    return RoadProfile(x, 3e-4 * rng.standard_normal(x.size), 3e-4 * rng.standard_normal(x.size))
+
+
+@pytest.mark.parametrize("bridge_name", ["umeda_steel_40m", "simple_beam"])
+def test_plain_loop_equals_the_solver(preset, dump_params, bridge_name):
+    veh = build_vehicle(dump_params)
+    params = preset("bridge", bridge_name)
+    if bridge_name == "simple_beam":
+        params = {**params, "n_modes": 12}
+    bridge = build_bridge(params)
+    sc = Scenario(60 / 3.6, approach_m=4.0, run_m=bridge.span_m, exit_m=2.0, dt_s=2e-3)
+    road = rough(sc, veh.length_m, seed=5)
+    res = simulate(veh, road, sc, bridge=bridge)
+    load, w = plain_loop(veh, road, sc, bridge)
+    assert load.shape == res.wheel_load_N.shape and w.shape == res.response_w_m.shape
+    dyn = res.wheel_load_N - res.static_load_N
+    assert np.ptp(dyn) > 1e3  # the road makes the loads vary: a real comparison
+    np.testing.assert_allclose(load, res.wheel_load_N, rtol=0, atol=1e-7 * np.ptp(dyn))
+    np.testing.assert_allclose(w, res.response_w_m, rtol=0, atol=1e-8 * np.abs(w).max())
+
+
+def test_plain_loop_runs_a_stretch(preset, dump_params):
+    """Timing a sample of steps: a stretch from ``start`` has the requested length."""
+    veh = build_vehicle(dump_params)
+    bridge = build_bridge({**preset("bridge", "simple_beam"), "n_modes": 6})
+    sc = Scenario(10.0, approach_m=5.0, run_m=bridge.span_m, dt_s=1e-3)
+    road = rough(sc, veh.length_m, seed=1)
+    load, w = plain_loop(veh, road, sc, bridge, start=1000, n_steps=50)
+    assert load.shape == (51, veh.n_wheels) and np.isfinite(load).all()
