@@ -5,9 +5,12 @@ Prints, on one core (one BLAS thread, one numba thread), best of --repeats:
 * the compiled kernel's steps/s for the 8-DOF dump truck on the 40.4 m steel girder bridge
   (30 modes, bilinear deck tables) and on a simple beam (30 closed-form sine modes), every
   wheel on the deck for every step; the whole ``simulate()`` call on the same run;
-* the plain per-step dense loop of the same equations (``coupled_matrices`` and
-  ``newmark_varying``: forms and solves the (n_dof + n_modes) system every step), timed in the
-  same run on a few hundred steps with its contact vectors precomputed, and the ratio;
+* two per-step numpy loops of the same equations, timed in the same run on a few hundred
+  steps, and the kernel's ratio to each: the dense reference with its contact vectors
+  precomputed outside the timer (``coupled_matrices`` and ``newmark_varying``: forms and
+  solves the (n_dof + n_modes) system every step), and the plain loop
+  (:func:`vbisim.solve.dense.plain_loop`), which also evaluates the contact vectors at every
+  step from the bridge's ``modal_load``, as the kernel does (and a user's loop would);
 * the flops per step of the kernel (counted from its loops) and the rate they make;
 * with --scaling: steps/s against the number of modes (5-100), of wheels (1, 4, 6) and the run
   length, with the peak memory that ``simulate()`` allocates (tracemalloc).
@@ -166,6 +169,13 @@ def dense_rate(veh, bridge, sc, road, m=300):
     return m / best_of(dense, 2)
 
 
+def plain_rate(veh, bridge, sc, road, m=300):
+    """Steps/s of the plain per-step loop (contact vectors evaluated in the loop)."""
+    from vbisim.solve.dense import plain_loop
+
+    return m / best_of(lambda: plain_loop(veh, road, sc, bridge, n_steps=m), 2)
+
+
 def peak_alloc(fn):
     """Peak bytes allocated (numpy and Python, tracemalloc) while ``fn`` runs."""
     tracemalloc.start()
@@ -207,6 +217,7 @@ def main():
             t_kf, _ = kernel_time(veh, road, sc, bridge, args.repeats, touch=False)
             t_sim = best_of(lambda b=bridge: simulate(veh, road, sc, bridge=b), args.repeats)
             ref = dense_rate(veh, bridge, sc, road)
+            plain = plain_rate(veh, bridge, sc, road)
             kind = cpl.wheel_line_tables(bridge, veh, 0.0)[0].kind
             fl = flops_per_step(veh.n_dof, veh.n_wheels, 30, len(bridge.girder_ids), kind)
             print(f"  {label} ({kind} wheel-line tables)")
@@ -214,7 +225,9 @@ def main():
             print(f"    kernel, 1st touch: {n / t_kf:>11,.0f} steps/s (output pages faulted in)")
             print(f"    whole simulate  : {n / t_sim:>12,.0f} steps/s ({t_sim:.3f} s)")
             print(f"    dense reference : {ref:>12,.0f} steps/s")
-            print(f"    kernel / dense  : {(n / t_k) / ref:>12,.0f} x   (target >= 250 x)")
+            print(f"    plain loop      : {plain:>12,.0f} steps/s (contact vectors in the loop)")
+            print(f"    kernel / dense  : {(n / t_k) / ref:>12,.0f} x")
+            print(f"    kernel / plain  : {(n / t_k) / plain:>12,.0f} x   (target >= 250 x)")
             print(f"    work            : {fl:,} flop/step -> {fl * n / t_k / 1e9:.2f} GFlop/s")
         print("  requirement: kernel >= 1,000,000 steps/s")
         if args.scaling:

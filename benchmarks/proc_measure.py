@@ -2,10 +2,10 @@
 
     python benchmarks/proc_measure.py [--repeats 3] [--] ARG ...      e.g.  -- +case=verify
 
-Runs ``python -m validate ARG ...`` (the code of this checkout, or of ``VBISIM_BENCH_SRC``) in a
-scratch project root (``VBISIM_ROOT``; numba's cache
-and the bridge-mode cache are the user's, so a warm-up run fills them), ``--repeats`` times,
-and prints for each run and the best:
+Runs ``python -m validate ARG ...`` (the code of this checkout, or of ``VBISIM_BENCH_SRC``)
+``--repeats`` times, each in a fresh scratch project root (``VBISIM_ROOT``: nothing reused from
+a case's simulation cache; numba's cache and the bridge-mode cache are the user's, so a
+warm-up run fills them), and prints for each run and the best:
 
 * wall time, and the CPU time of the whole process tree (``RUSAGE_CHILDREN``: user + system
   of every process that ended, workers included);
@@ -15,8 +15,14 @@ and prints for each run and the best:
   one instant, sampled every ``--interval`` s (shared library pages are counted once per
   process, so this over-counts what the tree really holds);
 * ``peak anon, tree``: the same sum of anonymous (non-file-backed) resident memory, i.e.
-  without the pages of shared libraries (numba/LLVM, scipy, pyarrow, matplotlib), which the
-  processes share with each other and with the page cache.
+  without the pages of shared libraries (numba/LLVM, scipy, pyarrow, matplotlib); a forked
+  worker's copy-on-write pages still count once per process;
+* ``peak PSS, tree``: the same sum of proportional set sizes (each shared page divided among
+  the processes that map it): the physical memory the tree holds, counted once.
+
+CPU: ``RUSAGE_CHILDREN`` only counts processes that were waited for up the chain; a worker
+its parent never reaps is missing there, so the sampled sum of every process's CPU time
+(``/proc/<pid>/stat``, last sample before it ended) is printed beside it.
 
 The app's own process is the one Python starts; the case runner's workers fork from a server
 process and MLflow's tracking worker is spawned: all are descendants and are counted.
@@ -44,23 +50,36 @@ a change); put first on ``PYTHONPATH`` as an absolute path, ahead of any install
 PAGE = os.sysconf("SC_PAGE_SIZE")
 
 
-def _tree_memory(proc: psutil.Process) -> tuple[int, int]:
-    """``(rss, anon)`` bytes summed over ``proc`` and its descendants at this instant."""
-    rss = anon = 0
+TICK = os.sysconf("SC_CLK_TCK")
+
+
+def _tree_sample(proc: psutil.Process, cpu_seen: dict) -> tuple[int, int, int]:
+    """``(rss, anon, pss)`` bytes summed over ``proc`` and its descendants at this instant;
+    ``cpu_seen[pid]`` is updated with each process's CPU seconds so far."""
+    rss = anon = pss = 0
     try:
         procs = [proc, *proc.children(recursive=True)]
     except psutil.NoSuchProcess:
-        return 0, 0
+        return 0, 0, 0
     for p in procs:
         try:
             with open(f"/proc/{p.pid}/statm") as f:
                 fields = f.read().split()
+            with open(f"/proc/{p.pid}/smaps_rollup") as f:
+                rollup = f.read()
+            with open(f"/proc/{p.pid}/stat") as f:
+                stat = f.read().rsplit(")", 1)[1].split()
         except OSError:
             continue
         resident, shared = int(fields[1]) * PAGE, int(fields[2]) * PAGE
         rss += resident
         anon += resident - shared
-    return rss, anon
+        for line in rollup.splitlines():
+            if line.startswith("Pss:"):
+                pss += int(line.split()[1]) * 1024
+                break
+        cpu_seen[p.pid] = (int(stat[11]) + int(stat[12])) / TICK  # utime + stime
+    return rss, anon, pss
 
 
 def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable) -> dict:
@@ -78,14 +97,15 @@ def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable)
         text=True,
     )
     proc = psutil.Process(child.pid)
-    peak = {"rss": 0, "anon": 0}
+    peak = {"rss": 0, "anon": 0, "pss": 0}
+    cpu_seen: dict[int, float] = {}
     done = threading.Event()
 
     def sample():
         while not done.is_set():
-            rss, anon = _tree_memory(proc)
-            peak["rss"] = max(peak["rss"], rss)
-            peak["anon"] = max(peak["anon"], anon)
+            sampled = _tree_sample(proc, cpu_seen)
+            for key, value in zip(("rss", "anon", "pss"), sampled, strict=True):
+                peak[key] = max(peak[key], value)
             time.sleep(interval)
 
     sampler = threading.Thread(target=sample, daemon=True)
@@ -101,30 +121,35 @@ def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable)
     return {
         "wall_s": wall,
         "cpu_s": cpu,
+        "cpu_sampled_s": sum(cpu_seen.values()),
         "returncode": child.returncode,
         "max_process_rss_mb": after.ru_maxrss / 1024,
         "tree_rss_mb": peak["rss"] / 1e6,
         "tree_anon_mb": peak["anon"] / 1e6,
+        "tree_pss_mb": peak["pss"] / 1e6,
         "stderr_tail": err.strip().splitlines()[-3:],
     }
 
 
 def measure(args, repeats=3, warmup=True, interval=0.01, label=None, python=sys.executable):
-    """``repeats`` measured runs (after one warm-up run) in a fresh scratch project root;
-    prints each and returns the list of results. Each run is a fresh ``python`` so that
-    ``max_process_rss_mb`` is that run's (``RUSAGE_CHILDREN`` is per measuring process: the
-    runs are measured one per short-lived helper process)."""
+    """``repeats`` measured runs (after one warm-up run), each in a fresh scratch project root
+    (so a case reuses no simulation from its content-keyed cache); prints each and returns
+    the list of results. Each run is measured from a short-lived helper process of its own,
+    so that ``max_process_rss_mb`` (``RUSAGE_CHILDREN``) is that run's."""
     label = label or " ".join(args)
-    with tempfile.TemporaryDirectory(prefix="vbisim-bench-") as root:
-        env = {"VBISIM_ROOT": root}
-        if warmup:
-            _isolated(args, root, env, interval, python)
-        results = [_isolated(args, root, env, interval, python) for _ in range(repeats)]
+    results = []
+    for k in range(repeats + bool(warmup)):
+        with tempfile.TemporaryDirectory(prefix="vbisim-bench-") as root:
+            r = _isolated(args, root, {"VBISIM_ROOT": root}, interval, python)
+        if k or not warmup:
+            results.append(r)
     for r in results:
         print(
             f"  {label}: exit {r['returncode']}, {r['wall_s']:.2f} s wall, {r['cpu_s']:.2f} s CPU "
-            f"(tree), peak RSS {r['max_process_rss_mb']:.0f} MB (largest process), "
-            f"{r['tree_rss_mb']:.0f} MB (tree, sampled), anon {r['tree_anon_mb']:.0f} MB (tree)"
+            f"(reaped tree; {r['cpu_sampled_s']:.2f} s sampled), peak RSS "
+            f"{r['max_process_rss_mb']:.0f} MB (largest process); tree, sampled: RSS "
+            f"{r['tree_rss_mb']:.0f} MB, anon {r['tree_anon_mb']:.0f} MB, PSS "
+            f"{r['tree_pss_mb']:.0f} MB"
         )
     return results
 
@@ -159,7 +184,8 @@ def main():
         f"best: {best(res, 'wall_s'):.2f} s wall, {best(res, 'cpu_s'):.2f} s CPU; peak RSS "
         f"{max(r['max_process_rss_mb'] for r in res):.0f} MB (largest process), "
         f"{max(r['tree_rss_mb'] for r in res):.0f} MB (tree), "
-        f"{max(r['tree_anon_mb'] for r in res):.0f} MB anon (tree)"
+        f"{max(r['tree_anon_mb'] for r in res):.0f} MB anon (tree), "
+        f"{max(r['tree_pss_mb'] for r in res):.0f} MB PSS (tree)"
     )
 
 
