@@ -298,19 +298,26 @@ channels), not a copy of the whole table."""
 def _write_parquet(result: SimulationResult, path: Path, dtype: str) -> None:
     """``result``'s channels into the Parquet file ``path``, a row group at a time.
 
-    pyarrow directly (a run needs no pandas, a 0.4-0.7 s import). No dictionary encoding: the
-    channels are floating-point histories, whose dictionaries grow to the 1 MB page limit and
-    are then abandoned (twice the CPU time and memory of plain encoding, a larger file).
+    pyarrow directly, its arrays made on the numpy buffers (``Array.from_buffers``: no copy,
+    and no pandas: ``pa.array`` and ``pa.table`` import pandas to check for its types, a
+    0.4-1 s import and some 40 MB). No dictionary encoding: the channels are floating-point
+    histories, whose dictionaries grow to the 1 MB page limit and are then abandoned (twice
+    the CPU time and memory of plain encoding).
     """
     import pyarrow as pa
     import pyarrow.parquet as pq
 
+    def table(cols):
+        arrays = [
+            pa.Array.from_buffers(pa.from_numpy_dtype(v.dtype), v.size, [None, pa.py_buffer(v)])
+            for v in cols.values()
+        ]
+        return pa.Table.from_arrays(arrays, names=list(cols))
+
     n = result.t_s.size
-    first = result.columns(dtype, slice(0, min(n, ROW_GROUP)))
-    schema = pa.table(first).schema
-    with pq.ParquetWriter(path, schema, use_dictionary=False) as writer:
-        writer.write_table(pa.table(first, schema=schema))
+    first = table(result.columns(dtype, slice(0, min(n, ROW_GROUP))))
+    with pq.ParquetWriter(path, first.schema, use_dictionary=False) as writer:
+        writer.write_table(first)
         del first
         for start in range(ROW_GROUP, n, ROW_GROUP):
-            chunk = result.columns(dtype, slice(start, start + ROW_GROUP))
-            writer.write_table(pa.table(chunk, schema=schema))
+            writer.write_table(table(result.columns(dtype, slice(start, start + ROW_GROUP))))
