@@ -24,10 +24,12 @@ beta`` (2 % in modes 1 and 2). The load: the 8-DOF dump truck's six static wheel
 
 Accuracy: each tool against its own converged answer (OpenSees at ``dt_ref``; vbisim with
 ``--ref-modes`` modes at ``dt_ref``), error = the largest midspan deflection difference of
-any girder at any instant / the largest converged deflection. For each target (1 %, 0.1 %)
-the cheapest configuration that reaches it (time steps from 16 ms halving, mode counts
-5..60) is timed, best of ``--repeats`` (CPU time, one thread each), and the ratio printed.
-The two converged answers are compared too (the modal truncation of vbisim's model).
+any girder at any instant / the largest converged deflection; and, stricter for vbisim (its
+modal truncation counts), both against OpenSees' converged answer of the FE model. For each
+target (1 %, 0.1 %) the cheapest configuration that reaches it (time steps from 32 ms
+halving, mode counts 5..240) is timed, best of ``--repeats`` (CPU time, one thread each),
+and the ratio printed. The two converged answers are compared too (the modal truncation of
+vbisim's model).
 
 Run: ``PYTHONPATH=src python benchmarks/bench_opensees_girder.py [--speed-kmh 22]``
 (needs OpenSeesPy, and Debian's libblas3 and liblapack3).
@@ -65,6 +67,7 @@ from vbisim.vehicle import build_vehicle  # noqa: E402
 from vbisim.vehicle.model import Tyre, Vehicle  # noqa: E402
 
 CLOCK = time.process_time
+MODES = (5, 10, 20, 40, 60, 80, 120, 160, 240)
 FACTOR_ONCE = ["-factorOnce"]
 """``algorithm Linear -factorOnce``: the effective stiffness of a linear model with a constant
 step is factorised once (without it OpenSees refactorises every step, 10x slower here)."""
@@ -183,7 +186,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--speed-kmh", type=float, default=22.0)
     ap.add_argument("--dt-ref-ms", type=float, default=0.125)
-    ap.add_argument("--ref-modes", type=int, default=80)
+    ap.add_argument("--ref-modes", type=int, default=400)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--targets", type=float, nargs="+", default=[1e-2, 1e-3])
     a = ap.parse_args()
@@ -226,21 +229,30 @@ def main():
     for dt, t, e in ops_rows:
         print(f"  {dt * 1e3:7.3f} {t:8.3f} {e:9.2e}")
     vb_rows = []
-    print("vbisim: modes, dt [ms], simulate CPU [s], modal analysis CPU [s], error")
-    for n_modes in (5, 10, 15, 20, 30, 40, 60):
+    print("vbisim: modes, dt [ms], simulate CPU [s], modal analysis CPU [s], error (own), "
+          "error (against OpenSees' converged answer)")  # fmt: skip
+    for n_modes in MODES:
         t_build, bridge = best_time(
             lambda n=n_modes: build_bridge(grillage_params(n), use_cache=False), 1
         )
         for dt in dts:
             t, w = best_time(lambda d=dt, b=bridge: vbisim_run(b, loads, speed, d), a.repeats)
             e = error(w, vb_ref, round(dt / dt_ref))
-            vb_rows.append((n_modes, dt, t, t_build, e))
-            print(f"  {n_modes:4d} {dt * 1e3:7.3f} {t:8.4f} {t_build:8.3f} {e:9.2e}")
+            e_fe = error(w, ops_ref, round(dt / dt_ref))
+            vb_rows.append((n_modes, dt, t, t_build, e, e_fe))
+            print(f"  {n_modes:4d} {dt * 1e3:7.3f} {t:8.4f} {t_build:8.3f} {e:9.2e} {e_fe:9.2e}")
 
-    print("\nat equal accuracy (each against its own converged answer):")
-    for target in a.targets:
+    for col, how in ((4, "each against its own converged answer"),
+                     (5, "both against OpenSees' converged answer of the FE model")):  # fmt: skip
+        print(f"\nat equal accuracy ({how}):")
+        summary(ops_rows, vb_rows, col, a.targets)
+    print("  target (issue 9): >= 50 x")
+
+
+def summary(ops_rows, vb_rows, col, targets):
+    for target in targets:
         o = [r for r in ops_rows if r[2] <= target]
-        v = [r for r in vb_rows if r[4] <= target]
+        v = [r for r in vb_rows if r[col] <= target]
         if not o or not v:
             print(f"  {target:.1e}: not reached by {'OpenSees' if not o else 'vbisim'}")
             continue
@@ -254,7 +266,6 @@ def main():
             f"({v_cold[0]} modes, dt {v_cold[1] * 1e3:g} ms, {v_cold[2] + v_cold[3]:.3f} s) "
             f"{o_best[1] / (v_cold[2] + v_cold[3]):.1f} x"
         )
-    print("  target (issue 9): >= 50 x")
 
 
 if __name__ == "__main__":

@@ -49,7 +49,8 @@ class SimulationResult:
         response_acc_m_s2, response_strain : (n_t, n_r) midspan deflection [m] (down +),
         acceleration [m/s^2], bottom-fibre strain [-]; static_response_w_m the same
         deflection under the static wheel loads at the same positions (for DIF)
-    modal_coordinates : (n_t, n_modes) the bridge's normal coordinates a(t) (Eq. 2)
+    modal_coordinates : (n_t, n_modes) the bridge's normal coordinates a(t) (Eq. 2), kept
+        only on request (``vbisim.solve.simulate(..., modal_history=True)``), else None
     meta : provenance (vehicle, road, bridge names, dt, beta, gamma ...)
     """
 

@@ -44,3 +44,19 @@ def test_plain_loop_runs_a_stretch(preset, dump_params):
     road = rough(sc, veh.length_m, seed=1)
     load, w = plain_loop(veh, road, sc, bridge, start=1000, n_steps=50)
     assert load.shape == (51, veh.n_wheels) and np.isfinite(load).all()
+
+
+def test_one_blas_thread_inside_a_simulation_and_restored_after():
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from vbisim.solve import _one_blas_thread
+
+    def blas_threads():
+        return {i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"}
+
+    with threadpool_limits(limits=2, user_api="blas"):
+        outside = blas_threads()
+        for _ in range(2):  # the second use reuses the discovered pools
+            with _one_blas_thread():
+                assert blas_threads() == {1}
+            assert blas_threads() == outside

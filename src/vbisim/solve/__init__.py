@@ -1,7 +1,5 @@
 """Time integration and the simulation pipeline."""
 
-from threadpoolctl import threadpool_limits
-
 from vbisim.solve.checks import OffDeckError, check_on_deck
 from vbisim.solve.coupled import simulate_coupled
 from vbisim.solve.newmark import NewmarkResult, newmark, newmark_varying
@@ -20,10 +18,26 @@ def simulate(vehicle, road, scenario, bridge=None, modal_history=False):
     (``result.modal_coordinates``, n_t x n_modes; ``None`` otherwise).
     """
     check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
-    with threadpool_limits(limits=1, user_api="blas"):
+    with _one_blas_thread():
         if bridge is None:
             return simulate_rigid(vehicle, road, scenario)
         return simulate_coupled(vehicle, road, scenario, bridge, modal_history=modal_history)
+
+
+_BLAS = None
+
+
+def _one_blas_thread():
+    """A context limiting BLAS to one thread. The thread pools are discovered once per process
+    (``threadpoolctl.ThreadpoolController``, at the first simulation: numpy's and scipy's
+    OpenBLAS are loaded by then); ``threadpool_limits`` would search the loaded libraries
+    again at every call, about 1 ms, as long as a short simulation."""
+    global _BLAS
+    if _BLAS is None:
+        from threadpoolctl import ThreadpoolController
+
+        _BLAS = ThreadpoolController()
+    return _BLAS.limit(limits=1, user_api="blas")
 
 
 __all__ = [

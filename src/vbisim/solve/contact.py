@@ -130,9 +130,13 @@ def _twins(line_of_wheel, offset) -> np.ndarray:
 def _pad(array, n_pad, axis=-1):
     """``array`` with zeros appended along ``axis`` up to ``n_pad`` entries, C-contiguous."""
     array = np.asarray(array, dtype=float)
-    width = [(0, 0)] * array.ndim
-    width[axis] = (0, n_pad - array.shape[axis])
-    return np.ascontiguousarray(np.pad(array, width))
+    shape = list(array.shape)
+    shape[axis] = n_pad
+    out = np.zeros(shape)
+    index = [slice(None)] * array.ndim
+    index[axis] = slice(0, array.shape[axis])
+    out[tuple(index)] = array
+    return out
 
 
 def wheel_line_tables(bridge, vehicle: Vehicle, lateral_offset_m: float):
