@@ -143,7 +143,7 @@ def flops_per_step(nv, nw, nm, ng, kind):
     f += 2 * nw**3 + 2 * nw * nw + (2 * nw**3) // 3 + nw * nw  # A, rhs, solve
     f += 4 * nv * nw + 2 * nm * nw  # q, sn, a
     f += 8 * (nv + nm)  # Newmark updates
-    f += nw * (2 * nm + 2 * nv + 8) + 4 * ng * nm  # outputs
+    f += nw * (2 * nm + 2 * nv + 8) + 8 * ng * nm  # outputs (acc, static, deflection, strain)
     return f
 
 
