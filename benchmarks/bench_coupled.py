@@ -122,8 +122,9 @@ def kernel_time(veh, road, sc, bridge, repeats, touch=True):
     def setup():
         a, o = cpl.kernel_setup(veh, road, sc, bridge)
         if touch:
-            for name in ("q", "qd", "qdd", "a", "wc", "load", "racc", "rstat"):
-                o[name][1:] = 0.0
+            for name in ("q", "qd", "qdd", "a", "wc", "load", "racc", "rstat", "w", "strain"):
+                if o[name] is not None:
+                    o[name][1:] = 0.0
         return a, o
 
     t = best_of(lambda a: cpl._coupled_kernel(*a[0]), repeats, setup=setup)
@@ -265,8 +266,10 @@ def scaling(veh, repeats):
         nt = sc_l.front_axle_path(veh.length_m).size
         t = best_of(lambda s=sc_l, r=road_l: simulate(veh, r, s, bridge=beam), 1)
         peak = peak_alloc(lambda s=sc_l, r=road_l: simulate(veh, r, s, bridge=beam))
-        # q, qd, qdd, a, load, road, rd, contact, x, t, 4 girder channels, 2 scratch
-        outputs = nt * 8 * (3 * veh.n_dof + 30 + 4 * veh.n_wheels + 2 + 4 + 2)
+        # q, qd, qdd, load, road, rd, contact, x, t, 4 channels per response point
+        # (deflection, acceleration, static deflection, strain); no modal history
+        ng = len(beam.girder_ids)
+        outputs = nt * 8 * (3 * veh.n_dof + 4 * veh.n_wheels + 2 + 4 * ng)
         print(f"  {speed_kmh:>6.1f} km/h {nt:>9,d} {t:>8.3f} {nt / t:>12,.0f} "
               f"{peak / 1e6:>9.1f} {outputs / 1e6:>9.1f}")  # fmt: skip
 
