@@ -47,7 +47,8 @@ class OnDeck:
         self.b = bridge
         self.n_rep = int(np.ceil(length_m / bridge.span_m))
         self.span_m = self.n_rep * bridge.span_m
-        for name in ("name", "n_modes", "omega_rad_s", "damping_ratio", "girder_ids", "freq_hz"):
+        names = ("name", "n_modes", "omega_rad_s", "damping_ratio", "girder_ids", "freq_hz")
+        for name in (*names, "deck_y_range_m"):
             setattr(self, name, getattr(bridge, name))
 
     def wheel_lines(self, ys):
