@@ -21,16 +21,21 @@ or exit road.
 Each Newmark step solves the effective system without forming it. The vehicle block is
 constant (its inverse is precomputed), the bridge block is diagonal plus a rank-``n_w``
 coupling, so eliminating through the contact variables ``z_w = h_w . a`` leaves an
-``n_w x n_w`` system per step (``h_w = (k_w + a1 c_w) phi_w + v c_w phi'_w``). The dense
-reference :func:`coupled_matrices` with :func:`vbisim.solve.newmark_varying` gives the same
-answer (tested), 80-300 times slower (``benchmarks/bench_coupled.py``, docs/performance.md).
+``n_w x n_w`` system per step (``h_w = (k_w + a1 c_w) phi_w + v c_w phi'_w``). The compiled
+step is :func:`vbisim.solve.coupled_kernel._coupled_kernel`; this module prepares its inputs
+(:func:`kernel_setup`) and wraps the result (:func:`simulate_coupled`). The dense reference
+(:mod:`vbisim.solve.dense`: :func:`coupled_matrices` with :func:`vbisim.solve.newmark_varying`,
+and the plain per-step loop ``plain_loop``) gives the same answer (tested), 70-320 times
+slower (``benchmarks/bench_coupled.py``, docs/performance.md).
 
 Memory is flat in the run length: the kernel evaluates ``phi_w`` and ``phi'_w`` at each step
-from the mode shapes along the wheel lines (:mod:`vbisim.bridge.wheel_lines`: exact tables
-of the bridge's own interpolation, or the closed-form sines), and computes the wheel loads,
-contact displacements, girder accelerations and static deflections as it goes, so a run holds
-only its output histories. :func:`wheel_paths` (the precomputed ``n_w x n_t x n_modes`` arrays)
-remains as the reference for tests.
+from the mode shapes along the wheel lines (:mod:`vbisim.solve.contact`, from
+:mod:`vbisim.bridge.wheel_lines`: exact tables of the bridge's own interpolation, or the
+closed-form sines), and computes the wheel loads, contact displacements and the girders'
+midspan deflections, strains, accelerations and static deflections as it goes, so a run holds
+only its output histories (the modal coordinates' history only on request).
+:func:`wheel_paths` (the precomputed ``n_w x n_t x n_modes`` arrays) remains as the reference
+for tests.
 """
 
 from __future__ import annotations
