@@ -194,9 +194,10 @@ def test_memory_grows_only_by_the_output_channels(dump_params):
     (n1, p1), (n2, p2) = runs
     per_step = (p2 - p1) / (n2 - n1)
     nv, nw, ng = veh.n_dof, veh.n_wheels, 1
-    # histories held at the peak: x, t; q, qd, qdd; a; r, rd, contact, load (and the
-    # road-input temporaries: 2 more per wheel); girder w, acc, strain, static
-    outputs = 8 * (2 + 3 * nv + nm + 6 * nw + 4 * ng)
+    # histories held at the peak: x, t; q, qd, qdd; r, rd, contact, load (and the
+    # road-input temporaries: 2 more per wheel); girder w, acc, strain, static. No modal
+    # history (kept only with modal_history=True): n_modes more per step would fail this.
+    outputs = 8 * (2 + 3 * nv + 6 * nw + 4 * ng)
     precomputed = 2 * 8 * nw * nm  # what wheel_paths() would add per step
     assert per_step < 1.25 * outputs, (per_step, outputs)
     assert per_step < outputs + 0.25 * precomputed
