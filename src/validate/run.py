@@ -68,15 +68,12 @@ def simulate_config(
     :class:`validate.console.Progress`, optional) reports the stages: the simulation (its
     steps and modes), the metrics, the run directory.
     """
-    from threadpoolctl import threadpool_limits
-
     t0 = time.perf_counter()
     models = models or build_models(cfg)
     stage = progress.stage if progress is not None else _quiet
-    # One BLAS thread while simulating (the per-step algebra is far too small to share, and
-    # extra threads only contend with the tracking worker and parallel jobs); an interrupt is
-    # deferred to the end of the simulation: no KeyboardInterrupt inside a compiled kernel.
-    with threadpool_limits(limits=1, user_api="blas"), interrupts.deferred():
+    # simulate() runs BLAS on one thread itself; an interrupt is deferred to the end of the
+    # simulation: no KeyboardInterrupt inside a compiled kernel.
+    with interrupts.deferred():
         with stage(simulation_stage(models)):
             result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
         with stage("computing the metrics and spectra"):
