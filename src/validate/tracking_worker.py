@@ -17,6 +17,15 @@ decides and sends KILLED) and ends the parent KILLED on SIGTERM; if the app dies
 word, the worker notices that its parent process is gone and ends the parent run FAILED, so
 no run of the case stays RUNNING.
 
+Resuming: a parent started with a ``resume_key`` (a case's hash of its config and the code
+version, :func:`validate.cases.runner.case_key`) carries it as the tag ``case_key``. When the
+latest parent run with that key ended KILLED or FAILED (an interrupted invocation of the same
+case), the next invocation reopens it instead of opening a new one: it is set RUNNING again
+under the new process's tags, a child it already holds FINISHED is not logged again, and a
+child left unfinished is completed (its missing params and metrics, its artifacts, FINISHED).
+So an interrupted case started again ends with one parent whose children are every
+simulation once, as an uninterrupted run's, and logs only what the interruption left out.
+
 Where a worker cannot be started (e.g. inside a daemonic process), the same calls run in
 this process, one after the other, as before.
 """
@@ -33,8 +42,14 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from validate.keys import mlflow_key
+
 #: Seconds :meth:`BackgroundTracker.finish` waits for the worker after the last message.
 FINISH_TIMEOUT_S = 600.0
+#: Tag of a case's parent run: the hash its interrupted invocation is found again by.
+RESUME_TAG = "case_key"
+#: Parent statuses a later invocation with the same key reopens (an interrupted run).
+RESUMABLE = ("KILLED", "FAILED")
 
 
 class TrackingError(RuntimeError):
@@ -55,13 +70,16 @@ class _Session:
         self.tracker = tracking.Tracker(tracking.resolve_store(tracking_uri))
         self.parent_id: str | None = None
         self.error: str | None = None
+        #: run name -> child run (``mlflow.entities.Run``) of a reopened parent
+        self.children: dict[str, Any] = {}
+        self.resumed = False
 
     def handle(self, op: str, kwargs: dict) -> None:
         if self.error is not None and op != "finish":
             return  # after a failure only the parent's closing is attempted
         try:
             if op == "start_parent":
-                self.parent_id = self.tracker.start_parent(**kwargs)
+                self.start_parent(**kwargs)
             elif op == "log_parent":
                 self.tracker.log_metrics(self.parent_id, kwargs.get("metrics") or {})
                 paths = [Path(p) for p in kwargs.get("artifacts", ())]
@@ -71,7 +89,7 @@ class _Session:
                 )
             elif op == "log_child":
                 kwargs["artifacts"] = [Path(p) for p in kwargs.get("artifacts", ())]
-                self.tracker.log_child(self.parent_id, **kwargs)
+                self.log_child(**kwargs)
             elif op == "finish":
                 self.finish(**kwargs)
             else:
@@ -81,6 +99,68 @@ class _Session:
                 self.error = f"{type(exc).__name__}: {exc}"
             if op == "finish":
                 self.close("FAILED")
+
+    def start_parent(self, experiment, run_name, tags=None, params=None, resume_key=None):
+        """A new parent run, or the interrupted one with the same ``resume_key``."""
+        tags = dict(tags or {})
+        if resume_key:
+            tags[RESUME_TAG] = resume_key
+            self.parent_id = self._reopen(experiment, resume_key, tags)
+        if self.parent_id is None:
+            self.parent_id = self.tracker.start_parent(experiment, run_name, tags, params)
+
+    def _reopen(self, experiment: str, resume_key: str, tags: dict) -> str | None:
+        """The latest parent tagged ``resume_key`` if it ended KILLED or FAILED, set RUNNING
+        again with this process's tags; None when there is none (or it FINISHED)."""
+        from mlflow.entities import ViewType
+
+        experiment_id = self.tracking.prepare(self.tracker.store, experiment)
+        self.tracker.close_abandoned_runs()  # a SIGKILLed invocation's runs: RUNNING -> KILLED
+        client = self.tracker.client
+        found = client.search_runs(
+            [experiment_id],
+            filter_string=f"tags.{RESUME_TAG} = '{resume_key}'",
+            run_view_type=ViewType.ACTIVE_ONLY,
+            order_by=["attributes.start_time DESC"],
+            max_results=20,
+        )
+        parents = [r for r in found if "mlflow.parentRunId" not in r.data.tags]
+        if not parents or parents[0].info.status not in RESUMABLE:
+            return None
+        run_id = parents[0].info.run_id
+        client.update_run(run_id, status="RUNNING")
+        self.tracker.set_tags(run_id, {**tags, **self.tracking.process_tags()})
+        for child in self.tracker.children(run_id):
+            if child.info.lifecycle_stage == "active":
+                self.children.setdefault(child.info.run_name, child)
+        self.resumed = True
+        return run_id
+
+    def log_child(
+        self, run_name, params=None, metrics=None, artifacts=(), tags=None, base_dir=None
+    ):
+        """One simulation as a FINISHED child; in a reopened parent, only what is missing."""
+        held = self.children.get(run_name)
+        if held is None:
+            self.tracker.log_child(
+                self.parent_id, run_name, params, metrics, artifacts, tags, base_dir=base_dir
+            )
+            return
+        if held.info.status == "FINISHED":
+            return
+        run_id = held.info.run_id  # an interrupted child: complete it
+        have_params, have_metrics = held.data.params, held.data.metrics
+        new_params = {
+            k: v for k, v in self.tracking.flatten(params or {}).items() if k not in have_params
+        }
+        new_metrics = {
+            k: v for k, v in (metrics or {}).items() if mlflow_key(k) not in have_metrics
+        }
+        self.tracker.set_tags(run_id, tags or {})
+        self.tracker.log_params(run_id, new_params)
+        self.tracker.log_metrics(run_id, new_metrics)
+        self.tracker.log_artifacts(run_id, artifacts, base_dir=base_dir)
+        self.tracker.client.set_terminated(run_id, "FINISHED")
 
     def finish(self, status: str, metrics=None, artifacts=(), tags=None, base_dir=None) -> None:
         if self.parent_id is None:
@@ -201,8 +281,10 @@ class BackgroundTracker:
         run_name: str,
         tags: Mapping[str, Any] | None = None,
         params: Mapping | None = None,
+        resume_key: str | None = None,
     ) -> None:
-        """Queue the parent run (a case invocation) in ``experiment``."""
+        """Queue the parent run (a case invocation) in ``experiment``; with ``resume_key``,
+        reopen the interrupted parent of the same key if there is one (module doc)."""
         self._started = True
         self._send(
             "start_parent",
@@ -210,6 +292,7 @@ class BackgroundTracker:
             run_name=run_name,
             tags=dict(tags or {}),
             params=params,
+            resume_key=resume_key,
         )
 
     def log_parent(

@@ -37,8 +37,29 @@ def test_catalogue_loads_with_unique_ids(catalogue):
     groups = {item.source_group.split()[0] for item in catalogue}
     assert groups == {"Section", "Table", "Fig."}
     assert len(catalogue.select(ids=["T2.*"])) == 55
-    assert len(catalogue.select(ids=["T3.*"])) == 30
-    assert len(catalogue.select(ids=["T4.*"])) == 15
+
+    def adopted(pattern):  # the paper's cells, without the alternative readings of some
+        return [i for i in catalogue.select(ids=[pattern]) if ".reading_" not in i.id]
+
+    assert len(adopted("T3.*")) == 30
+    assert len(adopted("T4.*")) == 15
+
+
+def test_each_reading_item_sits_beside_the_item_of_the_adopted_reading(catalogue):
+    """An alternative reading (id ``<item>.reading_<name>``) has its adopted counterpart
+    ``<item>``, the same quantity (or the parametric case's Table 4 reading of it) and weight
+    0 (never in a total)."""
+    ids = {item.id for item in catalogue}
+    readings = [item for item in catalogue if ".reading_" in item.id]
+    assert len(readings) >= 20
+    names = set()
+    for item in readings:
+        base, name = item.id.split(".reading_", 1)
+        names.add(name)
+        assert base in ids, item.id
+        assert item.weight == 0, item.id
+        assert "reading" in item.tags, item.id
+    assert names == {"B", "tonne-force", "text-mass"}
 
 
 def test_every_item_is_well_formed(catalogue):
@@ -195,7 +216,9 @@ def test_select_by_conditions(catalogue):
     # list conditions match any member: the SCR column of Table 3 covers both vehicles
     assert "T3.scr.rear.rms_mean_kN" in catalogue.select(vehicle="dump_8dof", road="scr").ids
     assert "T3.scr.rear.rms_mean_kN" not in catalogue.select(road="uer").ids
-    rms = catalogue.select(quantity="rms_kN.*_axle_mean", role="validation", kind="ANAL")
+    rms = catalogue.select(
+        quantity="rms_kN.*_axle_mean", role="validation", kind="ANAL", tags_none=["reading"]
+    )
     assert len(rms) == 10
     not_inputs = catalogue.select(tags_none=["input_parameter"])
     assert not any(i.id.startswith("T2.") for i in not_inputs)

@@ -103,3 +103,42 @@ def test_the_parent_is_closed_when_the_app_dies(uri):
             break
         time.sleep(0.5)
     assert parents and parents[0].info.status == "FAILED"
+
+
+@pytest.mark.parametrize("background", [False, True])
+def test_an_interrupted_parent_is_reopened_and_keeps_its_children(tmp_path, uri, background):
+    """A parent started with a resume key and ended KILLED is continued by the next start with
+    the same key: its FINISHED children are not logged again, an unfinished one is completed,
+    and it ends with every child once (issue 8, must-show 2: the same parent run as an
+    uninterrupted one). A FINISHED parent is never reopened."""
+    experiment = f"resume-{background}"
+    first = BackgroundTracker(uri, background=False)
+    first.start_parent(experiment, "case", params={"speed_kmh": 60.0}, resume_key="k1")
+    first.log_child("sim0", params={"a": 1}, metrics={"x": 0.0})
+    session = first._inline
+    half = session.tracker._create_child(session.parent_id, "sim1", {})  # killed mid-child
+    session.tracker.log_params(half, {"a": 1})
+    parent_id = first.finish("KILLED")
+
+    again = BackgroundTracker(uri, background=background)
+    again.start_parent(experiment, "case", params={"speed_kmh": 60.0}, resume_key="k1")
+    for k in range(3):
+        again.log_child(f"sim{k}", params={"a": 1}, metrics={"x": float(k)})
+    assert again.finish("FINISHED", metrics={"score.total": 1.0}) == parent_id
+
+    runs = _runs(uri, experiment)
+    parents = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
+    assert [p.info.run_id for p in parents] == [parent_id]
+    assert parents[0].info.status == "FINISHED"
+    assert parents[0].data.tags["case_key"] == "k1"
+    children = [r for r in runs if r.data.tags.get("mlflow.parentRunId") == parent_id]
+    assert sorted(c.info.run_name for c in children) == ["sim0", "sim1", "sim2"]
+    assert {c.info.status for c in children} == {"FINISHED"}
+    assert sorted(c.data.metrics["x"] for c in children) == [0.0, 1.0, 2.0]
+    client = tracking.Tracker(tracking.resolve_store(uri)).client
+    sim0 = next(c for c in children if c.info.run_name == "sim0")
+    assert len(client.get_metric_history(sim0.info.run_id, "x")) == 1  # not logged twice
+
+    third = BackgroundTracker(uri, background=False)  # the parent FINISHED: a new one
+    third.start_parent(experiment, "case", params={"speed_kmh": 60.0}, resume_key="k1")
+    assert third.finish("FINISHED") != parent_id

@@ -67,12 +67,14 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
 def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
     from validate.cases import report
     from validate.cases.extract import simulated_values
+    from validate.cases.runner import case_key, plan_case
     from validate.cases.sweep import build_all, plan_sweep, run_sweep
 
     case = cfg["case"]
     items = _items(case)
     sims = plan_sweep(cfg)
-    build_all(sims)  # bad input stops here, before any tracking record exists
+    plan = plan_case(sims, case)  # which simulations the cache holds already
+    build_all(sims, done=[r is not None for r in plan.records])  # bad input stops here
     digitised = load_digitised(case.get("digitised_dir") or digitised_dir())
     print(
         f"case {case['name']}: {len(sims)} simulations, {len(items)} reference items",
@@ -88,6 +90,8 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
             f"{case['name']} ({len(sims)} simulations)",
             tags=tracking_glue.case_tags(cfg, models=sims[0].models),
             params=cfg,
+            # an interrupted invocation of the same case is continued, not started anew
+            resume_key=case_key(cfg) if case.get("resume", True) else None,
         )
 
     def log_child(sim, out):
@@ -97,22 +101,23 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
                 params={k: v for k, v in sim.cfg.items() if k != "case"},
                 metrics=out.summary,
                 artifacts=out.artifacts,
-                tags=tracking_glue.case_tags(cfg, models=out.models),
+                tags={**tracking_glue.case_tags(cfg), **out.tags},  # out.tags: from the models
                 base_dir=out.run_dir,
             )
 
-    sweep = run_sweep(sims, out_dir / "sims", on_done=log_child, case=case)
+    sweep = run_sweep(sims, out_dir / "sims", on_done=log_child, case=case, plan=plan)
     study = case.get("study")
-    extra = None
+    extra = plots = None
     if study == "parametric":
         from validate.cases import parametric
 
+        plots = parametric.start_plots(cfg, sweep, out_dir)  # drawn while the items are scored
         extra = parametric.sources(items)
-    values = simulated_values(sweep, case.get("items") or {}, extra=extra)
+    values = simulated_values(sweep, case.get("items") or {}, extra=extra, digitised=digitised)
     card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
     study_metrics = {}
     if study == "parametric":
-        study_files, study_metrics = parametric.report(cfg, sweep, items, card, out_dir)
+        study_files, study_metrics = parametric.report(cfg, sweep, items, card, out_dir, plots)
         files += study_files
     print(card.to_text(gates), flush=True)
     if tracker is not None:

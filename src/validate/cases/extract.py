@@ -20,6 +20,8 @@ A case config maps item ids to extraction specs (``case.items``)::
   value), ``mean``, ``median``, ``std``, ``max``, ``min``, ``trend_speed`` ((speeds, mean per
   speed)). ``where`` restricts the runs by label (e.g. ``{speed_kmh: 82.73}``).
 - ``config``: a value of the resolved config (``key: road.gd_n0_m3``).
+- ``digitised_pairs``: the Pearson r between a digitised scatter's measured points and our
+  ``metric`` at the same wheel and speed (Fig. 12's r; :func:`from_digitised_pairs`).
 - ``curves``: time histories of one run per seed, ``{channel: Curve}``; ``signal`` is
   ``P_dyn_kN`` (dynamic wheel loads, per wheel), ``acc`` (vehicle DOF accelerations),
   ``strain`` or ``w_mm`` (girder midspan strain / deflection); time from the start of the
@@ -213,6 +215,35 @@ def from_load_diff(sweep: SweepResults, spec: Mapping):
     return float(np.max(diff / np.ptp(b.wheel_load_N, axis=0)))
 
 
+def from_digitised_pairs(sweep: SweepResults, spec: Mapping, digitised: Mapping):
+    """Pearson r between the points of a digitised scatter (x: the measured value) and our
+    ``metric.<wheel>`` at the same wheel and speed (mean over seeds). Each point is a dataset
+    named ``<wheel>@<speed km/h>``. None while the item's file is not digitised (the
+    scorecard then says "no reference data")."""
+    from vbisim.signals import pearson
+
+    name = spec["file"]
+    found = digitised.get(name)
+    if found is None:
+        return None
+    xs, ys = [], []
+    for label, curve in found.datasets.items():
+        wheel, _, speed = label.partition("@")
+        try:
+            v = float(speed)
+        except ValueError:
+            raise NotInSweep(
+                f"{name}: dataset {label!r} is not named <wheel>@<speed km/h>"
+            ) from None
+        runs = sweep.select(speed_kmh=v)
+        ours = [o.summary.get(f"{spec['metric']}.{wheel}", np.nan) for _, o in runs]
+        if not runs or curve.x.size != 1 or not np.isfinite(ours).any():
+            raise NotInSweep(f"{name}: no single point or no simulation for {label!r}")
+        xs.append(float(curve.x[0]))
+        ys.append(float(np.nanmean(ours)))
+    return pearson(np.asarray(xs), np.asarray(ys))
+
+
 SOURCES = {
     "model": from_model,
     "sweep": from_sweep,
@@ -225,12 +256,19 @@ SOURCES = {
 }
 
 
-def simulated_values(sweep: SweepResults, items: Mapping[str, Mapping], extra=None) -> dict:
+def simulated_values(
+    sweep: SweepResults, items: Mapping[str, Mapping], extra=None, digitised=None
+) -> dict:
     """``{item_id: simulated value}`` for the case's ``items`` specs.
 
-    ``extra`` adds case-specific sources (``{name: function(sweep, spec)}``).
+    ``extra`` adds case-specific sources (``{name: function(sweep, spec)}``); ``digitised``
+    (:func:`validate.reference.load_digitised`) feeds ``from: digitised_pairs``.
     """
-    sources = {**SOURCES, **(extra or {})}
+    sources = {
+        **SOURCES,
+        "digitised_pairs": lambda sweep, spec: from_digitised_pairs(sweep, spec, digitised or {}),
+        **(extra or {}),
+    }
     values = {}
     for item_id, spec in items.items():
         source = spec.get("from")

@@ -89,6 +89,15 @@ def simulation_hash(cfg: Mapping) -> str:
     return hashlib.sha256(f"{code_version()}\n{text}".encode()).hexdigest()[:24]
 
 
+def case_key(cfg: Mapping) -> str:
+    """The key of a case invocation: its config (without ``tracking`` and ``hydra``) and the
+    code version. A parent run carries it, so that the same case started again after an
+    interrupt reopens its parent (:mod:`validate.tracking_worker`)."""
+    payload = {k: v for k, v in cfg.items() if k not in ("tracking", "hydra")}
+    text = json.dumps(_canonical(payload), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(f"{code_version()}\n{text}".encode()).hexdigest()[:24]
+
+
 def default_cache_dir() -> Path:
     """``<project root>/.vbisim_cache/sims`` (the project root as for the tracking store)."""
     from validate.tracking import project_root
@@ -112,8 +121,17 @@ class RunRecord:
     seconds: float
     artifacts: list[Path]
     reused: bool = False
-    models: Any = None
+    #: run tags that depend on the models (bridge mode types, time-step advice), kept in
+    #: ``record.json`` so that a reused simulation's child run needs no models built
+    tags: dict = field(default_factory=dict)
+    sim: Any = field(default=None, repr=False)
     _result: Any = field(default=None, repr=False)
+
+    @property
+    def models(self):
+        """The simulation's models (:class:`validate.build.Models`), built on first use for a
+        reused simulation (its config was built and checked when the entry was made)."""
+        return getattr(self.sim, "models", None)
 
     @property
     def result(self):
@@ -145,7 +163,8 @@ def load_record(entry: Path) -> RunRecord | None:
     except (OSError, ValueError):
         return None
     artifacts = [entry / name for name in meta.get("artifacts", []) if (entry / name).exists()]
-    return RunRecord(entry, summary, float(meta.get("seconds", 0.0)), artifacts, reused=True)
+    seconds = float(meta.get("seconds", 0.0))
+    return RunRecord(entry, summary, seconds, artifacts, reused=True, tags=meta.get("tags", {}))
 
 
 # --------------------------------------------------------------------------- the work
@@ -158,6 +177,7 @@ def simulate_entry(cfg: Mapping, entry: str, keep_result: bool) -> dict:
     ``<entry>.tmp-<pid>`` and that folder is renamed to ``entry`` when complete.
     """
     from validate.run import simulate_config
+    from validate.tracking_glue import case_tags
 
     target = Path(entry)
     tmp = target.with_name(f"{target.name}.tmp-{os.getpid()}")
@@ -167,7 +187,12 @@ def simulate_entry(cfg: Mapping, entry: str, keep_result: bool) -> dict:
         with open(tmp / RESULT_FILE, "wb") as handle:
             pickle.dump(out.result, handle, protocol=pickle.HIGHEST_PROTOCOL)
     names = [p.relative_to(tmp).as_posix() for p in out.artifacts]
-    meta = {"seconds": out.seconds, "artifacts": names, "code_version": code_version()}
+    meta = {
+        "seconds": out.seconds,
+        "artifacts": names,
+        "code_version": code_version(),
+        "tags": case_tags({}, models=out.models),  # the tags that come from the models
+    }
     (tmp / RECORD_FILE).write_text(json.dumps(meta))
     if target.exists():  # an older entry (resume off) or a twin finished first
         shutil.rmtree(target, ignore_errors=True)
@@ -282,6 +307,15 @@ def plan_entries(sims: Sequence, cache_dir: Path, resume: bool = True) -> Plan:
     return Plan(entries, records)
 
 
+def plan_case(sims: Sequence, case: Mapping | None = None) -> Plan:
+    """:func:`plan_entries` in the cache a case config names (``case.cache_dir``,
+    ``case.resume``): which simulations are already done."""
+    case = case or {}
+    cache_dir = case.get("cache_dir")
+    cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    return plan_entries(sims, cache, bool(case.get("resume", True)))
+
+
 def _link(run_dir: Path, entry: Path) -> Path:
     """``run_dir`` -> ``entry`` as a symbolic link (a copy where links are not possible)."""
     run_dir.parent.mkdir(parents=True, exist_ok=True)
@@ -307,15 +341,18 @@ def run_simulations(
     executor: str = "local",
     dask_address: str | None = None,
     stream=sys.stderr,
+    plan: Plan | None = None,
 ) -> list[RunRecord]:
     """Run (or reuse) every simulation of ``sims``; return their records in plan order.
 
     ``on_done(sim, record)`` is called in the parent for each simulation as it finishes
     (reused ones first). Progress goes to ``stream``, one line per finished simulation.
+    ``plan``: the :func:`plan_entries` of ``sims`` in ``cache_dir`` if the caller has it.
     """
     cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
     cache.mkdir(parents=True, exist_ok=True)
-    plan = plan_entries(sims, cache, resume)
+    if plan is None:
+        plan = plan_entries(sims, cache, resume)
     records: list[RunRecord | None] = list(plan.records)
     todo = [i for i, r in enumerate(records) if r is None]
     jobs = resolve_n_jobs(n_jobs)
@@ -328,7 +365,7 @@ def run_simulations(
     )
 
     def finish(i: int, record: RunRecord) -> None:
-        record.models = getattr(sims[i], "models", None)
+        record.sim = sims[i]
         records[i] = record
         _link(Path(sims_dir) / sims[i].key, plan.entries[i])
         record.run_dir = Path(sims_dir) / sims[i].key

@@ -26,12 +26,25 @@ from validate.schema import check_ranges
 
 @dataclass
 class Simulation:
-    """One planned simulation of a case."""
+    """One planned simulation of a case.
+
+    ``models`` are built by :func:`build_all` (the input check) or, for a simulation reused
+    from the runner's cache, on first use."""
 
     key: str
     cfg: dict
     labels: dict = field(default_factory=dict)
-    models: Models | None = None
+    _models: Models | None = field(default=None, repr=False)
+
+    @property
+    def models(self) -> Models:
+        if self._models is None:
+            self._models = build_models(self.cfg)
+        return self._models
+
+    @models.setter
+    def models(self, value: Models | None) -> None:
+        self._models = value
 
 
 def _set(cfg: dict, dotted: str, value) -> None:
@@ -51,7 +64,11 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     of its ``group`` (``case.run_groups[group]``, which may carry ``presets`` too) and its own
     ``set``. Without ``runs`` there is one variant, the composed config. A run's ``labels``
     (``{vehicle: 7dof, road: scr}``) are added to each of its simulations' labels, which the
-    case's items select by.
+    case's items select by. A run may narrow the sweep for itself (``speeds_kmh``, ``seeds``,
+    ``rigid_twins: false``: the bridge side of each pair only) and scale numbers of its
+    config (``scale: {road.gd_n0_m3: 96.17}``, applied after the presets and ``set``): the
+    parametric case's runs under another reading of the paper (label ``reading``) are such
+    runs.
 
     ``case.rigid_twins: true`` pairs every simulation on a bridge with one on the rigid surface
     (bridge ``rigid``, ``scenario.run_m`` = the bridge's span, the same road realisation and
@@ -62,8 +79,6 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     in time, not in distance).
     """
     case = cfg["case"]
-    speeds = list(case.get("speeds_kmh") or [cfg["speed_kmh"]])
-    seeds = list(case.get("seeds") or [None])
     groups = case.get("run_groups") or {}
     variants = []
     for run in case.get("runs") or [{"name": "", "set": {}}]:
@@ -84,13 +99,23 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                     **{k: v for k, v in group_cfg.items() if k != "presets"},
                     **(run.get("set") or {}),
                 },
+                "scale": dict(run.get("scale") or {}),
+                "speeds": list(
+                    run.get("speeds_kmh") or case.get("speeds_kmh") or [cfg["speed_kmh"]]
+                ),
+                "seeds": list(run.get("seeds") or case.get("seeds") or [None]),
+                "twins": bool(run.get("rigid_twins", case.get("rigid_twins", False))),
             }
         )
+    # Every simulation gets its own copy of the model nodes; the case node, the same for all
+    # and never changed, is shared (800 deep copies of it cost more than the rest).
+    base = {k: v for k, v in cfg.items() if k not in ("hydra", "case")}
     sims = []
     for variant in variants:
-        for speed in speeds:
-            for seed in seeds:
-                c = copy.deepcopy({k: v for k, v in cfg.items() if k != "hydra"})
+        for speed in variant["speeds"]:
+            for seed in variant["seeds"]:
+                c = copy.deepcopy(base)
+                c["case"] = case
                 c["speed_kmh"] = float(speed)
                 for group_name, option in (variant.get("presets") or {}).items():
                     try:
@@ -103,6 +128,8 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                         ) from exc
                 for key, value in (variant.get("set") or {}).items():
                     _set(c, key, copy.deepcopy(value))
+                for key, factor in variant["scale"].items():
+                    _set(c, key, _scaled(c, key, factor, variant["name"]))
                 if seed is not None:  # after the presets, which would replace the road node
                     c["road"]["seed"] = int(seed)
                 speed = c["speed_kmh"]
@@ -123,12 +150,26 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                 pairs = [(key, c, labels)]
                 bridge_model = (c.get("bridge") or {}).get("model", "rigid")
                 if case.get("rigid_twins") and bridge_model != "rigid":
-                    pairs = _twins(key, c, labels)
+                    # a run with rigid_twins: false keeps the bridge side of each pair only
+                    pairs = _twins(key, c, labels)[: 2 if variant["twins"] else 1]
                 for k, conf, lab in pairs:
                     if any(s.key == k for s in sims):
                         raise ConfigError("case.runs", name, "unique run names")
                     sims.append(Simulation(k, conf, lab))
     return sims
+
+
+def _scaled(cfg: dict, dotted: str, factor, run_name: str) -> float:
+    """The number at ``dotted`` in ``cfg`` times ``factor`` (``case.runs[].scale``)."""
+    node = cfg
+    for part in dotted.split("."):
+        node = node.get(part) if isinstance(node, Mapping) else None
+    ok = isinstance(factor, int | float) and not isinstance(factor, bool) and factor > 0
+    if not ok or isinstance(node, bool) or not isinstance(node, int | float):
+        raise ConfigError(
+            f"case.runs.{run_name}.scale.{dotted}", factor, "a factor > 0 of a number in the config"
+        )
+    return float(node) * float(factor)
 
 
 def _twins(key: str, cfg: dict, labels: dict) -> list[tuple[str, dict, dict]]:
@@ -147,11 +188,20 @@ def _twins(key: str, cfg: dict, labels: dict) -> list[tuple[str, dict, dict]]:
     return [(f"{key}-B", cfg, on_bridge), (f"{key}-R", twin, on_rigid)]
 
 
-def build_all(sims: Sequence[Simulation]) -> None:
-    """Check and build every simulation's models first, so bad input stops the case before
-    anything runs or is tracked."""
-    for sim in sims:
-        check_ranges(sim.cfg)
+def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
+    """Check every simulation's config and build the models of those still to run, first,
+    so bad input stops the case before anything runs or is tracked.
+
+    ``done[i]`` marks a simulation the runner reuses from its cache: its config (the whole
+    of it and the code version: the entry's key) was built and checked when the entry was
+    made, so only its ranges are checked again and its models are built on first use. The
+    ``case`` node, the same in every simulation, is checked once.
+    """
+    done = list(done) + [False] * (len(sims) - len(done))
+    for n, (sim, reused) in enumerate(zip(sims, done, strict=True)):
+        check_ranges(sim.cfg if n == 0 else {k: v for k, v in sim.cfg.items() if k != "case"})
+        if reused:
+            continue
         try:
             sim.models = build_models(sim.cfg)
         except ConfigError:
@@ -203,11 +253,13 @@ def run_sweep(
     on_done=None,
     case: Mapping | None = None,
     stream=sys.stderr,
+    plan=None,
 ) -> SweepResults:
     """Run (or reuse) every simulation into ``sims_dir/<key>/``, in parallel and resumable
     (:mod:`validate.cases.runner`; ``case.n_jobs``, ``case.resume``, ``case.cache_dir``,
     ``case.keep_results``, ``case.executor``, ``case.dask_address``); one progress line per
-    finished simulation."""
+    finished simulation. ``plan``: :func:`validate.cases.runner.plan_case` of ``sims``, if
+    the caller has it."""
     from validate.cases.runner import run_simulations
 
     case = case or {}
@@ -222,5 +274,6 @@ def run_sweep(
         executor=str(case.get("executor") or "local"),
         dask_address=case.get("dask_address"),
         stream=stream,
+        plan=plan,
     )
     return SweepResults(list(sims), records)

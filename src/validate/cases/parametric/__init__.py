@@ -19,6 +19,40 @@ from pathlib import Path
 from validate.cases.extract import NotInSweep
 from validate.cases.parametric.quantities import QuantityError, item_value
 
+#: Label of the runs made under another reading of the paper (``case.runs[].labels``): the
+#: study's own items, tables and figures never pool them; an item whose conditions name a
+#: reading (``reading: tonne-force``) is formed from that reading's runs only.
+READING = "reading"
+
+
+def reading_rows(table, reading: str | None = None):
+    """The rows of the study (``reading`` None: the runs under the readings the catalogue
+    adopts) or of the runs under ``reading``."""
+    if READING not in table:
+        if reading is None:
+            return table
+        raise QuantityError(f"the sweep has no runs under the reading {reading!r}")
+    picked = table[table[READING].isna()] if reading is None else table[table[READING] == reading]
+    if picked.empty:
+        raise QuantityError(f"the sweep has no runs under the reading {reading!r}")
+    return picked
+
+
+def road_level(sweep, conditions: Mapping) -> float:
+    """``road_gd_n0_m3``: the Gd(n0) [m^3] of the road the conditions name (``road``, and
+    ``reading``), read from its runs' config; one value, since the road's runs share it."""
+    wanted = conditions.get("road")
+    levels = {
+        float(sim.cfg["road"]["gd_n0_m3"])
+        for sim in sweep.sims
+        if sim.labels.get("road") == wanted
+        and sim.labels.get(READING) == conditions.get(READING)
+        and sim.cfg["road"].get("gd_n0_m3") is not None
+    }
+    if len(levels) != 1:
+        raise QuantityError(f"no single road level for {dict(conditions)}: {sorted(levels)}")
+    return levels.pop()
+
 
 def sources(items) -> dict:
     """Item sources of this study for :func:`validate.cases.extract.simulated_values`.
@@ -30,8 +64,13 @@ def sources(items) -> dict:
 
     def from_catalogue(sweep, spec: Mapping):
         item = by_id[spec["item_id"]]
+        where = dict(spec.get("where") or {})
+        conditions = {**(item.conditions or {}), **where}
         try:
-            return item_value(item, sweep.table, spec.get("quantity"), spec.get("where"))
+            if (spec.get("quantity") or item.quantity) == "road_gd_n0_m3":
+                return road_level(sweep, conditions)
+            rows = reading_rows(sweep.table, conditions.get(READING))
+            return item_value(item, rows, spec.get("quantity"), where)
         except QuantityError as exc:
             # The sweep cannot form it (e.g. a reduced case.speeds_kmh): reported by
             # simulated_values as "no simulated value", with the reason on the console.
@@ -40,9 +79,82 @@ def sources(items) -> dict:
     return {"catalogue": from_catalogue}
 
 
-def report(cfg: Mapping, sweep, items, card, out_dir: Path) -> tuple[list[Path], dict]:
-    """Tables, correlation metrics and figures of the study; return (files, metrics)."""
-    from validate.cases.parametric import plots
+def write_readings(card, table, out_dir: Path) -> tuple[list[Path], dict]:
+    """``readings.csv`` (the pairs of items under each reading), ``reading_runs.csv`` and
+    ``readings.md``; the ``reading.*`` metrics (:mod:`.readings`)."""
+    from validate.cases.parametric import readings
+
+    pairs = readings.reading_pairs(card.to_dataframe())
+    if pairs.empty:
+        return [], {}
+    summary = readings.verdicts(pairs)
+    runs = readings.reading_runs(table)
+    pairs.to_csv(out_dir / "readings.csv", index=False)
+    runs.to_csv(out_dir / "reading_runs.csv", index=False)
+    (out_dir / "readings.md").write_text(readings.readings_markdown(pairs, summary, runs) + "\n")
+    files = [out_dir / n for n in ("readings.csv", "reading_runs.csv", "readings.md")]
+    return files, readings.metrics(summary)
+
+
+class PlotJob:
+    """The study's figures, drawn in two worker processes while the case scores its items
+    (:func:`start_plots`); :meth:`files` waits for them. Where no process can be started
+    (``case.n_jobs: 1``, a daemonic process) they are drawn by :meth:`files` itself."""
+
+    def __init__(self, table, psd_files: dict, plot_dir: Path, background: bool = True):
+        from validate.cases.parametric import plots
+
+        self._args = (table, psd_files, plot_dir)
+        self._executor, self._futures = None, []
+        if not background:
+            return
+        try:
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor
+
+            self._executor = ProcessPoolExecutor(
+                max_workers=len(plots.PARTS), mp_context=mp.get_context("forkserver")
+            )
+            self._futures = [
+                self._executor.submit(plots.study_plots, *self._args, (part,))
+                for part in plots.PARTS
+            ]
+        except (OSError, AssertionError, ValueError, RuntimeError):
+            self._executor, self._futures = None, []
+
+    def files(self) -> list[Path]:
+        """The PNG files, in the order of :data:`plots.PARTS` (a drawing error is raised)."""
+        from validate.cases.parametric import plots
+
+        if self._executor is None:
+            return plots.study_plots(*self._args)
+        try:
+            return [path for future in self._futures for path in future.result()]
+        finally:
+            self._executor.shutdown(wait=True, cancel_futures=True)
+
+
+def start_plots(cfg: Mapping, sweep, out_dir: Path) -> PlotJob | None:
+    """Start drawing the study's figures (``case.study_plots``) into ``out_dir/plots``."""
+    case = cfg["case"]
+    if not case.get("study_plots", True):
+        return None
+    table = reading_rows(sweep.table)
+    keys = set(table["key"])
+    psd_files = {
+        s.key: Path(o.run_dir) / "psd.npz"
+        for s, o in zip(sweep.sims, sweep.outputs, strict=True)
+        if s.key in keys
+    }
+    return PlotJob(table, psd_files, out_dir / "plots", case.get("n_jobs") != 1)
+
+
+def report(
+    cfg: Mapping, sweep, items, card, out_dir: Path, plots: PlotJob | None = None
+) -> tuple[list[Path], dict]:
+    """Tables, correlation metrics and figures of the study; return (files, metrics).
+
+    ``plots``: the figures already started by :func:`start_plots` (else drawn here)."""
     from validate.cases.parametric.tables import write_tables
 
     catalogue = {item.id: item for item in items}
@@ -50,12 +162,12 @@ def report(cfg: Mapping, sweep, items, card, out_dir: Path) -> tuple[list[Path],
 
     for item in load_catalogue():
         catalogue.setdefault(item.id, item)
-    table = sweep.table
-    files, metrics = write_tables(catalogue, table, card, out_dir)
-    if cfg["case"].get("study_plots", True):
-        psd_files = {
-            s.key: Path(o.run_dir) / "psd.npz"
-            for s, o in zip(sweep.sims, sweep.outputs, strict=True)
-        }
-        files += plots.study_plots(table, psd_files, out_dir / "plots")
+    files, metrics = write_tables(catalogue, reading_rows(sweep.table), card, out_dir)
+    files_r, metrics_r = write_readings(card, sweep.table, out_dir)
+    files += files_r
+    metrics.update(metrics_r)
+    if plots is None:
+        plots = start_plots(cfg, sweep, out_dir)
+    if plots is not None:
+        files += plots.files()
     return files, metrics

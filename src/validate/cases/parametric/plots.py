@@ -429,8 +429,19 @@ def fig22_23(cv: _Canvas, table) -> None:
 FAMILIES: tuple[Callable, ...] = (fig14, fig15_18, fig19_20, fig21, fig22_23)
 
 
-def study_plots(table: pd.DataFrame, psd_files: dict[str, Path], plot_dir: Path) -> list[Path]:
-    """Draw every figure family; return the PNG paths written.
+#: The figures in two parts of about equal drawing time, which two processes can draw at once
+#: (:func:`validate.cases.parametric.start_plots`): Figs. 14-23, and Figs. 24-29 (the PSDs).
+PARTS = ("speed_and_frequency", "psd")
+
+
+def study_plots(
+    table: pd.DataFrame,
+    psd_files: dict[str, Path],
+    plot_dir: Path,
+    parts: tuple[str, ...] = PARTS,
+) -> list[Path]:
+    """Draw every figure family (of the given ``parts``, :data:`PARTS`); return the PNG paths
+    written.
 
     ``table``: one row per simulation with the study's label columns (``key``, ``speed_kmh``,
     ``seed``, ``vehicle``, ``road``, ``surface``, ``span``, ``run_m``) and metric columns
@@ -438,12 +449,17 @@ def study_plots(table: pd.DataFrame, psd_files: dict[str, Path], plot_dir: Path)
     ``bridge_freq_hz.<k>`` [Hz], ...). ``psd_files``: run key -> its ``psd.npz``. A family
     without data (no rigid twins: no Fig. 14; no PSD files: no Figs. 24-29) is left out.
     """
+    unknown = [p for p in parts if p not in PARTS]
+    if unknown:
+        raise ValueError(f"study_plots: unknown part(s) {unknown}, not in {PARTS}")
     missing = [c for c in LABEL_COLUMNS if c not in table.columns]
     if missing:
         raise ValueError(f"study_plots: the table lacks the label column(s) {missing}")
     cv = _Canvas(plot_dir)
-    for family in FAMILIES:
-        family(cv, table)
-    fig24_29(cv, table, psd_files)
-    _cached_psds.cache_clear()
+    if "speed_and_frequency" in parts:
+        for family in FAMILIES:
+            family(cv, table)
+    if "psd" in parts:
+        fig24_29(cv, table, psd_files)
+        _cached_psds.cache_clear()
     return cv.written

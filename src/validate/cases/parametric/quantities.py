@@ -7,6 +7,7 @@ bridge of a rigid run's pair), ``run_m``, ``speed_kmh``, ``seed``, and its summa
 (``rms_kN.<wheel>``, ``dif.<girder>``, ``domfreq_hz.<channel>``, ``ms_kN2.<wheel>``,
 ``ms_w_mm2.<girder>``, ``hop_frac.<channel>``, ...).
 
+The selection of rows and the per-run quantities are in :mod:`validate.cases.parametric.rows`.
 A catalogue item names its quantity and its conditions (validation/items/*.yaml):
 :func:`evaluate` selects the rows its conditions describe and forms the value its scoring
 rule needs, one value per roughness seed (:class:`~validate.scoring.Seeds`) so that the
@@ -17,205 +18,33 @@ in the items' notes.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
 
+from validate.cases.parametric.rows import (  # noqa: F401 - re-exported for tables, tests
+    CONDITION_COLUMNS,
+    LR_PAIRS,
+    PAIR_KEYS,
+    ROW,
+    Channels,
+    QuantityError,
+    _as_list,
+    _front,
+    _pooled,
+    _rear,
+    row_dif_mean,
+    row_domfreq_girders,
+    row_domfreq_wheels,
+    row_rms_all,
+    row_rms_front,
+    row_rms_rear,
+    select,
+)
 from validate.reference import Curve
 from validate.scoring import Seeds
 from vbisim.signals import pearson
-
-#: Label columns of the table and the item-condition keys that select on them.
-CONDITION_COLUMNS = {"vehicle": "vehicle", "road": "road", "bridge": "bridge", "run_m": "run_m"}
-#: Left/right wheel pairs of each axle (both trucks).
-LR_PAIRS = (("FL", "FR"), ("RL", "RR"), ("RFL", "RFR"), ("RRL", "RRR"))
-#: Keys of a row that identify the pair of a bridge run and its rigid twin.
-PAIR_KEYS = ("vehicle", "road", "span", "speed_kmh", "seed")
-
-
-class QuantityError(ValueError):
-    """A quantity this module cannot form from the table (or no rows match)."""
-
-
-# -------------------------------------------------------------------------------- selection
-
-
-def _as_list(value) -> list:
-    return list(value) if isinstance(value, list | tuple) else [value]
-
-
-def select(table: pd.DataFrame, conditions: Mapping) -> pd.DataFrame:
-    """Rows matching an item's conditions (``speeds_kmh: sweep`` = every speed)."""
-    mask = np.ones(len(table), dtype=bool)
-    for key, column in CONDITION_COLUMNS.items():
-        if key not in conditions or conditions[key] is None:
-            continue
-        if column not in table:
-            raise QuantityError(f"the sweep has no label {column!r} (condition {key})")
-        wanted = _as_list(conditions[key])
-        if key == "run_m":
-            mask &= np.isin(np.round(table[column].astype(float), 6), np.round(wanted, 6))
-        else:
-            mask &= table[column].isin(wanted).to_numpy()
-    speeds = conditions.get("speeds_kmh")
-    if speeds not in (None, "sweep"):
-        mask &= np.isin(
-            np.round(table["speed_kmh"].astype(float), 6), np.round(_as_list(speeds), 6)
-        )
-    picked = table[mask]
-    if picked.empty:
-        raise QuantityError(f"no simulation matches {dict(conditions)}")
-    return picked
-
-
-@dataclass(frozen=True)
-class Channels:
-    """Which wheels and girders of the selected rows count (``wheel`` condition honoured)."""
-
-    wheels: tuple[str, ...] | None = None
-
-    def wheel_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
-        cols = [c for c in rows.columns if c.startswith(prefix + ".")]
-        names = [c.split(".", 1)[1] for c in cols]
-        keep = [
-            c
-            for c, n in zip(cols, names, strict=True)
-            if _is_wheel(n) and (self.wheels is None or n in self.wheels)
-        ]
-        return [c for c in keep if rows[c].notna().any()]
-
-    def girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
-        cols = [
-            c for c in rows.columns if c.startswith(prefix + ".") and _is_girder(c.split(".", 1)[1])
-        ]
-        return [c for c in cols if rows[c].notna().any()]
-
-
-def _is_wheel(name: str) -> bool:
-    return name in {w for pair in LR_PAIRS for w in pair}
-
-
-def _is_girder(name: str) -> bool:
-    return name.startswith("G") and name[1:].isdigit()
-
-
-def _row_mean(rows: pd.DataFrame, cols: Sequence[str], what: str) -> pd.Series:
-    if not cols:
-        raise QuantityError(f"no {what} channels in the selected runs")
-    return rows[list(cols)].mean(axis=1, skipna=True)
-
-
-def _pooled(rows: pd.DataFrame, cols: Sequence[str], what: str) -> np.ndarray:
-    if not cols:
-        raise QuantityError(f"no {what} channels in the selected runs")
-    values = rows[list(cols)].to_numpy(dtype=float).ravel()
-    return values[np.isfinite(values)]
-
-
-# ------------------------------------------------------------------- per-run quantities
-
-
-def _front(cols):
-    return [c for c in cols if c.split(".", 1)[1].startswith("F")]
-
-
-def _rear(cols):
-    return [c for c in cols if c.split(".", 1)[1].startswith("R")]
-
-
-def row_rms_all(rows, ch):
-    """Mean RMS of the dynamic wheel loads over the run's wheels [kN]."""
-    return _row_mean(rows, ch.wheel_cols(rows, "rms_kN"), "wheel")
-
-
-def row_rms_front(rows, ch):
-    """Mean RMS over the front axle's wheels [kN]."""
-    return _row_mean(rows, _front(ch.wheel_cols(rows, "rms_kN")), "front wheel")
-
-
-def row_rms_rear(rows, ch):
-    """Mean RMS over the rear axle's (axle group's) wheels [kN]."""
-    return _row_mean(rows, _rear(ch.wheel_cols(rows, "rms_kN")), "rear wheel")
-
-
-def row_dif_mean(rows, ch):
-    """Mean DIF over the run's girders [-]."""
-    return _row_mean(rows, ch.girder_cols(rows, "dif"), "girder DIF")
-
-
-def row_lr_diff(rows, ch):
-    """Mean over the run's axles of |RMS_left - RMS_right| / mean(RMS_left, RMS_right) [-]."""
-    parts = []
-    for left, right in LR_PAIRS:
-        a, b = f"rms_kN.{left}", f"rms_kN.{right}"
-        if a in rows and b in rows and rows[a].notna().any():
-            mean = 0.5 * (rows[a] + rows[b])
-            parts.append((rows[a] - rows[b]).abs() / mean)
-    if not parts:
-        raise QuantityError("no left/right wheel pairs in the selected runs")
-    return pd.concat(parts, axis=1).mean(axis=1)
-
-
-def row_ext_int_diff(rows, ch):
-    """|mean DIF of the external girders - mean DIF of the internal girders| [-]."""
-    if "dif_external.mean" not in rows:
-        raise QuantityError("no external/internal girder DIF in the selected runs")
-    return (rows["dif_external.mean"] - rows["dif_internal.mean"]).abs()
-
-
-def row_power_wheels(rows, ch):
-    """Mean over the wheels of the dynamic wheel load's mean square (PSD area) [kN^2]."""
-    return _row_mean(rows, ch.wheel_cols(rows, "ms_kN2"), "wheel power")
-
-
-def row_power_girders(rows, ch):
-    """Mean over the girders of the dynamic midspan deflection's mean square [m^2]."""
-    return _row_mean(rows, ch.girder_cols(rows, "ms_w_mm2"), "girder power") * 1e-6
-
-
-def row_hop_wheels(rows, ch):
-    """Mean share of the wheel-load PSD power in the 11-16 Hz hop band [-]."""
-    return _row_mean(rows, ch.wheel_cols(rows, "hop_frac"), "wheel hop-band")
-
-
-def row_hop_girders(rows, ch):
-    """Mean share of the girder PSD power in the 11-16 Hz hop band [-]."""
-    return _row_mean(rows, ch.girder_cols(rows, "hop_frac"), "girder hop-band")
-
-
-def row_domfreq_wheels(rows, ch):
-    """Median dominant frequency of the run's wheel loads [Hz]."""
-    cols = ch.wheel_cols(rows, "domfreq_hz")
-    if not cols:
-        raise QuantityError("no wheel dominant frequencies")
-    return rows[cols].median(axis=1)
-
-
-def row_domfreq_girders(rows, ch):
-    """Median dominant frequency of the run's girder responses [Hz]."""
-    cols = ch.girder_cols(rows, "domfreq_hz")
-    if not cols:
-        raise QuantityError("no girder dominant frequencies")
-    return rows[cols].median(axis=1)
-
-
-ROW: dict[str, Callable] = {
-    "rms_kN.mean_all_wheels": row_rms_all,
-    "rms_kN.front_axle_mean": row_rms_front,
-    "rms_kN.rear_axle_mean": row_rms_rear,
-    "dif.mean": row_dif_mean,
-    "rms_kN.left_right_mean_abs_rel_diff": row_lr_diff,
-    "dif.internal_external_mean_abs_diff": row_ext_int_diff,
-    "power.P_dyn_kN2": row_power_wheels,
-    "power.w_dyn_m2": row_power_girders,
-    "power_fraction_11_16hz.P": row_hop_wheels,
-    "power_fraction_11_16hz.w": row_hop_girders,
-    "domfreq_hz.median_all_wheels": row_domfreq_wheels,
-    "domfreq_hz.median_girders": row_domfreq_girders,
-}
-
 
 # ------------------------------------------------------------ quantities over the runs
 
@@ -400,6 +229,8 @@ def quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
         return pooled
     if name in ROW:
         return float(np.nanmean(ROW[name](rows, ch).to_numpy(float)))
+    if name in rows.columns:  # a per-run summary metric, e.g. static_kN.total: its mean
+        return float(np.nanmean(rows[name].to_numpy(float)))
     raise QuantityError(f"unknown parametric quantity {name!r}")
 
 

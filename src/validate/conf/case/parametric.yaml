@@ -4,7 +4,8 @@
 #
 # Matrix: both trucks x both road stand-ins x both bridges, every bridge run paired with a
 # rigid-surface run over the span's length on the same road realisation (case.rigid_twins)
-# x 10 speeds x 5 roughness seeds = 800 simulations, run in parallel and resumable
+# x 10 speeds x 5 roughness seeds = 800 simulations, plus 200 bridge runs under two readings
+# of the paper (8-DOF body mass, RMS unit; see case.runs), run in parallel and resumable
 # (validate/cases/runner.py). Each run keeps its summary, config and PSDs (psd.npz), not its
 # time series: 800 parquet files would take ~2 GB here and in the tracking store.
 defaults:
@@ -52,6 +53,26 @@ case:
     - {name: 8SM, presets: {vehicle: dump_8dof, road: scr, bridge: umeda_steel_40m}, labels: {vehicle: dump_8dof, road: scr}}
     - {name: 8US, presets: {vehicle: dump_8dof, road: uer, bridge: pc_18m}, labels: {vehicle: dump_8dof, road: uer}}
     - {name: 8UM, presets: {vehicle: dump_8dof, road: uer, bridge: umeda_steel_40m}, labels: {vehicle: dump_8dof, road: uer}}
+    # Runs under the readings of what the paper leaves ambiguous (label `reading`; items in
+    # validation/items/08_section5_readings.yaml, scored beside the adopted reading's items;
+    # the study's own items, tables and figures never pool these runs). Bridge runs only.
+    # - text-mass: the 8-DOF truck with the body mass the text's 190.8 kN implies (17 500 kg
+    #   instead of Table 2's 18 500 kg), both roads and bridges, 3 seeds: 120 runs.
+    - {name: 8SS-text, presets: {vehicle: dump_8dof_text_mass, road: scr, bridge: pc_18m}, labels: {vehicle: dump_8dof, road: scr, reading: text-mass}, seeds: [1, 2, 3], rigid_twins: false}
+    - {name: 8SM-text, presets: {vehicle: dump_8dof_text_mass, road: scr, bridge: umeda_steel_40m}, labels: {vehicle: dump_8dof, road: scr, reading: text-mass}, seeds: [1, 2, 3], rigid_twins: false}
+    - {name: 8US-text, presets: {vehicle: dump_8dof_text_mass, road: uer, bridge: pc_18m}, labels: {vehicle: dump_8dof, road: uer, reading: text-mass}, seeds: [1, 2, 3], rigid_twins: false}
+    - {name: 8UM-text, presets: {vehicle: dump_8dof_text_mass, road: uer, bridge: umeda_steel_40m}, labels: {vehicle: dump_8dof, road: uer, reading: text-mass}, seeds: [1, 2, 3], rigid_twins: false}
+    # - tonne-force: Table 3's RMS values read in tonne-force (9.80665 kN). RMS is linear in
+    #   the road's amplitude, so the stand-ins calibrated to them are the kN levels times
+    #   9.80665^2 = 96.17 (same seeds); every truck, road and bridge, seed 1: 80 runs.
+    - {name: 7SS-tf, presets: {vehicle: tno_7dof, road: scr, bridge: pc_18m}, labels: {vehicle: tno_7dof, road: scr, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 7SM-tf, presets: {vehicle: tno_7dof, road: scr, bridge: umeda_steel_40m}, labels: {vehicle: tno_7dof, road: scr, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 7US-tf, presets: {vehicle: tno_7dof, road: uer, bridge: pc_18m}, labels: {vehicle: tno_7dof, road: uer, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 7UM-tf, presets: {vehicle: tno_7dof, road: uer, bridge: umeda_steel_40m}, labels: {vehicle: tno_7dof, road: uer, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 8SS-tf, presets: {vehicle: dump_8dof, road: scr, bridge: pc_18m}, labels: {vehicle: dump_8dof, road: scr, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 8SM-tf, presets: {vehicle: dump_8dof, road: scr, bridge: umeda_steel_40m}, labels: {vehicle: dump_8dof, road: scr, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 8US-tf, presets: {vehicle: dump_8dof, road: uer, bridge: pc_18m}, labels: {vehicle: dump_8dof, road: uer, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
+    - {name: 8UM-tf, presets: {vehicle: dump_8dof, road: uer, bridge: umeda_steel_40m}, labels: {vehicle: dump_8dof, road: uer, reading: tonne-force}, scale: {road.gd_n0_m3: 96.17038}, seeds: [1], rigid_twins: false}
   # Every Section 5 item of the catalogue, each formed from its own quantity and conditions
   # (validate/cases/parametric/quantities.py). Table 4's caption says "typical dominant
   # frequencies", so its items (and the text's bounce frequencies) are read here from the
@@ -198,6 +219,37 @@ case:
     S5.4.claim.vehicle_dominates_rough_fast.rough_fast_vs_smooth_slow: {from: catalogue}
     S5.4.claim.vehicle_dominates_rough_fast.rough_vs_smooth: {from: catalogue}
     S5.4.claim.vehicle_dominates_rough_fast.fast_vs_slow: {from: catalogue}
+    # Readings side by side (weight 0, never in the total; validation/items/08_*.yaml). The
+    # adopted reading's road-class and weight items are the tno/umeda cases' to count; here
+    # they are shown beside their alternative (weight 0 in this case, case.weights).
+    S3.scr.roughness_class: {from: catalogue}
+    S3.uer.roughness_class: {from: catalogue}
+    S3.8dof.gross_weight_kN: {from: catalogue}
+    T3.7dof.dif_mean.reading_B: {from: catalogue}
+    T3.8dof.dif_mean.reading_B: {from: catalogue}
+    T3.short.dif_mean.reading_B: {from: catalogue}
+    T3.medium.dif_mean.reading_B: {from: catalogue}
+    S3.scr.roughness_class.reading_tonne-force: {from: catalogue}
+    S3.uer.roughness_class.reading_tonne-force: {from: catalogue}
+    T3.scr.dif_mean.reading_tonne-force: {from: catalogue}
+    T3.uer.dif_mean.reading_tonne-force: {from: catalogue}
+    T3.7dof.dif_mean.reading_tonne-force: {from: catalogue}
+    T3.8dof.dif_mean.reading_tonne-force: {from: catalogue}
+    T3.short.dif_mean.reading_tonne-force: {from: catalogue}
+    T3.medium.dif_mean.reading_tonne-force: {from: catalogue}
+    S3.8dof.gross_weight_kN.reading_text-mass: {from: catalogue}
+    T3.8dof.front.corr_rms_dif.reading_text-mass: {from: catalogue}
+    T3.8dof.rear.corr_rms_dif.reading_text-mass: {from: catalogue}
+    T3.8dof.front.rms_mean_kN.reading_text-mass: {from: catalogue}
+    T3.8dof.rear.rms_mean_kN.reading_text-mass: {from: catalogue}
+    T3.8dof.dif_mean.reading_text-mass: {from: catalogue}
+    T4.8dof.bounce_hz.reading_text-mass: {from: catalogue}
+    T4.8dof.pitch_hz.reading_text-mass: {from: catalogue}
+    T4.8dof.roll_hz.reading_text-mass: {from: catalogue}
+  weights:
+    S3.scr.roughness_class: 0
+    S3.uer.roughness_class: 0
+    S3.8dof.gross_weight_kN: 0
   gates:
     # Regression floor, not a claim of agreement (docs/validation_cases.md).
     min_total: 0.2

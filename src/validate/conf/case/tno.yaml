@@ -47,6 +47,9 @@ case:
     F12a.tno.rms_kN.anal_mean: {from: sweep, metric: rms_kN, channels: wheels, reduce: mean}
     F12b.tno.domfreq_hz.exp_mean: {from: sweep, metric: domfreq_hz, channels: wheels, reduce: mean}
     F12b.tno.domfreq_hz.anal_mean: {from: sweep, metric: domfreq_hz, channels: wheels, reduce: mean}
+    # Fig. 12's r: our simulation against the digitised EXP points, paired by wheel and speed
+    F12a.tno.rms_kN.corr_exp: {from: digitised_pairs, metric: rms_kN, file: F12a.tno.rms_kN.csv}
+    F12b.tno.domfreq_hz.corr_exp: {from: digitised_pairs, metric: domfreq_hz, file: F12b.tno.domfreq_hz.csv}
     # the paper's statements about the 7-DOF truck on SCR (from its bridge runs; the rigid
     # surface stands in, as Section 5.1 finds the two close)
     S5.3.7dof.scr.wheel_domfreq_range_hz: {from: sweep, metric: domfreq_hz, channels: wheels, reduce: all}

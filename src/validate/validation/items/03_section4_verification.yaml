@@ -239,6 +239,40 @@ items:
       rule: scalar
       tolerance: {rel: 0.15, reason: "as F12b.tno.domfreq_hz.exp_mean"}
     notes: "same file as the EXP item; reference = mean of y."
+  - id: F12a.tno.rms_kN.corr_exp
+    source: {ref: "Fig. 12; Section 4", quote: "comparing the RMS values and dominant frequencies of dynamic wheel loads with experimental ones for 7 DOF vehicle model as summarized in Fig. 12. The r in the figures indicates co-relation coefficient."}
+    kind: EXP
+    conditions: {study: tno_test, vehicle: tno_7dof, road: scr, bridge: rigid, speeds_kmh: [64.96, 75.68, 82.73], wheel: [FL, FR, RL, RR]}
+    quantity: corr.rms_kN.exp_vs_sim
+    x_quantity: rms_kN.exp
+    unit: "1"
+    x_unit: kN
+    tags: [figure]
+    figure_data: {file: F12a.tno.rms_kN.csv, reducer: pearson_xy}
+    scoring:
+      rule: scalar
+      tolerance: {abs: 0.15, reason: "as the Table 3 correlations: the sampling standard error of a Pearson r over 12 points, (1 - r^2)/sqrt(n - 1), is 0.05-0.2 for r = 0.6-0.9"}
+    notes: >-
+      The r printed in Fig. 12(a), EXP against the paper's simulation (ANAL): the reference is
+      the Pearson r of the digitised points (x = EXP, y = ANAL; the same file as the means
+      above). Ours is the r between the same EXP points and our simulation at the same wheel
+      and speed (mean over seeds), which needs each point's wheel and speed: digitise each
+      point as its own dataset named `<wheel>@<speed km/h>` (e.g. `FL@64.96`). The text does
+      not print the r values, so until the figure is digitised this item has no reference data.
+  - id: F12b.tno.domfreq_hz.corr_exp
+    source: {ref: "Fig. 12; Section 4", quote: "comparing the RMS values and dominant frequencies of dynamic wheel loads with experimental ones for 7 DOF vehicle model as summarized in Fig. 12. The r in the figures indicates co-relation coefficient."}
+    kind: EXP
+    conditions: {study: tno_test, vehicle: tno_7dof, road: scr, bridge: rigid, speeds_kmh: [64.96, 75.68, 82.73], wheel: [FL, FR, RL, RR]}
+    quantity: corr.domfreq_hz.exp_vs_sim
+    x_quantity: domfreq_hz.exp
+    unit: "1"
+    x_unit: Hz
+    tags: [figure]
+    figure_data: {file: F12b.tno.domfreq_hz.csv, reducer: pearson_xy}
+    scoring:
+      rule: scalar
+      tolerance: {abs: 0.15, reason: "as F12a.tno.rms_kN.corr_exp"}
+    notes: "Fig. 12(b)'s r (dominant frequencies), formed as F12a.tno.rms_kN.corr_exp."
   # ------------------------------------------------------------------ Umeda test (8 DOF, UER, steel bridge)
   - id: F10.umeda.acc.exp
     source: {ref: "Fig. 10; Section 4", quote: "Fig. 10 shows typical time histories of analytical and experimental results of 8 DOF vehicle running on the steel bridge with UER profile ... Fig. 10 Typical time histories of 8 DOF vehicle acceleration at v=17.1 km/hr"}

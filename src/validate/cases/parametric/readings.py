@@ -1,0 +1,205 @@
+"""Readings of what the paper leaves ambiguous, scored side by side.
+
+A reading item (``validation/items/08_section5_readings.yaml``) has the id of the item that
+carries the adopted reading plus ``.reading_<name>``; both are scored by the parametric case
+(the alternative with weight 0, outside the total). This module pairs them from the
+scorecard's rows and says, per ambiguity, which reading the simulation supports: the one whose
+items score higher on average over the pairs where both are scored. ``readings.md`` on the
+parent run and ``docs/findings.md`` show the pairs.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from validate.text import markdown_table
+
+#: reading name -> (the ambiguity, the adopted reading, this reading)
+READINGS = {
+    "B": ("Table 3's 'mean of DIF' row", "reading A", "reading B"),
+    "tonne-force": ("The unit of Table 3's RMS values", "kN (as printed)", "tonne-force"),
+    "text-mass": ("The 8-DOF body mass", "Table 2's 18 500 kg", "the text's 17 500 kg"),
+}
+MARK = ".reading_"
+
+
+def _score(value) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return math.nan
+    return number
+
+
+def reading_pairs(card: pd.DataFrame) -> pd.DataFrame:
+    """One row per reading item and its adopted counterpart (``card``: the scorecard's rows,
+    ``Scorecard.to_dataframe()`` or ``scorecard.csv``)."""
+    by_id = {row["id"]: row for _, row in card.iterrows()}
+    rows = []
+    for item_id, alt in by_id.items():
+        if MARK not in item_id:
+            continue
+        base_id, name = item_id.split(MARK, 1)
+        base = by_id.get(base_id)
+        ambiguity, adopted, label = READINGS.get(name, (name, "adopted", name))
+        rows.append(
+            {
+                "ambiguity": ambiguity,
+                "reading": name,
+                "item": base_id,
+                "adopted": adopted,
+                "paper_adopted": None if base is None else base["reference"],
+                "ours_adopted": None if base is None else base["simulated"],
+                "status_adopted": None if base is None else base["status"],
+                "score_adopted": math.nan if base is None else _score(base["score"]),
+                "alternative": label,
+                "paper_alternative": alt["reference"],
+                "ours_alternative": alt["simulated"],
+                "status_alternative": alt["status"],
+                "score_alternative": _score(alt["score"]),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def verdicts(pairs: pd.DataFrame) -> pd.DataFrame:
+    """Per reading: mean score of each side over the pairs where both are scored, the number
+    of such pairs, and the reading the simulation supports (``undecided`` on a tie)."""
+    out = []
+    for name, group in pairs.groupby("reading", sort=False):
+        both = group[
+            (group["status_adopted"] == "scored") & (group["status_alternative"] == "scored")
+        ]
+        a = float(both["score_adopted"].mean()) if len(both) else math.nan
+        b = float(both["score_alternative"].mean()) if len(both) else math.nan
+        if not len(both) or abs(a - b) < 1e-9:
+            supported = "undecided"
+        else:
+            supported = group["adopted"].iloc[0] if a > b else group["alternative"].iloc[0]
+        out.append(
+            {
+                "reading": name,
+                "ambiguity": group["ambiguity"].iloc[0],
+                "adopted": group["adopted"].iloc[0],
+                "alternative": group["alternative"].iloc[0],
+                "pairs_scored": len(both),
+                "mean_score_adopted": a,
+                "mean_score_alternative": b,
+                "supported": supported,
+            }
+        )
+    return pd.DataFrame(out)
+
+
+def metrics(summary: pd.DataFrame) -> dict[str, float]:
+    """``reading.<name>.mean_score.adopted`` / ``.alternative`` for the parent run."""
+    out = {}
+    for _, row in summary.iterrows():
+        for side in ("adopted", "alternative"):
+            value = row[f"mean_score_{side}"]
+            if math.isfinite(value):
+                out[f"reading.{row['reading']}.mean_score.{side}"] = float(value)
+    return out
+
+
+def _fmt(value) -> str:
+    number = _score(value)
+    return "-" if not math.isfinite(number) else f"{number:.2f}"
+
+
+def reading_runs(table: pd.DataFrame) -> pd.DataFrame:
+    """Per reading (``adopted`` for the study's own runs): bridge runs, runs with a wheel
+    load at or below zero (``liftoff``: the linear contact is invalid there) and the mean
+    dynamic load coefficient of the rear wheels [-] (RMS / static)."""
+    bridge = table[table["surface"] == "bridge"] if "surface" in table else table
+    names = bridge["reading"].fillna("adopted") if "reading" in bridge else "adopted"
+    bridge = bridge.assign(reading=names)
+    rear = [c for c in bridge.columns if c.startswith("dlc.R")]
+    out = []
+    for name, group in bridge.groupby("reading", sort=False):
+        dlc = group[rear].to_numpy(float)
+        out.append(
+            {
+                "reading": name,
+                "bridge_runs": len(group),
+                "liftoff_runs": int(group["liftoff"].fillna(0).astype(bool).sum())
+                if "liftoff" in group
+                else 0,
+                "rear_dlc_mean": float(pd.Series(dlc.ravel()).mean()) if rear else math.nan,
+            }
+        )
+    return pd.DataFrame(out)
+
+
+def runs_sentence(runs: pd.DataFrame, name: str) -> str:
+    """One sentence on a reading's runs (lift-off, dynamic load coefficient), or ''."""
+    row = runs[runs["reading"] == name]
+    if row.empty:
+        return ""
+    r = row.iloc[0]
+    return (
+        f"Its {r['bridge_runs']} bridge runs: rear-wheel dynamic load coefficient"
+        f" {100 * r['rear_dlc_mean']:.1f} % on average, {r['liftoff_runs']} with a wheel"
+        " load reaching zero (where the linear tyre contact no longer holds)."
+    )
+
+
+def readings_markdown(
+    pairs: pd.DataFrame, summary: pd.DataFrame, runs: pd.DataFrame | None = None, level: int = 2
+) -> str:
+    """The pairs, one table per ambiguity, and the verdict under each (``runs``: the
+    :func:`reading_runs` of the sweep, for a sentence on each reading's runs)."""
+    head = "#" * level
+    lines = [
+        f"{head} Readings of the paper's ambiguities, scored side by side",
+        "",
+        "Each row: a catalogue item under the reading the catalogue adopts and the same item"
+        " under the other reading (id suffix `.reading_<name>`, weight 0: scored, shown, never"
+        " in the total). Statuses other than `scored` (e.g. `inconclusive`) do not enter the"
+        " comparison.",
+        "",
+    ]
+    for _, verdict in summary.iterrows():
+        group = pairs[pairs["reading"] == verdict["reading"]]
+        body = [
+            [
+                f"`{r['item']}`",
+                f"{r['paper_adopted'] or '-'}",
+                f"{r['ours_adopted'] or '-'}",
+                f"{_fmt(r['score_adopted'])} ({r['status_adopted'] or '-'})",
+                f"{r['paper_alternative']}",
+                f"{r['ours_alternative']}",
+                f"{_fmt(r['score_alternative'])} ({r['status_alternative']})",
+            ]
+            for _, r in group.iterrows()
+        ]
+        adopted, alternative = verdict["adopted"], verdict["alternative"]
+        if verdict["supported"] == "undecided":
+            says = "The scores do not decide between the two readings."
+        else:
+            says = f"The simulation supports {verdict['supported']}."
+        lines += [
+            f"{head}# {verdict['ambiguity']}: {adopted} or {alternative}",
+            "",
+            markdown_table(
+                [
+                    "item",
+                    f"paper ({adopted})",
+                    "ours",
+                    "score",
+                    f"paper ({alternative})",
+                    "ours",
+                    "score",
+                ],
+                body,
+            ),
+            "",
+            f"Mean score over the {verdict['pairs_scored']} pairs scored under both: "
+            f"{_fmt(verdict['mean_score_adopted'])} ({adopted}) against "
+            f"{_fmt(verdict['mean_score_alternative'])} ({alternative}). {says}"
+            + ("" if runs is None else " " + runs_sentence(runs, verdict["reading"])),
+            "",
+        ]
+    return "\n".join(lines)

@@ -1,0 +1,134 @@
+"""Readings of the paper's ambiguities as runs of the parametric case and as items scored side
+by side (issue 8, "Readings of what the paper leaves ambiguous"; must-show 4)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from validate.cases import parametric
+from validate.cases.extract import NotInSweep, from_digitised_pairs
+from validate.cases.parametric import readings
+from validate.cases.parametric.quantities import QuantityError
+from validate.cases.sweep import Simulation, SweepResults, plan_sweep
+from validate.errors import ConfigError
+from validate.reference import Curve, DigitisedFile
+from vbisim.signals import pearson
+
+
+def _cfg(runs, **case):
+    road = {"type": "iso8608", "name": "scr", "gd_n0_m3": 1e-8, "seed": 1}
+    return {
+        "speed_kmh": 50.0,
+        "road": road,
+        "bridge": {"model": "girder", "name": "pc_18m", "span_m": 18.8},
+        "vehicle": {"name": "tno_7dof"},
+        "scenario": {"run_m": 10.0},
+        "case": {"speeds_kmh": [30, 60], "seeds": [1, 2, 3], "rigid_twins": True, "runs": runs}
+        | case,
+    }
+
+
+def test_a_run_narrows_the_sweep_and_scales_its_config():
+    sims = plan_sweep(
+        _cfg(
+            [
+                {"name": "main"},
+                {
+                    "name": "tf",
+                    "labels": {"reading": "tonne-force"},
+                    "seeds": [1],
+                    "rigid_twins": False,
+                    "scale": {"road.gd_n0_m3": 96.17},
+                },
+            ]
+        )
+    )
+    main = [s for s in sims if s.key.startswith("main")]
+    tf = [s for s in sims if s.key.startswith("tf")]
+    assert len(main) == 2 * 3 * 2  # speeds x seeds x (bridge, rigid twin)
+    assert sorted(s.key for s in tf) == ["tf_v30_s1-B", "tf_v60_s1-B"]  # no twins, seed 1
+    assert all(s.labels["surface"] == "bridge" and s.labels["reading"] == "tonne-force" for s in tf)
+    assert all(math.isclose(s.cfg["road"]["gd_n0_m3"], 96.17e-8) for s in tf)
+    assert all(s.cfg["road"]["gd_n0_m3"] == 1e-8 for s in main)
+
+
+def test_a_scale_of_something_not_a_number_is_refused():
+    with pytest.raises(ConfigError, match=r"case.runs.x.scale.road.type"):
+        plan_sweep(_cfg([{"name": "x", "scale": {"road.type": 2.0}}]))
+
+
+def test_the_study_never_pools_the_runs_of_another_reading():
+    table = pd.DataFrame({"key": list("abcd"), "reading": [None, None, "tonne-force", "x"]})
+    assert list(parametric.reading_rows(table)["key"]) == ["a", "b"]
+    assert list(parametric.reading_rows(table, "tonne-force")["key"]) == ["c"]
+    with pytest.raises(QuantityError):
+        parametric.reading_rows(table, "text-mass")
+    plain = pd.DataFrame({"key": ["a"]})  # a sweep without readings: all of it is the study
+    assert list(parametric.reading_rows(plain)["key"]) == ["a"]
+
+
+def _card(rows):
+    cols = ("id", "status", "score", "reference", "simulated")
+    return pd.DataFrame([dict(zip(cols, r, strict=True)) for r in rows])
+
+
+def test_readings_pair_with_their_adopted_items_and_the_better_one_is_named():
+    card = _card(
+        [
+            ("T3.a.dif_mean", "scored", 0.2, "1.15", "1.05"),
+            ("T3.a.dif_mean.reading_B", "scored", 0.6, "1.136", "1.05"),
+            ("T3.b.dif_mean", "scored", 0.4, "1.1", "1.05"),
+            ("T3.b.dif_mean.reading_B", "inconclusive", 1.0, "1.12", "1.05"),
+            ("S3.w", "scored", 0.0, "190.8", "200.6"),
+            ("S3.w.reading_text-mass", "scored", 0.0, "190.8", "190.8"),
+        ]
+    )
+    pairs = readings.reading_pairs(card)
+    assert list(pairs["item"]) == ["T3.a.dif_mean", "T3.b.dif_mean", "S3.w"]
+    summary = readings.verdicts(pairs).set_index("reading")
+    assert summary.loc["B", "pairs_scored"] == 1  # the inconclusive pair does not decide
+    assert summary.loc["B", "supported"] == "reading B"
+    assert summary.loc["text-mass", "supported"] == "undecided"
+    metrics = readings.metrics(summary.reset_index())
+    assert metrics["reading.B.mean_score.alternative"] == 0.6
+    text = readings.readings_markdown(pairs, summary.reset_index())
+    assert "`T3.a.dif_mean`" in text and "reading B" in text
+
+
+class _Out:
+    def __init__(self, summary):
+        self.summary = summary
+
+
+def _sweep():
+    sims, outs = [], []
+    rng = np.random.default_rng(1)
+    for speed in (64.96, 82.73):
+        for seed in (1, 2):
+            sims.append(Simulation(f"v{speed}_s{seed}", {}, {"speed_kmh": speed, "seed": seed}))
+            outs.append(_Out({f"rms_kN.{w}": float(rng.uniform(1, 2)) for w in ("FL", "RR")}))
+    return SweepResults(sims, outs)
+
+
+def test_fig12_r_pairs_each_digitised_point_with_our_run_at_its_wheel_and_speed():
+    sweep = _sweep()
+    points = {"FL@64.96": 1.1, "RR@64.96": 1.9, "FL@82.73": 1.4, "RR@82.73": 1.2}
+    file = DigitisedFile(
+        path=None, datasets={k: Curve(np.array([x]), np.array([x])) for k, x in points.items()}
+    )
+    spec = {"file": "F12a.csv", "metric": "rms_kN"}
+    r = from_digitised_pairs(sweep, spec, {"F12a.csv": file})
+    ours = []
+    for label in points:
+        wheel, speed = label.split("@")
+        runs = sweep.select(speed_kmh=float(speed))
+        ours.append(np.mean([o.summary[f"rms_kN.{wheel}"] for _, o in runs]))
+    assert r == pytest.approx(pearson(np.array(list(points.values())), np.array(ours)))
+    assert from_digitised_pairs(sweep, spec, {}) is None  # not digitised: no reference data
+    bad = DigitisedFile(path=None, datasets={"FL": Curve(np.array([1.0]), np.array([1.0]))})
+    with pytest.raises(NotInSweep, match="<wheel>@<speed"):
+        from_digitised_pairs(sweep, spec, {"F12a.csv": bad})
