@@ -30,6 +30,8 @@ FILES = (
     "table4.csv",
     "table4_mass_readings.csv",
     "section5_1.csv",
+    "readings.csv",
+    "reading_runs.csv",
 )
 EXPERIMENT = "parametric"
 
@@ -129,7 +131,7 @@ def _fmt(x, digits: int = 3) -> str:
     return "-" if pd.isna(value) else f"{value:.{digits}g}"
 
 
-def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame) -> list[str]:
+def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) -> list[str]:
     rows = []
     for _, r in t3.iterrows():
         verdict = (
@@ -181,7 +183,7 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame) -> list[str]:
         " rest of the paper does not decide between them either (both satisfy every stated"
         " inequality).",
         "",
-        *_unit_reading_lines(t3),
+        *_unit_reading_lines(t3, card),
         *_mass_reading_lines(masses),
     ]
 
@@ -190,13 +192,14 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame) -> list[str]:
 TONNE_FORCE_KN = 9.80665
 
 
-def _unit_reading_lines(t3: pd.DataFrame) -> list[str]:
+def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
     """Table 3's RMS in kN (as printed) or in tonne-force: what each reading implies.
 
-    The model is linear in the roughness amplitude (linear vehicle, bridge and contact; no
-    lift-off in the kN runs), so a road level calibrated to RMS values 9.807 times larger is
-    9.807^2 times the kN level, every RMS and dynamic load coefficient scales by 9.807 exactly,
-    and a DIF's dynamic increment by about 9.807 (a ratio of maxima, so not exactly)."""
+    The model is linear in the roughness amplitude (linear vehicle, bridge and contact), so a
+    road level calibrated to RMS values 9.807 times larger is 9.807^2 times the kN level and
+    every RMS and dynamic load coefficient scales by 9.807 exactly; the DIFs under it are the
+    case's own runs under that reading (``T3.<road>.dif_mean.reading_tonne-force``)."""
+    simulated = dict(zip(card["id"], card["simulated"], strict=True))
     from validate.presets import load_preset
     from vbisim.road.roughness import iso8608_class
     from vbisim.vehicle import build_vehicle
@@ -217,7 +220,11 @@ def _unit_reading_lines(t3: pd.DataFrame) -> list[str]:
         for road, key in (("SCR", "scr"), ("UER", "uer")):
             gd = float(load_preset("road", key)["gd_n0_m3"]) * factor**2
             rms = cell(road, "rear axle: mean RMS [kN]") * factor
-            dif = 1.0 + (cell(road, "mean DIF") - 1.0) * factor
+            dif = (
+                f"{cell(road, 'mean DIF'):.3f}"
+                if factor == 1.0
+                else str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-"))
+            )
             paper_dif = float(
                 t3[(t3["column"] == road) & (t3["quantity"] == "mean DIF")]["paper"].iloc[0]
             )
@@ -229,7 +236,7 @@ def _unit_reading_lines(t3: pd.DataFrame) -> list[str]:
                     iso8608_class(gd)
                     + (" (as read)" if iso8608_class(gd) == expected[road] else ""),
                     f"{100 * rms / rear_static_kN:.1f} %",
-                    f"{dif:.3f}" + (" (about)" if factor != 1.0 else ""),
+                    dif,
                     f"{paper_dif:g}",
                 ]
             )
@@ -254,13 +261,12 @@ def _unit_reading_lines(t3: pd.DataFrame) -> list[str]:
         ),
         "",
         "Section 3 calls the profiles 'very smooth or smooth' with UER the worse: read as class"
-        " A and B, only the tonne-force reading agrees. Table 3's mean DIFs lie between the two"
-        " readings (kN: too small, tonne-force: too large), and the tonne-force reading's"
-        " dynamic load coefficients are high for a smooth road. The evidence is split; the"
-        " kN reading is kept (it is what the paper prints), and the parametric case has not"
-        " been run under the other: its figures above follow from the model's linearity, which"
-        " a rear DLC near 30 % strains (some wheels would come close to lift-off, where the"
-        " linear contact no longer holds).",
+        " A and B, only the tonne-force reading agrees. The tonne-force DIFs are the case's"
+        " own bridge runs on the rougher roads (one seed); the tonne-force reading's dynamic"
+        " load coefficients are high for a smooth road, and some of its runs reach a zero"
+        " wheel load, where the linear contact no longer holds (readings section below). The"
+        " kN reading stays the adopted one (it is what the paper prints); the scores of both,"
+        " item by item, are in the readings section.",
         "",
     ]
 
@@ -364,6 +370,15 @@ def _claims_section(card: pd.DataFrame) -> list[str]:
     ]
 
 
+def _readings_section(folder: Path) -> list[str]:
+    """The readings of the paper's ambiguities, each item beside its alternative."""
+    from validate.cases.parametric import readings
+
+    pairs = pd.read_csv(folder / "readings.csv", keep_default_na=False, na_values=[""])
+    runs = pd.read_csv(folder / "reading_runs.csv")
+    return [readings.readings_markdown(pairs, readings.verdicts(pairs), runs), ""]
+
+
 def render(folder: Path, source: dict) -> str:
     """``docs/findings.md`` from the files in ``folder`` (see :data:`FILES`)."""
     folder = Path(folder)
@@ -372,7 +387,8 @@ def render(folder: Path, source: dict) -> str:
     t4 = pd.read_csv(folder / "table4.csv")
     s51 = pd.read_csv(folder / "section5_1.csv")
     masses = pd.read_csv(folder / "table4_mass_readings.csv")
-    counted = card[card["status"].isin(["scored", "invalid"])]
+    counted = card[card["status"].isin(["scored", "invalid"]) & (card["weight"] > 0)]
+    alternatives = int(card["id"].str.contains(".reading_", regex=False).sum())
     total = float((counted["score"] * counted["weight"]).sum() / counted["weight"].sum())
     counts = card["status"].value_counts().to_dict()
     where = source.get("run_id") or source.get("run_dir") or "?"
@@ -386,12 +402,15 @@ def render(folder: Path, source: dict) -> str:
         f"Total score {total:.3f} over {len(counted)} counted items; statuses: "
         + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
         + ". `inconclusive` items (seed spread wider than their tolerance) and `calibration`"
-        " items are shown but not counted; figure items wait for digitised curves.",
+        " items are shown but not counted; figure items wait for digitised curves;"
+        f" {alternatives} items are alternative readings (weight 0, set beside the adopted"
+        " reading's items below).",
         "",
-        *_table3_section(t3, masses),
+        *_table3_section(t3, masses, card),
         *_table4_section(t4),
         *_s51_section(s51, card),
         *_claims_section(card),
+        *_readings_section(folder),
     ]
     return "\n".join(lines)
 

@@ -83,16 +83,17 @@ def test_readings_pair_with_their_adopted_items_and_the_better_one_is_named():
             ("T3.a.dif_mean.reading_B", "scored", 0.6, "1.136", "1.05"),
             ("T3.b.dif_mean", "scored", 0.4, "1.1", "1.05"),
             ("T3.b.dif_mean.reading_B", "inconclusive", 1.0, "1.12", "1.05"),
-            ("S3.w", "scored", 0.0, "190.8", "200.6"),
-            ("S3.w.reading_text-mass", "scored", 0.0, "190.8", "190.8"),
+            ("S3.8dof.gross_weight_kN", "scored", 0.0, "190.8", "200.6"),
+            ("S3.8dof.gross_weight_kN.reading_text-mass", "scored", 1.0, "190.8", "190.8"),
         ]
     )
     pairs = readings.reading_pairs(card)
-    assert list(pairs["item"]) == ["T3.a.dif_mean", "T3.b.dif_mean", "S3.w"]
+    assert list(pairs["item"]) == ["T3.a.dif_mean", "T3.b.dif_mean", "S3.8dof.gross_weight_kN"]
     summary = readings.verdicts(pairs).set_index("reading")
     assert summary.loc["B", "pairs_scored"] == 1  # the inconclusive pair does not decide
     assert summary.loc["B", "supported"] == "reading B"
-    assert summary.loc["text-mass", "supported"] == "undecided"
+    assert summary.loc["text-mass", "supported"] == "undecided"  # decided by construction only
+    assert summary.loc["text-mass", "pairs_scored"] == 0
     metrics = readings.metrics(summary.reset_index())
     assert metrics["reading.B.mean_score.alternative"] == 0.6
     text = readings.readings_markdown(pairs, summary.reset_index())
@@ -132,3 +133,8 @@ def test_fig12_r_pairs_each_digitised_point_with_our_run_at_its_wheel_and_speed(
     bad = DigitisedFile(path=None, datasets={"FL": Curve(np.array([1.0]), np.array([1.0]))})
     with pytest.raises(NotInSweep, match="<wheel>@<speed"):
         from_digitised_pairs(sweep, spec, {"F12a.csv": bad})
+
+
+def test_an_unknown_key_of_a_run_is_refused():
+    with pytest.raises(ConfigError, match=r"case.runs.x.*seed"):
+        plan_sweep(_cfg([{"name": "x", "seed": [1]}]))

@@ -55,6 +55,20 @@ def _set(cfg: dict, dotted: str, value) -> None:
     node[parts[-1]] = value
 
 
+#: Keys of one ``case.runs`` entry.
+RUN_KEYS = {
+    "name",
+    "group",
+    "presets",
+    "set",
+    "labels",
+    "speeds_kmh",
+    "seeds",
+    "rigid_twins",
+    "scale",
+}
+
+
 def plan_sweep(cfg: Mapping) -> list[Simulation]:
     """Speeds x seeds x runs of ``case``.
 
@@ -82,6 +96,11 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     groups = case.get("run_groups") or {}
     variants = []
     for run in case.get("runs") or [{"name": "", "set": {}}]:
+        unknown = sorted(set(run) - RUN_KEYS)
+        if unknown:
+            raise ConfigError(
+                f"case.runs.{run.get('name')}", unknown[0], f"keys {sorted(RUN_KEYS)}"
+            )
         group = run.get("group")
         if group is not None and group not in groups:
             raise ConfigError(

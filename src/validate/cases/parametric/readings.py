@@ -23,6 +23,9 @@ READINGS = {
     "text-mass": ("The 8-DOF body mass", "Table 2's 18 500 kg", "the text's 17 500 kg"),
 }
 MARK = ".reading_"
+#: Pairs a reading decides by construction (the text-mass preset is the mass that gives the
+#: text's weight): shown, but left out of the comparison of the readings.
+BY_CONSTRUCTION = {"S3.8dof.gross_weight_kN.reading_text-mass"}
 
 
 def _score(value) -> float:
@@ -59,18 +62,22 @@ def reading_pairs(card: pd.DataFrame) -> pd.DataFrame:
                 "ours_alternative": alt["simulated"],
                 "status_alternative": alt["status"],
                 "score_alternative": _score(alt["score"]),
+                "by_construction": item_id in BY_CONSTRUCTION,
             }
         )
     return pd.DataFrame(rows)
 
 
 def verdicts(pairs: pd.DataFrame) -> pd.DataFrame:
-    """Per reading: mean score of each side over the pairs where both are scored, the number
-    of such pairs, and the reading the simulation supports (``undecided`` on a tie)."""
+    """Per reading: mean score of each side over the pairs where both are scored (and that
+    the reading does not decide by construction), the number of such pairs, and the reading
+    the simulation supports (``undecided`` on a tie)."""
     out = []
     for name, group in pairs.groupby("reading", sort=False):
         both = group[
-            (group["status_adopted"] == "scored") & (group["status_alternative"] == "scored")
+            (group["status_adopted"] == "scored")
+            & (group["status_alternative"] == "scored")
+            & ~group["by_construction"].astype(bool)
         ]
         a = float(both["score_adopted"].mean()) if len(both) else math.nan
         b = float(both["score_alternative"].mean()) if len(both) else math.nan
@@ -157,15 +164,15 @@ def readings_markdown(
         "",
         "Each row: a catalogue item under the reading the catalogue adopts and the same item"
         " under the other reading (id suffix `.reading_<name>`, weight 0: scored, shown, never"
-        " in the total). Statuses other than `scored` (e.g. `inconclusive`) do not enter the"
-        " comparison.",
+        " in the total). Statuses other than `scored` (e.g. `inconclusive`) and pairs a reading"
+        " decides by construction (marked *) do not enter the comparison.",
         "",
     ]
     for _, verdict in summary.iterrows():
         group = pairs[pairs["reading"] == verdict["reading"]]
         body = [
             [
-                f"`{r['item']}`",
+                f"`{r['item']}`" + (" *" if r["by_construction"] else ""),
                 f"{r['paper_adopted'] or '-'}",
                 f"{r['ours_adopted'] or '-'}",
                 f"{_fmt(r['score_adopted'])} ({r['status_adopted'] or '-'})",
@@ -196,7 +203,7 @@ def readings_markdown(
                 body,
             ),
             "",
-            f"Mean score over the {verdict['pairs_scored']} pairs scored under both: "
+            f"Mean score over the {verdict['pairs_scored']} pairs compared: "
             f"{_fmt(verdict['mean_score_adopted'])} ({adopted}) against "
             f"{_fmt(verdict['mean_score_alternative'])} ({alternative}). {says}"
             + ("" if runs is None else " " + runs_sentence(runs, verdict["reading"])),

@@ -338,8 +338,9 @@ def mass_reading_markdown(frame: pd.DataFrame) -> str:
             "",
             markdown_table(["reading", "preset", "weight [kN]", "body modes", "all modes"], rows),
             "",
-            f"Table 4 agrees better with the {best!r} reading. Table 3's 8-DOF cells under"
-            " the text's mass are not run by this case (they need 200 more simulations).",
+            f"Table 4's eigen-analysis agrees better with the {best!r} reading. The case also"
+            " runs the 8-DOF truck's bridge cells under the text's mass and scores Table 3's"
+            " and Table 4's 8-DOF items under both masses (readings.md).",
             "",
         ]
     )
