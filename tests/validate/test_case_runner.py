@@ -289,3 +289,34 @@ def test_a_case_through_dask_gives_the_default_scorecard(tmp_path):
         a = (tmp_path / "local" / name).read_text().splitlines()[3:]
         b = (tmp_path / "dask" / name).read_text().splitlines()[3:]
         assert a == b, name
+
+
+def test_a_reused_simulation_is_checked_but_not_built_again(tmp_path):
+    """build_all checks every cell's ranges but builds only the cells still to run; a reused
+    cell's models are built on first use, and its child-run tags come from its record."""
+    from validate.errors import ConfigError
+
+    cfg = composed(*SMALL)
+    sims = plan_sweep(cfg)
+    case = {"n_jobs": 1, "cache_dir": str(tmp_path / "cache")}
+    first = run_sweep(sims[:2], tmp_path / "a", case=case)  # models built in the worker
+    plan = runner.plan_case(sims, case)
+    done = [r is not None for r in plan.records]
+    assert done[:2] == [True, True] and not any(done[2:])
+    again = plan_sweep(cfg)
+    build_all(again, done=done)
+    assert [s._models is None for s in again] == done
+    second = run_sweep(again, tmp_path / "b", case=case, plan=plan)
+    assert [o.tags for o in second.outputs[:2]] == [o.tags for o in first.outputs]
+    assert "dt_s" in second.outputs[0].tags  # the time-step advice's tags, kept in record.json
+    assert second.outputs[0].models.vehicle is not None  # built on first use
+    bad = plan_sweep(cfg)
+    bad[0].cfg["scenario"]["approach_m"] = -1.0  # a reused cell with bad input still stops
+    with pytest.raises(ConfigError, match="scenario.approach_m"):
+        build_all(bad, done=[True] * len(bad))
+
+
+def test_the_case_key_follows_the_config_and_not_the_tracking_store():
+    cfg = composed(*SMALL)
+    assert runner.case_key(cfg) == runner.case_key({**cfg, "tracking": {"uri": "elsewhere"}})
+    assert runner.case_key(cfg) != runner.case_key({**cfg, "speed_kmh": 61.0})

@@ -210,7 +210,7 @@ class _Canvas:
             va="top",
         )
         path = self.plot_dir / name
-        fig.savefig(path, dpi=DPI)
+        fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": 1})  # zlib's fastest level
         fig.clear()  # release the artists; the figure belongs to no pyplot manager
         self.written.append(path)
         return path

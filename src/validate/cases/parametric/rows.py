@@ -70,13 +70,21 @@ class Channels:
             for c, n in zip(cols, names, strict=True)
             if _is_wheel(n) and (self.wheels is None or n in self.wheels)
         ]
-        return [c for c in keep if rows[c].notna().any()]
+        return _with_values(rows, keep)
 
     def girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
         cols = [
             c for c in rows.columns if c.startswith(prefix + ".") and _is_girder(c.split(".", 1)[1])
         ]
-        return [c for c in cols if rows[c].notna().any()]
+        return _with_values(rows, cols)
+
+
+def _with_values(rows: pd.DataFrame, cols: list[str]) -> list[str]:
+    """The columns of ``cols`` with at least one value in ``rows`` (one array operation)."""
+    if not cols:
+        return []
+    present = ~np.isnan(rows[cols].to_numpy(dtype=float)).all(axis=0)
+    return [c for c, ok in zip(cols, present, strict=True) if ok]
 
 
 def _is_wheel(name: str) -> bool:
