@@ -389,6 +389,7 @@ def render(folder: Path, source: dict) -> str:
     masses = pd.read_csv(folder / "table4_mass_readings.csv")
     counted = card[card["status"].isin(["scored", "invalid"]) & (card["weight"] > 0)]
     alternatives = int(card["id"].str.contains(".reading_", regex=False).sum())
+    unweighted = int((card["status"].isin(["scored", "invalid"]) & (card["weight"] == 0)).sum())
     total = float((counted["score"] * counted["weight"]).sum() / counted["weight"].sum())
     counts = card["status"].value_counts().to_dict()
     where = source.get("run_id") or source.get("run_dir") or "?"
@@ -403,8 +404,9 @@ def render(folder: Path, source: dict) -> str:
         + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
         + ". `inconclusive` items (seed spread wider than their tolerance) and `calibration`"
         " items are shown but not counted; figure items wait for digitised curves;"
-        f" {alternatives} items are alternative readings (weight 0, set beside the adopted"
-        " reading's items below).",
+        f" {unweighted} scored items have weight 0: {alternatives} alternative readings and"
+        f" {unweighted - alternatives} adopted-reading items this case shows beside them (the"
+        " readings section below).",
         "",
         *_table3_section(t3, masses, card),
         *_table4_section(t4),

@@ -50,6 +50,8 @@ FINISH_TIMEOUT_S = 600.0
 RESUME_TAG = "case_key"
 #: Parent statuses a later invocation with the same key reopens (an interrupted run).
 RESUMABLE = ("KILLED", "FAILED")
+#: Tag :meth:`validate.tracking.Tracker.close_abandoned_runs` gives a run it ends KILLED.
+KILLED_BY_TAG = "killed_by"
 
 
 class TrackingError(RuntimeError):
@@ -130,6 +132,8 @@ class _Session:
         run_id = parents[0].info.run_id
         client.update_run(run_id, status="RUNNING")
         self.tracker.set_tags(run_id, {**tags, **self.tracking.process_tags()})
+        if KILLED_BY_TAG in parents[0].data.tags:  # it is running again
+            client.delete_tag(run_id, KILLED_BY_TAG)
         for child in self.tracker.children(run_id):
             if child.info.lifecycle_stage == "active":
                 self.children.setdefault(child.info.run_name, child)
@@ -157,6 +161,8 @@ class _Session:
             k: v for k, v in (metrics or {}).items() if mlflow_key(k) not in have_metrics
         }
         self.tracker.set_tags(run_id, tags or {})
+        if KILLED_BY_TAG in held.data.tags:
+            self.tracker.client.delete_tag(run_id, KILLED_BY_TAG)
         self.tracker.log_params(run_id, new_params)
         self.tracker.log_metrics(run_id, new_metrics)
         self.tracker.log_artifacts(run_id, artifacts, base_dir=base_dir)

@@ -118,6 +118,7 @@ def test_an_interrupted_parent_is_reopened_and_keeps_its_children(tmp_path, uri,
     session = first._inline
     half = session.tracker._create_child(session.parent_id, "sim1", {})  # killed mid-child
     session.tracker.log_params(half, {"a": 1})
+    session.tracker.set_tags(half, {"killed_by": "abandoned"})  # as close_abandoned_runs does
     parent_id = first.finish("KILLED")
 
     again = BackgroundTracker(uri, background=background)
@@ -134,6 +135,7 @@ def test_an_interrupted_parent_is_reopened_and_keeps_its_children(tmp_path, uri,
     children = [r for r in runs if r.data.tags.get("mlflow.parentRunId") == parent_id]
     assert sorted(c.info.run_name for c in children) == ["sim0", "sim1", "sim2"]
     assert {c.info.status for c in children} == {"FINISHED"}
+    assert not any("killed_by" in c.data.tags for c in children)
     assert sorted(c.data.metrics["x"] for c in children) == [0.0, 1.0, 2.0]
     client = tracking.Tracker(tracking.resolve_store(uri)).client
     sim0 = next(c for c in children if c.info.run_name == "sim0")

@@ -23,6 +23,8 @@ READINGS = {
     "text-mass": ("The 8-DOF body mass", "Table 2's 18 500 kg", "the text's 17 500 kg"),
 }
 MARK = ".reading_"
+#: Mean scores closer than this do not decide between two readings.
+TIE = 0.05
 #: Pairs a reading decides by construction (the text-mass preset is the mass that gives the
 #: text's weight): shown, but left out of the comparison of the readings.
 BY_CONSTRUCTION = {"S3.8dof.gross_weight_kN.reading_text-mass"}
@@ -71,7 +73,7 @@ def reading_pairs(card: pd.DataFrame) -> pd.DataFrame:
 def verdicts(pairs: pd.DataFrame) -> pd.DataFrame:
     """Per reading: mean score of each side over the pairs where both are scored (and that
     the reading does not decide by construction), the number of such pairs, and the reading
-    the simulation supports (``undecided`` on a tie)."""
+    the simulation supports (``undecided`` when the means are closer than :data:`TIE`)."""
     out = []
     for name, group in pairs.groupby("reading", sort=False):
         both = group[
@@ -81,7 +83,7 @@ def verdicts(pairs: pd.DataFrame) -> pd.DataFrame:
         ]
         a = float(both["score_adopted"].mean()) if len(both) else math.nan
         b = float(both["score_alternative"].mean()) if len(both) else math.nan
-        if not len(both) or abs(a - b) < 1e-9:
+        if not len(both) or abs(a - b) < TIE:
             supported = "undecided"
         else:
             supported = group["adopted"].iloc[0] if a > b else group["alternative"].iloc[0]
@@ -183,8 +185,14 @@ def readings_markdown(
             for _, r in group.iterrows()
         ]
         adopted, alternative = verdict["adopted"], verdict["alternative"]
+        best = max(verdict["mean_score_adopted"], verdict["mean_score_alternative"])
         if verdict["supported"] == "undecided":
-            says = "The scores do not decide between the two readings."
+            says = f"The scores do not decide between the two readings (closer than {TIE})."
+        elif best < 0.5:
+            says = (
+                f"The simulation leans to {verdict['supported']}, weakly: neither reading's"
+                " items agree well."
+            )
         else:
             says = f"The simulation supports {verdict['supported']}."
         lines += [
