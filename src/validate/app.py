@@ -82,7 +82,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
         run_id = tracking_glue.log_single(
             cfg,
             out,
-            draw_plots=(lambda: draw_run_plots(out)) if plots_wanted else None,
+            draw_plots=(lambda: draw_run_plots(out, cfg.get("road"))) if plots_wanted else None,
             background=background,
         )
     if run_id and tracking_glue.tracking.multirun_parent_id() is None:

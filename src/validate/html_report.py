@@ -276,7 +276,7 @@ def render(
         f"<h1>{esc(card.title)}</h1>",
         f"<p>{esc(str(case.get('description') or ''))}</p>",
         f'<p><span class="verdict-box {verdict}">gates: {verdict.upper()}</span> '
-        f'&nbsp; total score <b id="score-total">{total}</b> over {len(card.counted)} '
+        f'&nbsp; total score <b id="score-total">{total}</b> over {len(card.in_total)} '
         f"counted items ({esc(counts)})"
         + (f"; failed: <code>{esc(failed)}</code>" if failed else "")
         + "</p>",

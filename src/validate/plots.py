@@ -17,6 +17,7 @@ import numpy as np  # noqa: E402
 
 from vbisim import signals  # noqa: E402
 from vbisim.result import SimulationResult  # noqa: E402
+from vbisim.units import kmh_to_ms  # noqa: E402
 
 MAX_POINTS = 4000
 """Most points drawn per line: a panel is about 600 pixels wide at the saved resolution."""
@@ -104,7 +105,7 @@ def road_band_limit_hz(road: Mapping | None, speed_kmh: float) -> float | None:
     sine; None when the config does not say (a measured file, a shape)."""
     if not road:
         return None
-    speed = float(speed_kmh) / 3.6
+    speed = kmh_to_ms(float(speed_kmh))
     if road.get("n_max") is not None and road.get("type", "iso8608") == "iso8608":
         return speed * float(road["n_max"])
     if road.get("type") == "sine" and road.get("wavelength_m"):

@@ -98,7 +98,7 @@ def simulate_config(
         artifacts.append(write_psds(result, run_dir / "psd.npz", spectra=spectra))
     out = RunOutput(run_dir, result, summary, models, artifacts, 0.0)
     if make_plots:
-        draw_run_plots(out)
+        draw_run_plots(out, cfg.get("road"))
     out.seconds = time.perf_counter() - t0
     return out
 
@@ -123,10 +123,11 @@ def _quiet(text: str):
     yield
 
 
-def draw_run_plots(out: RunOutput) -> list[Path]:
+def draw_run_plots(out: RunOutput, road: Mapping | None = None) -> list[Path]:
     """The per-run plots (wheel loads; their PSDs when the loads vary) in ``<run dir>/plots``.
 
-    The files are appended to ``out.artifacts`` and returned.
+    ``road`` (the run's ``road`` config) marks the road's band limit on the PSD plot. The
+    files are appended to ``out.artifacts`` and returned.
     """
     from validate import plots
 
@@ -141,7 +142,12 @@ def draw_run_plots(out: RunOutput) -> list[Path]:
     if any(result.dynamic_load_N(w).std() > 0 for w in result.wheel_ids):
         drawn.append(
             plots.save(
-                plots.wheel_load_psds([result], [label], title),
+                plots.wheel_load_psds(
+                    [result],
+                    [label],
+                    title,
+                    band_limits_hz=[plots.road_band_limit_hz(road, ms_to_kmh(result.speed_m_s))],
+                ),
                 out.run_dir / "plots" / "wheel_load_psd.png",
             )
         )

@@ -8,20 +8,10 @@ from pathlib import Path
 
 import yaml
 
-from validate.reference import load_catalogue
+from validate.reference import table4
 from vbisim.vehicle import build_vehicle, vehicle_modes
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def table4() -> dict[str, dict[str, float]]:
-    """Table 4 of the paper ("typical dominant frequencies of vehicle motion" [Hz]) as the
-    reference catalogue holds it (items ``T4.*``): truck -> mode -> frequency."""
-    table: dict[str, dict[str, float]] = {}
-    for item in load_catalogue().select(ids=["T4.*"], quantity="vehicle_freq_hz.*"):
-        mode = item.quantity.removeprefix("vehicle_freq_hz.")
-        table.setdefault(item.conditions["vehicle"], {})[mode] = item.value
-    return table
 
 
 def modal_table() -> str:

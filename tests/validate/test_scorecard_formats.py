@@ -168,3 +168,39 @@ def test_html_table_colours_by_verdict(items):
     score = card["V.daf"].score
     assert rows["V.daf"] == ("pass" if score >= 0.9 else "partial" if score > 0 else "fail")
     assert html.count('href="#fig-x"') == 1
+
+
+def test_total_counts_only_weighted_items(tmp_path):
+    """An item of weight 0 (another reading of an ambiguous statement) is scored and shown,
+    but neither the total nor the "over N items" of the summary counts it."""
+    path = tmp_path / "weights.yaml"
+    path.write_text(
+        textwrap.dedent(
+            """\
+            part: weights
+            defaults: {role: validation, conditions: {study: model}}
+            items:
+              - id: A.adopted
+                source: {ref: Section 5, quote: "1.0"}
+                kind: MODEL
+                quantity: a
+                value: 1.0
+                unit: "-"
+                scoring: {rule: scalar, tolerance: {abs: 0.1, reason: test}}
+              - id: A.adopted.reading_B
+                source: {ref: Section 5, quote: "1.0"}
+                kind: MODEL
+                quantity: a
+                value: 2.0
+                unit: "-"
+                weight: 0
+                scoring: {rule: scalar, tolerance: {abs: 0.1, reason: test}}
+            """
+        )
+    )
+    card = Scorecard.build(
+        load_catalogue_file(path), {"A.adopted": 1.0, "A.adopted.reading_B": 1.0}
+    )
+    assert len(card.counted) == 2 and len(card.in_total) == 1
+    assert card.total == pytest.approx(1.0)
+    assert "over 1 items" in card.to_text()

@@ -58,7 +58,7 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
         if tracker is not None:
             status = "KILLED" if isinstance(exc, KeyboardInterrupt) else "FAILED"
             try:
-                tracker.finish(status)
+                tracker.finish(status, tags=tracking_glue.failure_tags(exc, "case"))
             except Exception as tracking_exc:  # noqa: BLE001 - the original error matters more
                 print(f"warning: {tracking_exc}", file=sys.stderr)
         raise
@@ -127,7 +127,7 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
             "FINISHED",
             metrics=metrics,
             artifacts=files,
-            tags=tracking_glue.case_tags(cfg, gate=gates.passed),
+            tags=tracking_glue.case_tags(cfg, gate=gates.passed, scores=card.metrics()),
             base_dir=out_dir,
         )
     print(f"results in {out_dir}", file=sys.stderr)

@@ -14,8 +14,12 @@ AGGREGATED = ("rms_kN.", "dif.", "domfreq_hz.", "dlc.")
 
 
 def aggregate_metrics(sweep: SweepResults) -> dict[str, float]:
-    """Mean over the case's runs of each per-run metric (``mean.rms_kN.FL`` ...)."""
+    """Mean over the case's runs of each per-run metric (``mean.rms_kN.FL`` ...); runs made
+    under another reading of the paper (label ``reading``, see
+    :func:`validate.cases.sweep.plan_sweep`) are left out, as the study's own items do."""
     table = sweep.table
+    if "reading" in table:
+        table = table[table["reading"].isna()]
     out = {}
     for col in table.columns:
         if col.startswith(AGGREGATED):

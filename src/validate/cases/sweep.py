@@ -22,6 +22,7 @@ from validate.errors import ConfigError
 from validate.presets import load_preset, options
 from validate.run import RunOutput
 from validate.schema import check_ranges
+from vbisim.units import kmh_to_ms
 
 
 @dataclass
@@ -153,7 +154,9 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                     c["road"]["seed"] = int(seed)
                 speed = c["speed_kmh"]
                 if case.get("approach_s") is not None:
-                    c["scenario"]["approach_m"] = float(speed) / 3.6 * float(case["approach_s"])
+                    c["scenario"]["approach_m"] = kmh_to_ms(float(speed)) * float(
+                        case["approach_s"]
+                    )
                 name = variant.get("name") or ""
                 key = "_".join(
                     x

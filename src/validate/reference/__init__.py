@@ -52,6 +52,7 @@ from validate.reference.loading import (
     digitised_dir,
     load_catalogue,
     load_catalogue_file,
+    table4,
 )
 from validate.reference.readme import (
     README_BEGIN,
@@ -63,6 +64,7 @@ from validate.reference.readme import (
 from vbisim.units import convert
 
 __all__ = [
+    "table4",
     "CURVE_RULES",
     "KINDS",
     "README_BEGIN",

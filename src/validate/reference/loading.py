@@ -261,3 +261,15 @@ def load_catalogue(directory: str | Path | None = None) -> Catalogue:
     for path in files:
         items.extend(load_catalogue_file(path))
     return Catalogue(items)
+
+
+def table4(catalogue: Catalogue | None = None) -> dict[str, dict[str, float]]:
+    """Table 4 of the paper ("typical dominant frequencies of vehicle motion" [Hz]) as the
+    catalogue holds it (items ``T4.*``): vehicle preset -> motion -> frequency. A motion the
+    paper leaves blank (the 7-DOF truck's rear wind-up) is absent."""
+    catalogue = catalogue or load_catalogue()
+    table: dict[str, dict[str, float]] = {}
+    for item in catalogue.select(ids=["T4.*"], quantity="vehicle_freq_hz.*"):
+        motion = item.quantity.removeprefix("vehicle_freq_hz.")
+        table.setdefault(item.conditions["vehicle"], {})[motion] = item.value
+    return table

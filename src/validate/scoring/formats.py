@@ -77,7 +77,7 @@ def _score(r: ItemResult) -> str:
 def summary_lines(card: Scorecard, gate_report: GateReport | None) -> list[str]:
     counts = ", ".join(f"{k} {v}" for k, v in sorted(card.status_counts().items()))
     total = "n/a" if math.isnan(card.total) else f"{card.total:.3f}"
-    lines = [f"total score {total} over {len(card.counted)} items ({counts})"]
+    lines = [f"total score {total} over {len(card.in_total)} items ({counts})"]
     if gate_report is not None:
         lines.append(f"gates: {'PASS' if gate_report.passed else 'FAIL'}")
         lines += [

@@ -66,6 +66,12 @@ class Scorecard:
         return tuple(r for r in self.results if r.counted)
 
     @property
+    def in_total(self) -> tuple[ItemResult, ...]:
+        """The counted items with a weight: those the total is the mean of (an item of weight
+        0, such as another reading of an ambiguous statement, is scored and shown only)."""
+        return tuple(r for r in self.counted if r.weight > 0)
+
+    @property
     def total(self) -> float:
         """Weighted mean score over the scored (and invalid, as 0) items; NaN if none."""
         weight = sum(r.weight for r in self.counted)

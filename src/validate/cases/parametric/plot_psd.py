@@ -98,20 +98,23 @@ def _psd_panel(ax, curve, colour, ylabel, what: str, marks: Sequence[tuple[str, 
 
 
 @lru_cache(maxsize=16)
-def _road_n_max(road: str) -> float:
-    """``n_max`` [cycle/m] of a road preset (NaN when it has none or is not a preset)."""
+def _road_preset(road: str) -> dict | None:
+    """The road preset ``road`` (None when it is not a preset)."""
     from validate.presets import load_preset
 
     try:
-        value = load_preset("road", road).get("n_max")
+        return dict(load_preset("road", road))
     except (FileNotFoundError, KeyError, ValueError):
-        return float("nan")
-    return float("nan") if value is None else float(value)
+        return None
 
 
 def road_band_limit_hz(road: str, speed_kmh: float) -> float:
-    """The road's highest frequency at ``speed_kmh``: speed x n_max [Hz] (NaN if unknown)."""
-    return float(speed_kmh) / 3.6 * _road_n_max(road)
+    """The road preset's highest frequency at ``speed_kmh`` [Hz] (NaN if unknown); see
+    :func:`validate.plots.road_band_limit_hz`."""
+    from validate.plots import road_band_limit_hz as band_limit
+
+    value = band_limit(_road_preset(road), speed_kmh)
+    return float("nan") if value is None else value
 
 
 def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:

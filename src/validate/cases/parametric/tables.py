@@ -71,28 +71,6 @@ TABLE4_MOTIONS = (
     ("rear axle wind-up", "rear_windup"),
     ("rear axle tramp", "rear_tramp"),
 )
-TABLE4_PAPER = {
-    "tno_7dof": {
-        "bounce": 2.4,
-        "pitch": 2.4,
-        "roll": 1.5,
-        "front_hop": 11.8,
-        "front_tramp": 12.3,
-        "rear_hop": 13.9,
-        "rear_windup": None,
-        "rear_tramp": 14.5,
-    },
-    "dump_8dof": {
-        "bounce": 3.4,
-        "pitch": 3.6,
-        "roll": 3.5,
-        "front_hop": 17.3,
-        "front_tramp": 13.9,
-        "rear_hop": 18.8,
-        "rear_windup": 17.1,
-        "rear_tramp": 18.3,
-    },
-}
 VEHICLE_LABEL = {"tno_7dof": "7 DOF", "dump_8dof": "8 DOF"}
 
 
@@ -221,7 +199,7 @@ def table4(table: pd.DataFrame) -> pd.DataFrame:
     interquartile range over every run of that vehicle) beside the paper's and beside the
     eigen-analysis (damped natural frequency of the mode of that name)."""
     rows = []
-    for vehicle, paper in TABLE4_PAPER.items():
+    for vehicle, paper in _table4_paper().items():
         runs = table[table["vehicle"] == vehicle]
         if runs.empty:
             continue
@@ -295,7 +273,7 @@ def mass_reading_table() -> pd.DataFrame:
         modes = vehicle_modes(vehicle)
         freq = dict(zip(modes.labels, modes.damped_freq_hz, strict=True))
         for label, dof in TABLE4_MOTIONS:
-            paper = TABLE4_PAPER["dump_8dof"].get(dof)
+            paper = _table4_paper()["dump_8dof"].get(dof)
             if paper is None or dof not in freq:
                 continue
             rows.append(
@@ -457,3 +435,10 @@ def write_tables(catalogue, table, card, out_dir: Path) -> tuple[list[Path], dic
         metrics[key] = float(r["ours_mean_kN"])
     metrics.update(correlations(catalogue, table, f3))
     return files, metrics
+
+
+def _table4_paper() -> dict[str, dict[str, float]]:
+    """The paper's Table 4 [Hz] per vehicle preset and motion, from the catalogue's T4 items."""
+    from validate.reference import table4
+
+    return table4()
