@@ -204,3 +204,22 @@ def test_total_counts_only_weighted_items(tmp_path):
     assert len(card.counted) == 2 and len(card.in_total) == 1
     assert card.total == pytest.approx(1.0)
     assert "over 1 items" in card.to_text()
+
+
+def test_a_rule_that_raises_is_a_bug_not_an_invalid_item(items, monkeypatch):
+    """Data a rule cannot score (ValueError) make the item invalid; any other exception in a
+    rule is a defect and propagates (the app exits 3 with its traceback hint)."""
+    from validate.scoring import items as scoring_items
+
+    def broken(item, simulated, digitised):
+        raise KeyError("a bug in the rule")
+
+    monkeypatch.setitem(scoring_items._RULES, "scalar", broken)
+    with pytest.raises(KeyError, match="a bug in the rule"):
+        _card(items)
+
+    def unscorable(item, simulated, digitised):
+        raise ValueError("too few points")
+
+    monkeypatch.setitem(scoring_items._RULES, "scalar", unscorable)
+    assert _card(items)["V.daf"].status == "invalid"

@@ -438,7 +438,10 @@ def score_item(
         score, detail = _RULES[item.scoring.rule](item, simulated, digitised)
     except _Missing as missing:
         return result(missing.status, None, message=str(missing))
-    except (_Unscorable, ValueError, TypeError, KeyError) as error:
+    except (_Unscorable, ValueError) as error:
+        # The rules say "these data cannot be scored" with ValueError (too few points, NaN,
+        # curves that do not overlap); any other exception inside a rule is a defect of the
+        # rule and reaches the command line as an internal error (exit 3), not as "invalid".
         return result(INVALID, 0.0, message=str(error))
     if not math.isfinite(score):
         return result(INVALID, 0.0, message="non-finite score")
