@@ -16,6 +16,32 @@ def simulate(vehicle, road, scenario, bridge=None, modal_history=False):
     one thread inside (the matrices are small: more threads only add synchronisation, 5-15x
     slower with 100 modes). ``modal_history=True`` also keeps the bridge's modal coordinates
     (``result.modal_coordinates``, n_t x n_modes; ``None`` otherwise).
+
+    Parameters
+    ----------
+    vehicle : vbisim.vehicle.Vehicle
+        The truck (M, C, K and its wheels), e.g. ``build_vehicle(load_preset("vehicle", ...))``.
+    road : vbisim.road.RoadProfile
+        Elevations of the two wheel tracks along the running distance [m].
+    scenario : Scenario
+        Speed, approach, evaluation window, exit, lateral offset, time step.
+    bridge : vbisim.bridge.ModalBridge, optional
+        The bridge's modal model (Eq. 17 interface); None for the rigid surface.
+    modal_history : bool
+        Keep the bridge's modal coordinates in the result.
+
+    Returns
+    -------
+    vbisim.result.SimulationResult
+        Histories in SI units: wheel loads, vehicle DOFs, girder deflections and strains.
+
+    References
+    ----------
+    .. [1] M. Kawatani and C. W. Kim, "Computer simulation for dynamic wheel loads of heavy
+       vehicles", Structural Engineering and Mechanics 12(4):409-428 (2001), Eqs. (5)-(17)
+       (vehicle, contact and coupled equations).
+    .. [2] N. M. Newmark, "A method of computation for structural dynamics", Journal of the
+       Engineering Mechanics Division (ASCE) 85(EM3):67-94 (1959) (beta = 1/4, gamma = 1/2).
     """
     check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
     with _one_blas_thread():
