@@ -116,7 +116,7 @@ def build_bridge(
     References
     ----------
     .. [1] M. Kawatani and C. W. Kim, "Computer simulation for dynamic wheel loads of heavy
-       vehicles", Structural Engineering and Mechanics 12(4) (2001), Section 2 (the
+       vehicles", Structural Engineering and Mechanics 12(4):409-428 (2001), Section 2 (the
        modal bridge equations, Eqs. 1-3).
     .. [2] K.-J. Bathe and E. N. Dvorkin, "A four-node plate bending element based on
        Mindlin/Reissner plate theory and a mixed interpolation", International Journal for

@@ -38,7 +38,7 @@ def simulate(vehicle, road, scenario, bridge=None, modal_history=False):
     References
     ----------
     .. [1] M. Kawatani and C. W. Kim, "Computer simulation for dynamic wheel loads of heavy
-       vehicles", Structural Engineering and Mechanics 12(4) (2001), Eqs. (5)-(17)
+       vehicles", Structural Engineering and Mechanics 12(4):409-428 (2001), Eqs. (5)-(17)
        (vehicle, contact and coupled equations).
     .. [2] N. M. Newmark, "A method of computation for structural dynamics", Journal of the
        Engineering Mechanics Division (ASCE) 85(EM3):67-94 (1959) (beta = 1/4, gamma = 1/2).
