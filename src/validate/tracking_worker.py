@@ -355,8 +355,7 @@ class BackgroundTracker:
         atexit.unregister(self._finish_at_exit)
         if not self._started:
             if self._process is not None:
-                self._process.terminate()
-                self._process.join(timeout=30)
+                _stop(self._process)
             return None
         self._send(
             "finish",
@@ -403,6 +402,18 @@ class BackgroundTracker:
         finally:
             self._process.join(timeout=30)
             if self._process.is_alive():
-                self._process.terminate()
+                _stop(self._process)
         _, parent_id, error = reply
         return parent_id, error
+
+
+def _stop(process, grace_s: float = 10.0) -> None:
+    """End the worker ``process``: SIGTERM, then SIGKILL if it is still alive after
+    ``grace_s``. A SIGTERM that lands inside the import machinery (the worker imports MLflow
+    at start) can be swallowed as an "exception ignored in" callback; the worker then lives
+    on, and the app's exit, which joins its non-daemonic children, would wait for ever."""
+    process.terminate()
+    process.join(timeout=grace_s)
+    if process.is_alive():
+        process.kill()
+        process.join(timeout=grace_s)
