@@ -104,6 +104,8 @@ class Tracker:
         self.client = _client(self.store)
         self._skipped: dict[str, dict[str, str]] = {}
         self._experiments: dict[str, str] = {}
+        #: run id -> artifact repository of a run this tracker created and has not ended
+        self._artifact_repos: dict[str, Any] = {}
 
     # -- starting runs
 
@@ -159,7 +161,7 @@ class Tracker:
         except BaseException as exc:
             self._terminate_quietly(run_id, _status_for(exc))
             raise
-        self.client.set_terminated(run_id, "FINISHED")
+        self._terminate(run_id, "FINISHED")
         return run_id
 
     @contextlib.contextmanager
@@ -274,10 +276,16 @@ class Tracker:
                     target = None if relative.parent == Path(".") else relative.parent.as_posix()
             else:
                 target = path.name if path.is_dir() else None
-            if path.is_dir():
-                self.client.log_artifacts(run_id, str(path), artifact_path=target)
+            repo = self._artifact_repos.get(run_id)
+            if repo is None:  # a run this tracker did not open: the client looks it up
+                if path.is_dir():
+                    self.client.log_artifacts(run_id, str(path), artifact_path=target)
+                else:
+                    self.client.log_artifact(run_id, str(path), artifact_path=target)
+            elif path.is_dir():
+                repo.log_artifacts(str(path), target)
             else:
-                self.client.log_artifact(run_id, str(path), artifact_path=target)
+                repo.log_artifact(str(path), target)
 
     def finish(
         self,
@@ -379,11 +387,26 @@ class Tracker:
         texts = {"git_commit": source_commit(self.root), **process_tags(), **self._tag_texts(tags)}
         texts.pop("mlflow.runName", None)
         run = self.client.create_run(experiment_id, tags=texts, run_name=run_name)
+        self._remember_artifact_repo(run.info.run_id, run.info.artifact_uri)
         return run.info.run_id
+
+    def _remember_artifact_repo(self, run_id: str, artifact_uri: str) -> None:
+        """The artifact repository of a new run, from ``create_run``'s answer: what
+        ``MlflowClient.log_artifact`` would resolve with a ``get_run`` request per run."""
+        from mlflow.store.artifact.artifact_repository_registry import get_artifact_repository
+        from mlflow.utils.uri import (
+            add_databricks_profile_info_to_artifact_uri,
+        )
+
+        uri = add_databricks_profile_info_to_artifact_uri(artifact_uri, self.store.tracking_uri)
+        self._artifact_repos[run_id] = get_artifact_repository(
+            uri, tracking_uri=self.store.tracking_uri
+        )
 
     def _terminate(self, run_id: str, status: str, only_if_running: bool = False) -> None:
         if only_if_running and self.status(run_id) != "RUNNING":
             return
+        self._artifact_repos.pop(run_id, None)
         self.client.set_terminated(run_id, status)
 
     def _terminate_quietly(self, run_id: str, status: str, only_if_running: bool = False) -> None:

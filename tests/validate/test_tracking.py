@@ -274,6 +274,33 @@ def test_child_run_finished_with_params_metrics_tags(tracker, parent):
     assert [c.info.run_id for c in tracker.children(parent)] == [child]
 
 
+def test_child_with_more_params_than_one_batch_lands_whole(tracker, parent, tmp_path):
+    params = {"girder": {f"p{i:03d}": i for i in range(250)}, "speed_kmh": 60.0}
+    metrics = {f"m{i:04d}": float(i) for i in range(1200)}  # more than one batch holds, too
+    run_dir = tmp_path / "sim"
+    (run_dir / "plots").mkdir(parents=True)
+    (run_dir / "summary.json").write_text("{}")
+    (run_dir / "plots" / "a.png").write_bytes(b"png")
+    child = tracker.log_child(
+        parent,
+        "wide",
+        params=params,
+        metrics=metrics,
+        artifacts=[run_dir / "summary.json", run_dir / "plots"],
+        tags={"case": "unit"},
+        base_dir=run_dir,
+    )
+    run = tracker.client.get_run(child)
+    assert run.info.status == "FINISHED" and run.info.end_time >= run.info.start_time
+    assert run.data.params == tracking.flatten(params) and len(run.data.params) == 251
+    assert run.data.metrics == metrics
+    assert run.data.tags["case"] == "unit" and run.data.tags["mlflow.parentRunId"] == parent
+    listed = {f.path for f in tracker.client.list_artifacts(child)}
+    assert listed == {"summary.json", "plots"}
+    assert [f.path for f in tracker.client.list_artifacts(child, "plots")] == ["plots/a.png"]
+    assert child not in tracker._artifact_repos  # forgotten once the run ended
+
+
 def test_git_commit_unknown_outside_a_repository(tmp_path):
     assert tracking.git_commit(tmp_path) == "unknown"
 
