@@ -61,6 +61,7 @@ from validate.tracking_store import (
     experiment_name,
     prepare,
     project_root,
+    release_store,
     resolve_store,
 )
 
@@ -136,6 +137,7 @@ __all__ = [
     "process_alive",
     "process_tags",
     "project_root",
+    "release_store",
     "resolve_store",
     "socket_hostname",
     "source_commit",

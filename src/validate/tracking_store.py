@@ -392,9 +392,66 @@ def prepare(store: Store, experiment: str) -> str:
 
 
 def _initialise_sqlite(store: Store) -> None:
-    """Run MLflow's table creation for a SQLite store once (the caller holds the lock)."""
+    """Run MLflow's table creation for a SQLite store once (the caller holds the lock), and
+    set up this process's engine for it (:func:`_tune_sqlite`)."""
     _mlflow()  # its loggers quiet before the migration logs its INFO lines
     from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
 
     created = SqlAlchemyStore(store.tracking_uri, str(store.artifact_root))
-    created.engine.dispose()
+    _tune_sqlite(created.engine)
+    created.engine.dispose()  # later connections are opened with the pragmas
+
+
+#: Milliseconds a connection to a SQLite store waits for another's lock (MLflow's value).
+SQLITE_BUSY_TIMEOUT_MS = 20000
+
+
+def release_store(store: Store) -> None:
+    """Close this process's pooled connections to a SQLite store, so that SQLite folds the
+    write-ahead log back into the database file (the last connection does). For a process
+    that ends with ``os._exit``; MLflow reconnects if the store is used again."""
+    if store.sqlite_path is None:
+        return
+    from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
+
+    engine = SqlAlchemyStore._engine_map.get(store.tracking_uri)
+    if engine is not None:
+        engine.dispose()
+
+
+def _tune_sqlite(engine) -> None:
+    """Open the engine's SQLite connections in WAL journal mode with ``synchronous=NORMAL``.
+
+    A commit then appends to ``mlflow.db-wal`` without waiting for a disk flush (the rollback
+    journal's default flushes several times per commit, and MLflow commits up to 10 times per
+    run). Readers and the one writer no longer block each other; writers of several processes
+    still take turns (MLflow's ``busy_timeout``). A committed transaction survives a crash of
+    the process (and SIGKILL); only an OS crash or power loss may lose the last ones, never
+    corrupt the file. WAL needs a local file system (the store's documented place). WAL mode
+    is recorded in the database file, so every process opens it so; ``synchronous`` is set per
+    connection by the listener, which MLflow's engine (cached per URI in this process) keeps.
+    Should the switch to WAL fail (a process holding the database in its old journal mode),
+    the connection keeps the default journal and full synchronous flushes.
+    """
+    from sqlalchemy import event
+
+    if getattr(engine, "_vbisim_tuned", False):
+        return
+
+    @event.listens_for(engine, "connect")
+    def _pragmas(dbapi_conn, connection_record):
+        import sqlite3
+
+        cursor = dbapi_conn.cursor()
+        try:
+            cursor.execute(f"PRAGMA busy_timeout={SQLITE_BUSY_TIMEOUT_MS}")
+            try:
+                mode = cursor.execute("PRAGMA journal_mode=WAL").fetchone()[0]
+            except sqlite3.OperationalError:  # locked by a process that does not use WAL
+                mode = None
+            if str(mode).lower() == "wal":  # NORMAL is safe only with WAL
+                cursor.execute("PRAGMA synchronous=NORMAL")
+        finally:
+            cursor.close()
+
+    engine._vbisim_tuned = True

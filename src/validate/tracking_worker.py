@@ -183,6 +183,14 @@ class _Session:
             base_dir=Path(base_dir) if base_dir else None,
         )
 
+    def release(self) -> None:
+        """Close the store's connections (best effort): the write-ahead log is folded into
+        the database before the worker exits without MLflow's exit handlers."""
+        try:
+            self.tracking.release_store(self.tracker.store)
+        except Exception as exc:  # noqa: BLE001 - every run is committed already
+            print(f"warning: could not close the tracking store: {exc}", file=sys.stderr)
+
     def close(self, status: str) -> None:
         """End the parent with ``status`` if it is still RUNNING (best effort)."""
         if self.parent_id is None:
@@ -225,6 +233,7 @@ def _serve(session: _Session, inbox, outbox, app_pid: int) -> None:
             continue
         session.handle(op, kwargs)
         if op == "finish":
+            session.release()
             outbox.put(("done", session.parent_id, session.error))
             outbox.close()
             outbox.join_thread()

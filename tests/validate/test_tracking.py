@@ -301,6 +301,18 @@ def test_child_with_more_params_than_one_batch_lands_whole(tracker, parent, tmp_
     assert child not in tracker._artifact_repos  # forgotten once the run ended
 
 
+def test_sqlite_store_runs_in_wal_mode(store, tracker):
+    from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
+
+    engine = SqlAlchemyStore._get_or_create_engine(store.tracking_uri)
+    with engine.connect() as conn:
+        assert conn.exec_driver_sql("PRAGMA journal_mode").scalar() == "wal"
+        assert conn.exec_driver_sql("PRAGMA synchronous").scalar() == 1  # NORMAL
+        assert conn.exec_driver_sql("PRAGMA busy_timeout").scalar() >= 20000
+    with sqlite3.connect(store.sqlite_path) as other:  # recorded in the file, for every process
+        assert other.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+
+
 def test_git_commit_unknown_outside_a_repository(tmp_path):
     assert tracking.git_commit(tmp_path) == "unknown"
 

@@ -61,6 +61,31 @@ def test_parent_and_children_land_finished(tmp_path, uri, background):
     assert bt.finish("FINISHED") == parent_id  # a second finish does nothing
 
 
+def test_the_worker_leaves_its_runs_in_the_database_file_itself(tmp_path):
+    """WAL mode: the worker folds the log into mlflow.db before it exits, so the file alone
+    (copied without mlflow.db-wal) holds every run."""
+    import shutil
+    import sqlite3
+
+    db = tmp_path / "store" / "mlflow.db"
+    bt = BackgroundTracker(f"sqlite:///{db}")
+    bt.start_parent("wal", "case", params={"speed_kmh": 60.0})
+    bt.log_child("sim0", params={f"p{i}": i for i in range(150)}, metrics={"m": 1.0})
+    bt.finish("FINISHED")
+    assert (
+        not (db.parent / "mlflow.db-wal").exists()
+        or not (db.parent / "mlflow.db-wal").stat().st_size
+    )
+    copy = tmp_path / "copy.db"
+    shutil.copy(db, copy)
+    with sqlite3.connect(copy) as con:
+        assert con.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+        statuses = sorted(s for (s,) in con.execute("SELECT status FROM runs"))
+        params = con.execute("SELECT count(*) FROM params").fetchone()[0]
+    assert statuses == ["FINISHED", "FINISHED"]
+    assert params == 151
+
+
 def test_a_failed_child_is_reported_at_finish_and_the_parent_ends_failed(tmp_path, uri):
     bt = BackgroundTracker(uri)
     bt.start_parent("worker-failure", "case")
