@@ -46,6 +46,10 @@ def close_abandoned_runs(client, tracking_uri: str, announce: bool = True) -> in
                 tags = run.data.tags
                 if process_alive(tags.get(PID_TAG), tags.get(PID_START_TAG)):
                     continue
+                # Read again now that its process is known dead: it may have ended the run
+                # between the search and the check, and can write nothing more after it.
+                if client.get_run(run.info.run_id).info.status != "RUNNING":
+                    continue
                 client.set_terminated(run.info.run_id, "KILLED")
                 client.set_tag(
                     run.info.run_id, "killed_by", "abandoned: its process no longer exists"
