@@ -55,11 +55,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "tests" / "bridge"), str(ROOT / "tests")]
 
 import openseespy.opensees as ops  # noqa: E402
-from test_opensees_crosscheck import grillage_members  # noqa: E402
+from test_opensees_crosscheck import build_opensees_grillage  # noqa: E402
 
 from validate.presets import load_preset  # noqa: E402
 from vbisim.bridge import build_bridge  # noqa: E402
-from vbisim.bridge.beam import DOF_PER_NODE  # noqa: E402
 from vbisim.bridge.girder import build_girder_fe, read_girder_params  # noqa: E402
 from vbisim.road.profile import RoadProfile  # noqa: E402
 from vbisim.solve import Scenario, simulate  # noqa: E402
@@ -127,17 +126,7 @@ def nodal_load_histories(model, loads, x_front):
 def opensees_run(model, alpha, beta, loads, speed, dt, system, record_dir):
     """Midspan deflections (n_t, n_girders) [m, down +] of the girders, OpenSees transient."""
     _, x = path_x(loads, model.spec.span_m, speed, dt)
-    ops.wipe()
-    ops.model("basic", "-ndm", 3, "-ndf", 6)
-    for k, (xn, yn, zn) in enumerate(model.fe.nodes):
-        ops.node(k, float(xn), float(yn), float(zn))
-        ops.mass(k, *model.fe.mass[DOF_PER_NODE * k : DOF_PER_NODE * (k + 1)].tolist())
-        fix = model.fe.restrained[DOF_PER_NODE * k : DOF_PER_NODE * (k + 1)].astype(int).tolist()
-        if any(fix):
-            ops.fix(k, *fix)
-    ops.geomTransf("Linear", 1, 0.0, 0.0, 1.0)
-    for tag, (i, j, mat, A, Iy, Iz, J) in enumerate(grillage_members(model)):
-        ops.element("elasticBeamColumn", tag, i, j, A, mat.E_Pa, mat.G_Pa, J, Iy, Iz, 1)
+    build_opensees_grillage(model)
     ops.rayleigh(alpha, beta, 0.0, 0.0)
     for tag, (node, hist) in enumerate(nodal_load_histories(model, loads, x).items(), start=1):
         ops.timeSeries("Path", tag, "-dt", dt, "-values", *hist.tolist())

@@ -59,7 +59,9 @@ def grillage_members(model):
     return rows
 
 
-def opensees_frequencies(model, n_modes):
+def build_opensees_grillage(model) -> None:
+    """The grillage of ``model`` as a fresh OpenSees model: its nodes with their lumped
+    masses and restraints, and its beam elements (:func:`grillage_members`)."""
     ops.wipe()
     ops.model("basic", "-ndm", 3, "-ndf", 6)
     for k, (x, y, z) in enumerate(model.fe.nodes):
@@ -71,6 +73,10 @@ def opensees_frequencies(model, n_modes):
     ops.geomTransf("Linear", 1, 0.0, 0.0, 1.0)
     for tag, (i, j, mat, A, Iy, Iz, J) in enumerate(grillage_members(model)):
         ops.element("elasticBeamColumn", tag, i, j, A, mat.E_Pa, mat.G_Pa, J, Iy, Iz, 1)
+
+
+def opensees_frequencies(model, n_modes):
+    build_opensees_grillage(model)
     eigenvalues = np.array(ops.eigen(n_modes))  # default solver (ARPACK, banded)
     ops.wipe()
     return np.sqrt(eigenvalues) / (2 * np.pi)
