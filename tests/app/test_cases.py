@@ -2,25 +2,14 @@
 issue 5 must-show 6). The store is read back with MlflowClient and through a real
 ``mlflow server`` REST API."""
 
-import importlib.util
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 from app_helpers import run_validate, store_runs
 
+import mlflow_server as srv
+
 HERE = Path(__file__).resolve().parent
-
-
-def _server_helpers():
-    spec = importlib.util.spec_from_file_location(
-        "tracking_server_helpers", HERE.parent / "validate" / "test_tracking_server.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def runs_by_role(root):
@@ -56,36 +45,11 @@ def test_tno_case_end_to_end_and_rest_api(project):
         assert (project / "out" / name).is_file(), name
 
     # the same run through a tracking server's REST API
-    srv = _server_helpers()
-    port = srv.free_port()
-    base = f"http://127.0.0.1:{port}"
-    log = project / "server.log"
-    env = {**os.environ, "MLFLOW_SERVER_ENABLE_JOB_EXECUTION": "false"}
-    with log.open("w") as fh:
-        server = subprocess.Popen(
-            [
-                sys.executable,
-                "-m",
-                "mlflow",
-                "server",
-                "--host",
-                "127.0.0.1",
-                "--port",
-                str(port),
-                "--backend-store-uri",
-                f"sqlite:///{project / 'mlruns' / 'mlflow.db'}",
-                "--default-artifact-root",
-                str(project / "mlruns" / "artifacts"),
-                "--workers",
-                "1",
-            ],
-            stdout=fh,
-            stderr=subprocess.STDOUT,
-            env=env,
-            start_new_session=True,
-        )
-    try:
-        srv.wait_until_ready(base, server, log)
+    with srv.serve(
+        f"sqlite:///{project / 'mlruns' / 'mlflow.db'}",
+        project / "mlruns" / "artifacts",
+        project / "server.log",
+    ) as base:
         exp = srv.get_json(base, "/api/2.0/mlflow/experiments/get-by-name", experiment_name="tno")
         run = srv.get_json(base, "/api/2.0/mlflow/runs/get", run_id=parent.info.run_id)["run"]
         assert run["info"]["experiment_id"] == exp["experiment"]["experiment_id"]
@@ -93,9 +57,6 @@ def test_tno_case_end_to_end_and_rest_api(project):
         assert srv.metrics_of(run)["score.total"] == pytest.approx(
             parent.data.metrics["score.total"]
         )
-    finally:
-        os.killpg(server.pid, 15)
-        server.wait(timeout=30)
 
 
 def test_impossible_gate_exits_1_and_names_it(project):

@@ -22,10 +22,8 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import socket
 import subprocess
 import sys
-import time
 import urllib.error
 import urllib.parse
 import urllib.request
@@ -33,6 +31,8 @@ from pathlib import Path
 
 import pytest
 from browser_cdp import Chromium
+
+from mlflow_server import serve
 
 SRC = Path(__file__).resolve().parents[2] / "src"
 BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
@@ -48,27 +48,6 @@ def _browser() -> str:
     pytest.skip(
         "no chromium binary on PATH (apt-get install chromium; .ci/run installs it as root)"
     )
-
-
-def _free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
-
-
-def _wait_ready(base: str, proc: subprocess.Popen, log: Path, timeout: float = 120.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            pytest.fail(f"mlflow server exited with {proc.returncode}: {log.read_text()[-3000:]}")
-        try:
-            with urllib.request.urlopen(f"{base}/health", timeout=2) as response:
-                if response.status == 200:
-                    return
-        except (urllib.error.URLError, ConnectionError, TimeoutError):
-            pass
-        time.sleep(0.25)
-    pytest.fail(f"mlflow server not ready after {timeout} s: {log.read_text()[-3000:]}")
 
 
 class Browser:
@@ -112,34 +91,8 @@ def served_case(tmp_path_factory):
     (parent,) = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
     assert "report.html" in {a.path for a in client.list_artifacts(parent.info.run_id)}
 
-    port = _free_port()
-    base = f"http://127.0.0.1:{port}"
-    log = root / "server.log"
-    with log.open("w") as fh:
-        server = subprocess.Popen(
-            [
-                sys.executable,
-                "-m",
-                "mlflow",
-                "server",
-                "--host",
-                "127.0.0.1",
-                "--port",
-                str(port),
-                "--backend-store-uri",
-                f"sqlite:///{db}",
-                "--default-artifact-root",
-                str(root / "mlruns" / "artifacts"),
-                "--workers",
-                "1",
-            ],
-            stdout=fh,
-            stderr=subprocess.STDOUT,
-            env={**env, "MLFLOW_SERVER_ENABLE_JOB_EXECUTION": "false"},
-            start_new_session=True,
-        )
-    try:
-        _wait_ready(base, server, log)
+    artifacts, log = root / "mlruns" / "artifacts", root / "server.log"
+    with serve(f"sqlite:///{db}", artifacts, log, env, timeout=120.0) as base:
         shots = Path(os.environ.get("VBISIM_SCREENSHOT_DIR") or root / "screenshots")
         shots.mkdir(parents=True, exist_ok=True)
         yield {
@@ -152,9 +105,6 @@ def served_case(tmp_path_factory):
             "out": root / "out",
             "root": root,
         }
-    finally:
-        os.killpg(server.pid, 15)
-        server.wait(timeout=30)
 
 
 def test_runs_page_lists_the_case_in_a_fresh_profile(served_case):
