@@ -267,13 +267,14 @@ def mass_reading_table() -> pd.DataFrame:
     from validate.presets import load_preset
     from vbisim.vehicle import build_vehicle, vehicle_modes
 
+    table4 = _table4_paper()["dump_8dof"]
     rows = []
     for reading, preset in MASS_READINGS.items():
         vehicle = build_vehicle(load_preset("vehicle", preset))
         modes = vehicle_modes(vehicle)
         freq = dict(zip(modes.labels, modes.damped_freq_hz, strict=True))
         for label, dof in TABLE4_MOTIONS:
-            paper = _table4_paper()["dump_8dof"].get(dof)
+            paper = table4.get(dof)
             if paper is None or dof not in freq:
                 continue
             rows.append(
