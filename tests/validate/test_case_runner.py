@@ -305,7 +305,8 @@ def test_a_reused_simulation_is_checked_but_not_built_again(tmp_path):
     assert done[:2] == [True, True] and not any(done[2:])
     again = plan_sweep(cfg)
     build_all(again, done=done)
-    assert [s._models is None for s in again] == done
+    assert [s._models is not None for s in again[:2]] == [False, False]  # reused: not built
+    assert again[2]._models is not None  # the first cell still to run is built
     second = run_sweep(again, tmp_path / "b", case=case, plan=plan)
     assert [o.tags for o in second.outputs[:2]] == [o.tags for o in first.outputs]
     assert "dt_s" in second.outputs[0].tags  # the time-step advice's tags, kept in record.json
@@ -314,6 +315,30 @@ def test_a_reused_simulation_is_checked_but_not_built_again(tmp_path):
     bad[0].cfg["scenario"]["approach_m"] = -1.0  # a reused cell with bad input still stops
     with pytest.raises(ConfigError, match="scenario.approach_m"):
         build_all(bad, done=[True] * len(bad))
+
+
+def test_build_all_builds_once_per_cell_and_checks_every_seed(monkeypatch):
+    """The seeds of one cell differ only in the road realisation: the models are built for
+    one of them (the others build theirs on first use), but every seed's ranges are checked,
+    and every other difference (here the speed) is built."""
+    from validate.cases import sweep as sweep_module
+    from validate.errors import ConfigError
+
+    sims = plan_sweep(composed(*SMALL))  # 3 speeds x 2 seeds
+    built = []
+    real = sweep_module.build_models
+    monkeypatch.setattr(sweep_module, "build_models", lambda c: built.append(c) or real(c))
+    build_all(sims)
+    assert sorted((c["speed_kmh"], c["road"]["seed"]) for c in built) == [
+        (40.0, 1),
+        (60.0, 1),
+        (80.0, 1),
+    ]
+    assert sims[1].models.road is not None  # built on first use
+    bad = plan_sweep(composed(*SMALL))
+    bad[1].cfg["road"]["seed"] = -3  # a seed the first of its cell does not share
+    with pytest.raises(ConfigError, match="road.seed"):
+        build_all(bad)
 
 
 def test_the_case_key_follows_the_config_and_not_the_tracking_store():

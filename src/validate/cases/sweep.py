@@ -48,6 +48,35 @@ class Simulation:
         self._models = value
 
 
+def _plain_copy(node):
+    """A copy of a resolved config's containers (dicts and lists; the leaves, numbers and
+    strings, are immutable and shared): what ``copy.deepcopy`` gives for plain configs, at
+    a fraction of its cost (a parametric case copies a config a thousand times)."""
+    if isinstance(node, dict):
+        return {k: _plain_copy(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_plain_copy(v) for v in node]
+    if isinstance(node, tuple):
+        return tuple(_plain_copy(v) for v in node)
+    if node is None or isinstance(node, str | int | float | bool):
+        return node
+    return copy.deepcopy(node)
+
+
+class _Presets:
+    """``conf/<group>/<option>.yaml`` read once per plan (:func:`load_preset` parses YAML);
+    every use gets its own copy."""
+
+    def __init__(self):
+        self._loaded: dict[tuple[str, str], dict] = {}
+
+    def __call__(self, group: str, option: str) -> dict:
+        key = (group, str(option))
+        if key not in self._loaded:
+            self._loaded[key] = load_preset(group, option)
+        return _plain_copy(self._loaded[key])
+
+
 def _set(cfg: dict, dotted: str, value) -> None:
     node = cfg
     parts = dotted.split(".")
@@ -130,16 +159,17 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     # Every simulation gets its own copy of the model nodes; the case node, the same for all
     # and never changed, is shared (800 deep copies of it cost more than the rest).
     base = {k: v for k, v in cfg.items() if k not in ("hydra", "case")}
+    presets = _Presets()
     sims = []
     for variant in variants:
         for speed in variant["speeds"]:
             for seed in variant["seeds"]:
-                c = copy.deepcopy(base)
+                c = _plain_copy(base)
                 c["case"] = case
                 c["speed_kmh"] = float(speed)
                 for group_name, option in (variant.get("presets") or {}).items():
                     try:
-                        c[group_name] = load_preset(group_name, option)
+                        c[group_name] = presets(group_name, option)
                     except ValueError as exc:
                         raise ConfigError(
                             f"case.runs.{variant['name']}.presets.{group_name}",
@@ -147,7 +177,7 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                             f"one of {options(group_name)}",
                         ) from exc
                 for key, value in (variant.get("set") or {}).items():
-                    _set(c, key, copy.deepcopy(value))
+                    _set(c, key, _plain_copy(value))
                 for key, factor in variant["scale"].items():
                     _set(c, key, _scaled(c, key, factor, variant["name"]))
                 if seed is not None:  # after the presets, which would replace the road node
@@ -173,7 +203,7 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                 bridge_model = (c.get("bridge") or {}).get("model", "rigid")
                 if case.get("rigid_twins") and bridge_model != "rigid":
                     # a run with rigid_twins: false keeps the bridge side of each pair only
-                    pairs = _twins(key, c, labels)[: 2 if variant["twins"] else 1]
+                    pairs = _twins(key, c, labels, presets)[: 2 if variant["twins"] else 1]
                 for k, conf, lab in pairs:
                     if any(s.key == k for s in sims):
                         raise ConfigError("case.runs", name, "unique run names")
@@ -194,7 +224,7 @@ def _scaled(cfg: dict, dotted: str, factor, run_name: str) -> float:
     return float(node) * float(factor)
 
 
-def _twins(key: str, cfg: dict, labels: dict) -> list[tuple[str, dict, dict]]:
+def _twins(key: str, cfg: dict, labels: dict, presets=load_preset) -> list[tuple[str, dict, dict]]:
     """The bridge run and its rigid-surface twin over the span's length (same road, approach
     and exit, so the same road realisation under the wheels)."""
     bridge = cfg["bridge"]
@@ -203,26 +233,47 @@ def _twins(key: str, cfg: dict, labels: dict) -> list[tuple[str, dict, dict]]:
         raise ConfigError("case.rigid_twins", True, "bridges with a span_m")
     name = bridge.get("name", bridge.get("model"))
     on_bridge = {**labels, "surface": "bridge", "bridge": name, "span": name, "run_m": span}
-    twin = copy.deepcopy(cfg)
-    twin["bridge"] = load_preset("bridge", "rigid")
+    # the case node, the same in every simulation and never changed, is shared
+    twin = {k: (v if k == "case" else _plain_copy(v)) for k, v in cfg.items()}
+    twin["bridge"] = presets("bridge", "rigid")
     twin["scenario"]["run_m"] = float(span)
     on_rigid = {**labels, "surface": "rigid", "bridge": "rigid", "span": name, "run_m": span}
     return [(f"{key}-B", cfg, on_bridge), (f"{key}-R", twin, on_rigid)]
+
+
+def _model_group(cfg: Mapping) -> str:
+    """What the models of a simulation depend on, but for the road's seed: the simulations
+    of one group differ only in the road realisation, which cannot make a build fail."""
+    import json
+
+    road = cfg.get("road")
+    keyed = {k: v for k, v in cfg.items() if k not in ("case", "road")}
+    if isinstance(road, Mapping):
+        keyed["road"] = {k: v for k, v in road.items() if k != "seed"}
+    return json.dumps(keyed, sort_keys=True, default=repr)
 
 
 def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
     """Check every simulation's config and build the models of those still to run, first,
     so bad input stops the case before anything runs or is tracked.
 
+    Every config's ranges are checked. The models are built once per group of simulations
+    that differ only in the road's seed (:func:`_model_group`: the seeds of one cell of the
+    matrix), since synthesising a road realisation cannot fail where another seed's did
+    not; the others build theirs on first use (the runner's workers build their own).
     ``done[i]`` marks a simulation the runner reuses from its cache: its config (the whole
     of it and the code version: the entry's key) was built and checked when the entry was
-    made, so only its ranges are checked again and its models are built on first use. The
-    ``case`` node, the same in every simulation, is checked once.
+    made, so only its ranges are checked again. The ``case`` node, the same in every
+    simulation, is checked once.
     """
     done = list(done) + [False] * (len(sims) - len(done))
+    built: set[str] = set()
     for n, (sim, reused) in enumerate(zip(sims, done, strict=True)):
         check_ranges(sim.cfg if n == 0 else {k: v for k, v in sim.cfg.items() if k != "case"})
         if reused:
+            continue
+        group = _model_group(sim.cfg)
+        if group in built:
             continue
         try:
             sim.models = build_models(sim.cfg)
@@ -230,6 +281,7 @@ def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
             raise
         except ValueError as exc:
             raise ConfigError("case", sim.key, "a valid simulation", str(exc)) from None
+        built.add(group)
 
 
 @dataclass
