@@ -302,7 +302,14 @@ class SweepResults:
             rows = []
             for sim, out in zip(self.sims, self.outputs, strict=True):
                 rows.append({"key": sim.key, **sim.labels, **out.summary, "seconds": out.seconds})
-            self._table = pd.DataFrame(rows)
+            table = pd.DataFrame(rows)
+            # Labels as Python objects, not Arrow-backed strings (pandas >= 3's default):
+            # the items select rows of this table thousands of times, and every selection
+            # of Arrow columns costs an Arrow take per column.
+            for column in table.columns:
+                if table[column].dtype != object and pd.api.types.is_string_dtype(table[column]):
+                    table[column] = table[column].astype(object)
+            self._table = table
         return self._table.copy(deep=False)
 
     def select(self, **labels) -> list[tuple[Simulation, RunOutput]]:

@@ -240,9 +240,23 @@ def _check_rule_fields(item: ReferenceItem, where: str) -> None:
         raise CatalogueError(f"{where}: scoring needs a reason (why this tolerance/rule)")
 
 
+#: Items of each catalogue file already read, by (path, mtime, size): the items are frozen, and
+#: a case reads the catalogue several times (its items, its tables, Table 4).
+_FILE_CACHE: dict[tuple[str, int, int], list[ReferenceItem]] = {}
+
+
 def load_catalogue_file(path: str | Path) -> list[ReferenceItem]:
-    """Items of one catalogue YAML file (``part``, optional ``defaults``, ``items``)."""
+    """Items of one catalogue YAML file (``part``, optional ``defaults``, ``items``); a file
+    already read and unchanged since (same modification time and size) is not parsed again."""
     path = Path(path)
+    stat = path.stat()
+    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    if key not in _FILE_CACHE:
+        _FILE_CACHE[key] = _read_catalogue_file(path)
+    return list(_FILE_CACHE[key])
+
+
+def _read_catalogue_file(path: Path) -> list[ReferenceItem]:
     with path.open(encoding="utf-8") as handle:
         data = yaml.load(handle, Loader=_YAML_LOADER)
     if not isinstance(data, Mapping) or "items" not in data:
