@@ -45,33 +45,63 @@ def envelope(x, y, max_points: int = MAX_POINTS):
 
 
 def save(fig, path: Path) -> Path:
-    """Write ``fig`` as PNG and close it. The figures are laid out by ``tight_layout`` when
-    drawn, so no ``bbox_inches="tight"`` (a second full render of every figure)."""
+    """Write ``fig`` as PNG (zlib's fastest level: the files are a little larger, written in
+    a fraction of the time) and close it. No ``bbox_inches="tight"`` (a second full render
+    of every figure): the panels are laid out by :func:`panels`."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, pil_kwargs={"compress_level": 1})
     plt.close(fig)
     return path
 
 
+#: Margins of a :func:`panels` grid [inch]: room for the tick labels and axis label on the
+#: left and bottom, the figure title and the first row's titles at the top, each panel's
+#: title between rows and its y label between columns.
+#: Linear y tick labels keep at most 6 characters (scientific notation, with the power of ten
+#: above the axis, outside 1e-3 ... 1e4), so these margins hold them.
+PANEL_MARGINS_IN = {"left": 0.95, "right": 0.15, "bottom": 0.55, "top": 0.6}
+PANEL_GAPS_IN = {"between_rows": 0.45, "between_columns": 1.0}
+
+
 def panels(names: Sequence[str], draw, xlabel: str, title: str, height: float = 2.4):
-    """One panel per channel in a two-column grid; ``draw(ax, index, name)`` fills each."""
+    """One panel per channel in a two-column grid; ``draw(ax, index, name)`` fills each.
+
+    The grid has fixed margins (:data:`PANEL_MARGINS_IN`): ``tight_layout`` would render
+    every figure once more to measure its labels, a third of a long run's plotting time."""
     cols = 2 if len(names) > 1 else 1
     rows = int(np.ceil(len(names) / cols))
+    width_in, height_in = 5.5 * cols, height * rows + 0.4
+    m, g = PANEL_MARGINS_IN, PANEL_GAPS_IN
+    panel_w = (width_in - m["left"] - m["right"] - g["between_columns"] * (cols - 1)) / cols
+    panel_h = (height_in - m["top"] - m["bottom"] - g["between_rows"] * (rows - 1)) / rows
     fig, axes = plt.subplots(
-        rows, cols, figsize=(5.5 * cols, height * rows), sharex=True, squeeze=False
+        rows,
+        cols,
+        figsize=(width_in, height_in),
+        sharex=True,
+        squeeze=False,
+        gridspec_kw={
+            "left": m["left"] / width_in,
+            "right": 1.0 - m["right"] / width_in,
+            "bottom": m["bottom"] / height_in,
+            "top": 1.0 - m["top"] / height_in,
+            "wspace": g["between_columns"] / panel_w,
+            "hspace": g["between_rows"] / panel_h,
+        },
     )
     for i, name in enumerate(names):
         ax = axes.flat[i]
         draw(ax, i, name)
+        if ax.get_yscale() == "linear":
+            ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useOffset=False)
         ax.grid(alpha=0.3, which="both")
     for ax in axes[-1]:
         ax.set_xlabel(xlabel)
     for ax in list(axes.flat)[len(names) :]:
         ax.set_visible(False)
     axes.flat[0].legend(fontsize=7)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    fig.suptitle(title, fontsize=10, y=1.0 - 0.12 / height_in, va="top")
     return fig
 
 
