@@ -65,12 +65,14 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
 
 
 def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
-    from validate.cases import report
-    from validate.cases.extract import simulated_values
-    from validate.cases.runner import case_key, plan_case
-    from validate.cases.sweep import build_all, plan_sweep, run_sweep
+    from validate.cases.runner import case_key, plan_case, start_fork_server
 
     case = cfg["case"]
+    start_fork_server(case)  # the workers' imports beside this process's and its planning
+
+    from validate.cases import report
+    from validate.cases.extract import simulated_values
+    from validate.cases.sweep import build_all, plan_sweep, run_sweep
     items = _items(case)
     sims = plan_sweep(cfg)
     plan = plan_case(sims, case)  # which simulations the cache holds already

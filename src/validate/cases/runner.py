@@ -418,15 +418,41 @@ def run_simulations(
     return records
 
 
-def _pool(n_workers: int):
+#: What the fork server imports once, so that every worker forks from it warm.
+PRELOAD = ["validate.run", "validate.cases.runner"]
+
+
+def _forkserver_context():
     import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor
 
     ctx = mp.get_context("forkserver")
-    # The fork server imports the simulation code once; every worker forks from it warm.
-    ctx.set_forkserver_preload(["validate.run", "validate.cases.runner"])
+    ctx.set_forkserver_preload(PRELOAD)
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
+    return ctx
+
+
+def start_fork_server(case: Mapping | None = None) -> bool:
+    """Start the workers' fork server now (its imports, a second or two, then run beside the
+    case's planning and input check instead of after them), if the case will run its
+    simulations on local worker processes. True if it was started (or already ran)."""
+    case = case or {}
+    if str(case.get("executor") or "local") != "local" or resolve_n_jobs(case.get("n_jobs")) < 2:
+        return False
+    try:
+        from multiprocessing import forkserver
+
+        _forkserver_context()
+        forkserver.ensure_running()
+    except (OSError, ValueError, RuntimeError, AssertionError):
+        return False  # the pool will start it, or say why it cannot
+    return True
+
+
+def _pool(n_workers: int):
+    from concurrent.futures import ProcessPoolExecutor
+
+    ctx = _forkserver_context()
     return ProcessPoolExecutor(
         max_workers=n_workers,
         mp_context=ctx,
