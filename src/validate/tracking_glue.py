@@ -96,12 +96,15 @@ def case_note(cfg: Mapping, gate=None, scores: Mapping | None = None) -> str:
     return "\n\n".join(lines)
 
 
-def simulation_note(cfg: Mapping, summary: Mapping | None = None) -> str:
-    """A single run's description: what was simulated and, with ``summary``, its results
-    (RMS dynamic wheel load per wheel, DIF per girder, lift-off)."""
+def simulation_note(
+    cfg: Mapping, summary: Mapping | None = None, title: str = "Single simulation"
+) -> str:
+    """A run's description: what was simulated and, with ``summary``, its results (RMS
+    dynamic wheel load per wheel, DIF per girder, lift-off); ``title`` leads it (a case's
+    child: the simulation's key and the case)."""
     from validate.console import describe
 
-    lines = [f"**Single simulation**: {describe(cfg)}."]
+    lines = [f"**{title}**: {describe(cfg)}."]
     summary = summary or {}
     rms = {k.removeprefix("rms_kN."): v for k, v in summary.items() if k.startswith("rms_kN.")}
     if rms:

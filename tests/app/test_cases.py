@@ -39,6 +39,10 @@ def test_tno_case_end_to_end_and_rest_api(project):
     assert len(finished) >= 3
     assert all(any(k.startswith("rms_kN.") for k in c.data.metrics) for c in finished)
     assert finished[0].data.params["speed_kmh"] in {"64.96", "75.68", "82.73"}
+    for child in finished:  # each child's description says which simulation of which case
+        note = child.data.tags["mlflow.note.content"]
+        assert note.startswith(f"**Simulation {child.info.run_name} of case tno**"), note
+        assert "RMS dynamic wheel load [kN]" in note
     pngs = list((project / "mlruns" / "artifacts").rglob("*.png"))
     assert len(pngs) >= 3, pngs
     for name in ("scorecard.txt", "scorecard.md", "junit.xml", "sweep_summary.csv"):

@@ -103,7 +103,13 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
                 params={k: v for k, v in sim.cfg.items() if k != "case"},
                 metrics=out.summary,
                 artifacts=out.artifacts,
-                tags={**tracking_glue.case_tags(cfg), **out.tags},  # out.tags: from the models
+                tags={
+                    **tracking_glue.case_tags(cfg),
+                    **out.tags,  # from the models
+                    tracking_glue.NOTE_TAG: tracking_glue.simulation_note(
+                        sim.cfg, out.summary, f"Simulation {sim.key} of case {case['name']}"
+                    ),
+                },
                 base_dir=out.run_dir,
             )
 
