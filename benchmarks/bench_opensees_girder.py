@@ -46,7 +46,6 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 import argparse  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
-import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -57,6 +56,7 @@ sys.path[:0] = [str(ROOT / "tests" / "bridge"), str(ROOT / "tests")]
 import openseespy.opensees as ops  # noqa: E402
 from test_opensees_crosscheck import build_opensees_grillage  # noqa: E402
 
+from peer_timing import FACTOR_ONCE, best_time  # noqa: E402
 from validate.presets import load_preset  # noqa: E402
 from vbisim.bridge import build_bridge  # noqa: E402
 from vbisim.bridge.girder import build_girder_fe, read_girder_params  # noqa: E402
@@ -65,11 +65,7 @@ from vbisim.solve import Scenario, simulate  # noqa: E402
 from vbisim.vehicle import build_vehicle  # noqa: E402
 from vbisim.vehicle.model import Tyre, Vehicle  # noqa: E402
 
-CLOCK = time.process_time
 MODES = (5, 10, 20, 40, 60, 80, 120, 160, 240)
-FACTOR_ONCE = ["-factorOnce"]
-"""``algorithm Linear -factorOnce``: the effective stiffness of a linear model with a constant
-step is factorised once (without it OpenSees refactorises every step, 10x slower here)."""
 
 
 def grillage_params(n_modes):
@@ -160,15 +156,6 @@ def error(w, ref, step):
     r = ref[::step]
     n = min(len(r), len(w))
     return float(np.abs(w[:n] - r[:n]).max() / np.abs(ref).max())
-
-
-def best_time(fn, repeats):
-    best = np.inf
-    for _ in range(repeats):
-        t0 = CLOCK()
-        out = fn()
-        best = min(best, CLOCK() - t0)
-    return best, out
 
 
 def main():
