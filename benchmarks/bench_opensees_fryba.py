@@ -28,7 +28,7 @@ average acceleration with ``dt = (L / v) / n_steps``, n_steps = 32, 64, ... 16 3
   ``algorithm Linear -factorOnce``, the fastest of ``BandSPD``/``ProfileSPD``/``SparseSYM``
   systems, the midspan deflection by a ``Node`` recorder. Timed: model definition, the load
   series (their computation included), the analysis, reading the record. Searched:
-  n_elements 4 ... 128 and n_steps.
+  n_elements 4 ... 256 and n_steps.
 * vbisim: ``build_bridge`` of ``{model: simple_beam, method: fe, n_modes, n_elements}`` (the
   modal analysis) and ``simulate()`` with ``moving_force`` (the library's Frýba verification
   set-up). Timed: ``simulate()`` alone (the modes from vbisim's cache, as in every run after
@@ -37,22 +37,22 @@ average acceleration with ``dt = (L / v) / n_steps``, n_steps = 32, 64, ... 16 3
   default ``max(20, 4 n_modes)``, and n_steps.
 
 Every configuration is run once (error and a first time); for each target error
-(``--targets``, default 1 %, 0.5 %, 0.1 %) the few cheapest that reach it are timed again,
+(``--targets``, default 1 %, 0.5 %, 0.1 %, 0.01 %) the few cheapest that reach it are timed again,
 best of ``--repeats`` (CPU ``process_time`` and wall ``perf_counter``; runs of milliseconds in
 batches of at least 50 ms), and the cheapest kept. One thread for everything (threadpoolctl:
 BLAS and OpenMP, OpenSees' included; numba one thread).
 
 Run: ``PYTHONPATH=src python benchmarks/bench_opensees_fryba.py [--alpha 0.2] [--repeats 3]``
-(needs OpenSeesPy, and Debian's libblas3 and liblapack3); about a minute.
+(needs OpenSeesPy, and Debian's libblas3 and liblapack3); about 70 s.
 """
 
 from __future__ import annotations
 
 import os
 
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+if __name__ == "__main__":  # not when a test imports the module: its process is not ours
+    for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+        os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
 import tempfile  # noqa: E402
@@ -72,7 +72,7 @@ from vbisim.vehicle import moving_force  # noqa: E402
 # The beam and the force of the ``fryba`` run group of conf/case/verify.yaml.
 SPAN, EI, MASS, FORCE = 40.0, 2.593822301243847e9, 1.0e4, 1.0e5
 STEPS = tuple(round(32 * 2 ** (k / 2)) for k in range(19))  # steps per crossing, 32 .. 16 384
-OPS_ELEMENTS = (4, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64, 80, 96, 128)
+OPS_ELEMENTS = (4, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64, 80, 96, 128, 160, 192, 256)
 VB_MODES = (1, 3, 5, 7, 9, 11, 13, 15, 19, 25)
 LOADINGS = ("lever", "consistent")
 SYSTEMS = ("BandSPD", "ProfileSPD", "SparseSYM")
@@ -231,7 +231,7 @@ def cheapest(rows, target, cost, timer, k=CANDIDATES):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--alpha", type=float, default=0.2, help="speed parameter v / (2 f1 L)")
-    ap.add_argument("--targets", type=float, nargs="+", default=[1e-2, 5e-3, 1e-3])
+    ap.add_argument("--targets", type=float, nargs="+", default=[1e-2, 5e-3, 1e-3, 1e-4])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--terms", type=int, default=1000, help="odd terms of Frýba's series")
     a = ap.parse_args()
