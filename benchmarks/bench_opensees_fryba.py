@@ -6,7 +6,7 @@ P = 100 kN crossing an undamped simply supported Euler-Bernoulli beam, span 40 m
 2.594e9 N m^2, 10 t/m (f1 = 0.5 Hz), at ``v = 2 alpha f1 L`` (``--alpha``, default 0.2:
 8 m/s, 28.8 km/h), from the entrance until the force leaves (``L / v`` = 5 s at alpha 0.2).
 The reference: the midspan deflection history of the modal series of the continuous beam,
-``w(L/2, t) = sum_n 2 P L^3 / (pi^4 n^4 EI) sin(n pi / 2) / (1 - (n alpha / n^2)^2)
+``w(L/2, t) = sum_n 2 P L^3 / (pi^4 n^4 EI) sin(n pi / 2) / (1 - (alpha / n)^2)
 (sin(Omega_n t) - Omega_n / omega_n sin(omega_n t))``, ``Omega_n = n pi v / L``, over
 ``--terms`` odd n (the even ones vanish at midspan; 1 000 terms: a truncation far below 1e-8 of
 the peak). Error of a run = the largest |w - w_Fryba| at its steps / the peak of w_Fryba.
@@ -15,7 +15,8 @@ Both tools get the same FE beam: ``n_elements`` Euler-Bernoulli (Hermite) elemen
 vertical plane, only the deflection and the rotation free at every node, a pin at x = 0 and a
 roller at L, lumped translational mass (``m h`` per interior node, no rotary inertia; the
 ``method: fe`` simple beam of ``vbisim.bridge.simple_beam``), and the same step rule: Newmark
-average acceleration with ``dt = (L / v) / n_steps``, n_steps = 32, 64, ... 16 384.
+average acceleration with ``dt = (L / v) / n_steps``, n_steps = 32, 45, 64, ... 16 384
+(factors of sqrt(2)).
 
 * OpenSees (what a structural engineer does without vbisim): ``elasticBeamColumn`` elements
   (2D, ``Linear`` transformation, EI as E Iz), ``mass`` per node, ``fix`` of the axial DOFs and
