@@ -393,13 +393,38 @@ def prepare(store: Store, experiment: str) -> str:
 
 def _initialise_sqlite(store: Store) -> None:
     """Run MLflow's table creation for a SQLite store once (the caller holds the lock), and
-    set up this process's engine for it (:func:`_tune_sqlite`)."""
+    set up this process's engine for it (:func:`_tune_sqlite`).
+
+    A new database is made whole beside its place (``mlflow.db.creating-<pid>``) and renamed
+    into place only when every migration ran: an interrupt (Ctrl-C, a kill) during the several
+    seconds of a first migration leaves no half-migrated database, which MLflow could never
+    open again ("table ... already exists"), only a scratch file that is removed."""
     _mlflow()  # its loggers quiet before the migration logs its INFO lines
     from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
 
+    db = store.sqlite_path
+    assert db is not None
+    for stale in db.parent.glob(f"{db.name}.creating-*"):  # a killed creator's (we hold the lock)
+        with contextlib.suppress(FileNotFoundError):
+            stale.unlink()
+    if not db.exists() or db.stat().st_size == 0:
+        scratch = db.with_name(f"{db.name}.creating-{os.getpid()}")
+        try:
+            made = SqlAlchemyStore(f"sqlite:///{scratch.as_posix()}", str(store.artifact_root))
+            made.engine.dispose()  # every connection closed: no journal left beside it
+            SqlAlchemyStore._engine_map.pop(f"sqlite:///{scratch.as_posix()}", None)
+            os.replace(scratch, db)
+        finally:
+            for leftover in (scratch, *(scratch.with_name(scratch.name + x) for x in SUFFIXES)):
+                with contextlib.suppress(FileNotFoundError):
+                    leftover.unlink()
     created = SqlAlchemyStore(store.tracking_uri, str(store.artifact_root))
     _tune_sqlite(created.engine)
     created.engine.dispose()  # later connections are opened with the pragmas
+
+
+#: Files SQLite may keep beside a database (its journals).
+SUFFIXES = ("-journal", "-wal", "-shm")
 
 
 #: Milliseconds a connection to a SQLite store waits for another's lock (MLflow's value).

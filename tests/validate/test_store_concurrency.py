@@ -143,3 +143,49 @@ def test_twelve_cli_runs_into_one_fresh_store(tmp_path):
     assert len(runs) == N_PROCESSES
     assert {r.info.status for r in runs} == {"FINISHED"}
     assert sorted(float(r.data.params["speed_kmh"]) for r in runs) == [40.0 + i for i in range(12)]
+
+
+CREATOR = textwrap.dedent(
+    """
+    import sys, warnings
+    warnings.filterwarnings("ignore", category=DeprecationWarning)
+    from validate import tracking
+    tracking.prepare(tracking.resolve_store(sys.argv[1]), "first")
+    print("CREATED", flush=True)
+    """
+)
+
+
+def test_a_store_killed_during_its_first_migration_is_not_left_half_made(tmp_path):
+    """SIGKILL while MLflow's first migrations run (several seconds): the database is made
+    beside its place and renamed in whole, so the next process finds no half-migrated
+    database (which MLflow could never open again) and creates it anew."""
+    import signal
+    import time
+
+    uri = f"sqlite:///{tmp_path / 'mlruns' / 'mlflow.db'}"
+    proc = subprocess.Popen([sys.executable, "-c", CREATOR, uri], stdout=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    scratch = []
+    while time.monotonic() < deadline and proc.poll() is None:
+        scratch = [
+            p for p in (tmp_path / "mlruns").glob("mlflow.db.creating-*") if p.stat().st_size
+        ]
+        if scratch:
+            break
+        time.sleep(0.005)
+    assert scratch, "the migration never started in a scratch file"
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=30)
+    assert not (tmp_path / "mlruns" / "mlflow.db").exists()  # nothing half-made in place
+
+    again = subprocess.run(
+        [sys.executable, "-c", CREATOR, uri], capture_output=True, text=True, timeout=300
+    )
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert "CREATED" in again.stdout
+    with sqlite3.connect(tmp_path / "mlruns" / "mlflow.db") as db:
+        assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        names = {r[0] for r in db.execute("SELECT name FROM experiments")}
+    assert names == {"Default", "first"}
+    assert not list((tmp_path / "mlruns").glob("mlflow.db.creating-*"))  # the killed one's too

@@ -73,6 +73,7 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
     from validate.cases import report
     from validate.cases.extract import simulated_values
     from validate.cases.sweep import build_all, plan_sweep, run_sweep
+
     items = _items(case)
     sims = plan_sweep(cfg)
     plan = plan_case(sims, case)  # which simulations the cache holds already
