@@ -3,11 +3,15 @@
 Creates a fresh embedded SQLite store in a temporary directory (``resolve_store`` and
 ``ensure_store``, as the app does), a parent run, then logs ``--n`` children through
 ``Tracker.log_child`` with payloads shaped like ``cases._run_case.log_child`` sends: a nested
-case config that flattens to ~200 params, ~150 summary metrics, three small artifact files in
-the run directory. Prints children/s (best of ``--repeat``), the SQL statements and commits
-per child, and with ``--profile`` the MLflow calls the time goes to (cProfile).
+case config that flattens to ~155 params, ~150 summary metrics, three small artifact files in
+the run directory. ``--batch K`` hands them to ``Tracker.log_children`` K at a time (what the
+tracking worker does with the children queued while it was busy); ``--api`` logs through the
+MLflow client API (``VBISIM_TRACKING_FAST=0``) instead of the SQL writer. Prints children/s
+and CPU ms per child (best of ``--repeat``), the SQL statements and commits per child, and
+with ``--profile`` the calls the time goes to (cProfile).
 
-    PYTHONPATH=$PWD/src python benchmarks/bench_child_logging.py [--n 100] [--repeat 3] [--profile]
+    PYTHONPATH=$PWD/src python benchmarks/bench_child_logging.py [--n 100] [--repeat 3]
+        [--batch 1] [--api] [--profile]
 """
 
 from __future__ import annotations
@@ -84,7 +88,7 @@ def _instrument(store) -> Counter:
     return counts
 
 
-def run(n: int, profile: bool) -> tuple[float, Counter, str]:
+def run(n: int, profile: bool, batch: int = 1) -> tuple[float, Counter, str]:
     from validate import tracking
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -101,22 +105,28 @@ def run(n: int, profile: bool) -> tuple[float, Counter, str]:
         tracker.log_child(parent, "warm", *payloads[0][1:3], [], {"case": "bench"})
         counts = _instrument(store)
         profiler = cProfile.Profile() if profile else None
-        start, cpu = time.perf_counter(), time.process_time()
+        t0, cpu = time.perf_counter(), time.process_time()
         if profiler:
             profiler.enable()
-        for name, params, metrics, run_dir in payloads:
-            tracker.log_child(
-                parent,
-                name,
+        children = [
+            dict(
+                run_name=name,
                 params=params,
                 metrics=metrics,
                 artifacts=sorted(run_dir.iterdir()),
                 tags={"case": "bench", "suite": "parametric", "variant": name},
                 base_dir=run_dir,
             )
+            for name, params, metrics, run_dir in payloads
+        ]
+        for start in range(0, n, batch):
+            if batch == 1:
+                tracker.log_child(parent, **children[start])
+            else:
+                tracker.log_children(parent, children[start : start + batch])
         if profiler:
             profiler.disable()
-        seconds = time.perf_counter() - start
+        seconds = time.perf_counter() - t0
         counts["cpu_s"] = time.process_time() - cpu
         tracker.finish(parent)
         report = ""
@@ -124,7 +134,7 @@ def run(n: int, profile: bool) -> tuple[float, Counter, str]:
             out = io.StringIO()
             stats = pstats.Stats(profiler, stream=out).sort_stats("cumulative")
             stats.print_stats(
-                r"(tracking_runs|client\.py|sqlalchemy_store|local_artifact|"
+                r"(tracking_runs|tracking_sql|client\.py|sqlalchemy_store|local_artifact|"
                 r"fsync|execute|commit)",
                 40,
             )
@@ -136,24 +146,38 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=100)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--batch", type=int, default=1, help="children per log_children call")
+    parser.add_argument("--api", action="store_true", help="through the MLflow client API")
     parser.add_argument("--profile", action="store_true")
     args = parser.parse_args()
+    if args.api:
+        import os
+
+        os.environ["VBISIM_TRACKING_FAST"] = "0"
     flat = len(__import__("validate.tracking", fromlist=["flatten"]).flatten(child_params(0)))
-    print(f"{args.n} children, {flat} params each, ~151 metrics, 3 artifact files")
-    times = []
+    path = "client API" if args.api else "SQL writer"
+    print(
+        f"{args.n} children, {flat} params each, ~151 metrics, 3 artifact files; {path}, "
+        f"{args.batch} per call"
+    )
+    times, cpus = [], []
     for _ in range(args.repeat):
-        seconds, counts, _ = run(args.n, profile=False)
+        seconds, counts, _ = run(args.n, profile=False, batch=args.batch)
         times.append(seconds)
         cpu = counts.pop("cpu_s")
+        cpus.append(cpu)
         print(
-            f"  {args.n / seconds:6.1f} children/s ({1000 * seconds / args.n:.0f} ms each, "
-            f"{1000 * cpu / args.n:.0f} ms CPU)"
+            f"  {args.n / seconds:6.1f} children/s ({1000 * seconds / args.n:.1f} ms each, "
+            f"{1000 * cpu / args.n:.1f} ms CPU)"
         )
-    print(f"best: {args.n / min(times):.1f} children/s")
+    print(
+        f"best: {args.n / min(times):.1f} children/s, {1000 * min(cpus) / args.n:.1f} ms CPU "
+        "per child"
+    )
     per = {k: round(v / args.n, 1) for k, v in counts.most_common()}
     print(f"per child: {per}")
     if args.profile:
-        print(run(args.n, profile=True)[2])
+        print(run(args.n, profile=True, batch=args.batch)[2])
 
 
 if __name__ == "__main__":

@@ -38,6 +38,7 @@ import os
 import queue
 import signal
 import sys
+import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -52,6 +53,11 @@ RESUME_TAG = "case_key"
 RESUMABLE = ("KILLED", "FAILED")
 #: Tag :meth:`validate.tracking.Tracker.close_abandoned_runs` gives a run it ends KILLED.
 KILLED_BY_TAG = "killed_by"
+#: Seconds the worker gathers queued children before it logs them together (in a SQL store,
+#: one transaction: a few ms of CPU per child instead of about 11 ms alone).
+BATCH_WINDOW_S = 1.0
+#: Environment switch: set, the worker prints its CPU time per child at the end.
+STATS_ENV = "VBISIM_TRACKING_STATS"
 
 
 class TrackingError(RuntimeError):
@@ -75,6 +81,8 @@ class _Session:
         #: run name -> child run (``mlflow.entities.Run``) of a reopened parent
         self.children: dict[str, Any] = {}
         self.resumed = False
+        self.logged = 0  # new children logged by this session
+        self.child_cpu_s = 0.0  # CPU time spent logging them [s]
 
     def handle(self, op: str, kwargs: dict) -> None:
         if self.error is not None and op != "finish":
@@ -91,7 +99,12 @@ class _Session:
                 )
             elif op == "log_child":
                 kwargs["artifacts"] = [Path(p) for p in kwargs.get("artifacts", ())]
-                self.log_child(**kwargs)
+                self.log_children([kwargs])
+            elif op == "log_children":
+                children = kwargs["children"]
+                for child in children:
+                    child["artifacts"] = [Path(p) for p in child.get("artifacts", ())]
+                self.log_children(children)
             elif op == "finish":
                 self.finish(**kwargs)
             else:
@@ -140,14 +153,47 @@ class _Session:
         self.resumed = True
         return run_id
 
+    def log_children(self, children: list[dict]) -> None:
+        """Simulations as FINISHED children, in order: the new ones together
+        (:meth:`validate.tracking.Tracker.log_children`: in a SQL store one transaction per
+        batch); in a reopened parent, a child it holds already only as far as it is missing."""
+        new: list[dict] = []
+        for child in children:
+            if child["run_name"] in self.children:
+                if new:
+                    self._log_new(new)
+                    new = []
+                self.log_child(**child)
+            else:
+                new.append(child)
+        if new:
+            self._log_new(new)
+
+    def _log_new(self, children: list[dict]) -> None:
+        cpu = time.process_time()
+        try:
+            self.tracker.log_children(self.parent_id, children)
+        finally:
+            self.child_cpu_s += time.process_time() - cpu
+        self.logged += len(children)
+
     def log_child(
         self, run_name, params=None, metrics=None, artifacts=(), tags=None, base_dir=None
     ):
         """One simulation as a FINISHED child; in a reopened parent, only what is missing."""
         held = self.children.get(run_name)
         if held is None:
-            self.tracker.log_child(
-                self.parent_id, run_name, params, metrics, artifacts, tags, base_dir=base_dir
+            self._log_new(
+                [
+                    dict(
+                        run_name=run_name,
+                        params=params,
+                        metrics=metrics,
+                        artifacts=artifacts,
+                        tags=tags,
+                        base_dir=base_dir,
+                    )
+                ]
             )
             return
         if held.info.status == "FINISHED":
@@ -223,17 +269,50 @@ def _terminated(signum, frame) -> None:
 
 
 def _serve(session: _Session, inbox, outbox, app_pid: int) -> None:
+    """Apply the messages in order. Children are gathered for up to :data:`BATCH_WINDOW_S`
+    (and :data:`validate.tracking_sql.MAX_BATCH` at most) and logged together, before any
+    other message is applied."""
+    from validate.tracking_sql import MAX_BATCH
+
+    pending: list[dict] = []
+    deadline = 0.0
+
+    def flush() -> None:
+        if pending:
+            session.handle("log_children", {"children": list(pending)})
+            pending.clear()
+
     while True:
+        wait = 1.0 if not pending else max(0.0, deadline - time.monotonic())
         try:
-            op, kwargs = inbox.get(timeout=1.0)
+            op, kwargs = inbox.get(timeout=wait)
         except queue.Empty:
+            if pending:
+                flush()
+                continue
             if os.getppid() != app_pid:  # the app is gone: never leave the parent open
                 session.close("FAILED")
                 return
             continue
+        if op == "log_child":
+            if not pending:
+                deadline = time.monotonic() + BATCH_WINDOW_S
+            pending.append(kwargs)
+            if len(pending) >= MAX_BATCH:
+                flush()
+            continue
+        flush()
         session.handle(op, kwargs)
         if op == "finish":
             session.release()
+            if os.environ.get(STATS_ENV):
+                used, n = session.child_cpu_s, session.logged
+                print(
+                    f"tracking worker: {n} new children in {used:.2f} s CPU "
+                    f"({1000 * used / max(n, 1):.1f} ms per child)",
+                    file=sys.stderr,
+                    flush=True,
+                )
             outbox.put(("done", session.parent_id, session.error))
             outbox.close()
             outbox.join_thread()

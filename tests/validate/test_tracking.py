@@ -340,9 +340,13 @@ def test_child_that_raises_is_failed_and_the_error_propagates(tracker, parent, t
 
 
 def test_child_interrupted_is_killed(tracker, parent, monkeypatch):
+    """Through the client API (the SQL writer writes a child whole or not at all:
+    test_tracking_sql.py)."""
+
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
 
+    monkeypatch.setattr(tracker, "_writer", False)
     monkeypatch.setattr(tracker, "log_artifacts", interrupt)
     with pytest.raises(KeyboardInterrupt):
         tracker.log_child(parent, "interrupted", metrics={"a": 1.0})
