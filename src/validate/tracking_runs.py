@@ -8,6 +8,11 @@ FINISHED, FAILED (an exception) or KILLED (an interrupt): none is left RUNNING.
 
 Metric values that are not finite (NaN, Inf) are not sent; their keys and values are recorded
 in the run's ``skipped_nonfinite_metrics`` tag instead.
+
+Complete child runs (:meth:`Tracker.log_child`, :meth:`Tracker.log_children`) are written
+straight into a SQL store's tables, several per transaction, by :mod:`validate.tracking_sql`
+where it fits; they look the same to MLflow as children logged through the client API, which
+logs them everywhere else.
 """
 
 from __future__ import annotations

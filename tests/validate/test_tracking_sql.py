@@ -82,23 +82,36 @@ def _artifacts(client, run_id: str, path: str | None = None) -> list:
     return out
 
 
-def _row(db: Path, run_id: str) -> dict:
-    with sqlite3.connect(db) as con:
-        con.row_factory = sqlite3.Row
-        row = dict(con.execute("SELECT * FROM runs WHERE run_uuid = ?", (run_id,)).fetchone())
-        row["n_latest"] = con.execute(
-            "SELECT count(*) FROM latest_metrics WHERE run_uuid = ?", (run_id,)
-        ).fetchone()[0]
+def _row(uri: str, run_id: str) -> dict:
+    """The ``runs`` row of ``run_id`` and its count of latest-metric rows, from the database."""
+    import sqlalchemy
+    from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
+
+    engine = SqlAlchemyStore._get_or_create_engine(uri)
+    with engine.connect() as conn:
+        args = {"id": run_id}
+        row = dict(
+            conn.execute(sqlalchemy.text("SELECT * FROM runs WHERE run_uuid = :id"), args)
+            .mappings()
+            .one()
+        )
+        row["n_latest"] = conn.execute(
+            sqlalchemy.text("SELECT count(*) FROM latest_metrics WHERE run_uuid = :id"), args
+        ).scalar()
     return row
 
 
 def test_a_child_written_in_sql_looks_like_one_logged_through_the_api(
-    tracker, store, tmp_path, monkeypatch
+    tracker, tmp_path, monkeypatch
 ):
+    same_child_both_ways(tracker, tmp_path, monkeypatch, "sql")
+
+
+def same_child_both_ways(tracker, tmp_path, monkeypatch, experiment: str) -> None:
     """Everything MLflow's client returns for the two children is the same, but for ids and
     times: info, tags, params, metrics, metric history, artifacts, search_runs, the runs row."""
     run_dir = _run_dir(tmp_path)
-    parent = tracker.start_parent("sql", "parent", tags={"case": "parametric"})
+    parent = tracker.start_parent(experiment, "parent", tags={"case": "parametric"})
     calls = []
     real_api = tracker._log_child_api
     monkeypatch.setattr(
@@ -158,7 +171,8 @@ def test_a_child_written_in_sql_looks_like_one_logged_through_the_api(
         found = {r.info.run_id for r in client.search_runs([exp], where)}
         assert {fast, api} <= found, where
     assert {c.info.run_id for c in tracker.children(parent)} >= {fast, api}
-    ra, rb = _row(store.sqlite_path, fast), _row(store.sqlite_path, api)
+    uri = tracker.store.tracking_uri
+    ra, rb = _row(uri, fast), _row(uri, api)
     for row in (ra, rb):
         for key in ("run_uuid", "start_time", "end_time", "artifact_uri"):
             row.pop(key)
