@@ -278,7 +278,7 @@ class Tracker:
             if not isinstance(failed.cause, OSError):  # not an artifact file: stop using it
                 self._fast_off(f"{type(failed.cause).__name__}: {failed.cause}")
             ids = []
-            for (child, _), run_id in zip(batch, self._match(batch, failed.written)):
+            for (child, _), run_id in zip(batch, self._match(batch, failed.written), strict=True):
                 ids.append(run_id or self._log_child_api(parent_id, **child))
             return ids
 

@@ -170,9 +170,9 @@ class SqlChildWriter:
 
     def __init__(self, store):
         from mlflow.store.artifact.local_artifact_repo import LocalArtifactRepository
+        from mlflow.utils import validation
         from mlflow.utils.file_utils import shutil_copytree_without_file_permissions
         from mlflow.utils.uri import append_to_uri_path
-        from mlflow.utils import validation
 
         self.store = store
         self.tables = _check_tables(store)
@@ -198,9 +198,7 @@ class SqlChildWriter:
             location = self.store.get_experiment(experiment_id).artifact_location
             repo = get_artifact_repository(location)
             local = repo.artifact_dir if isinstance(repo, self._local_repo) else None
-            cached = self._experiments[experiment_id] = _Experiment(
-                experiment_id, location, local
-            )
+            cached = self._experiments[experiment_id] = _Experiment(experiment_id, location, local)
         return cached
 
     # -- writing
@@ -235,7 +233,7 @@ class SqlChildWriter:
                     written = self.existing(run_ids)
                 except Exception:  # noqa: BLE001 - unknown: keep every file, report the cause
                     raise exc from None
-            self._remove([f for r, f in zip(run_ids, folders) if r not in written])
+            self._remove([f for r, f in zip(run_ids, folders, strict=True) if r not in written])
             raise WriteFailed(exc, [r for r in run_ids if r in written]) from exc
         except BaseException:  # an interrupt: the transaction is rolled back
             if not committing:

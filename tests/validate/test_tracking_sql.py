@@ -224,7 +224,11 @@ def test_a_schema_that_differs_goes_through_the_api(tmp_path):
     child = tracker.log_child(parent, "sim", params={"a": 1}, metrics={"x": 1.0})
     assert tracker._writer is False and "differ" in tracker.fast_unavailable
     run = tracker.client.get_run(child)
-    assert (run.info.status, run.data.params, run.data.metrics) == ("FINISHED", {"a": "1"}, {"x": 1.0})
+    assert (run.info.status, run.data.params, run.data.metrics) == (
+        "FINISHED",
+        {"a": "1"},
+        {"x": 1.0},
+    )
 
 
 def test_a_failing_transaction_writes_nothing_and_the_api_logs_the_children(tmp_path):
@@ -252,8 +256,9 @@ def test_a_failing_transaction_writes_nothing_and_the_api_logs_the_children(tmp_
     with sqlite3.connect(store.sqlite_path) as con:
         runs = {r for (r,) in con.execute("SELECT run_uuid FROM runs")}
         for table in ("tags", "params", "metrics", "latest_metrics"):
-            orphans = con.execute(f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN "
-                                  "(SELECT run_uuid FROM runs)").fetchone()[0]
+            orphans = con.execute(
+                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
+            ).fetchone()[0]
             assert orphans == 0, table
     folders = {p.name for p in (store.artifact_root / "sql").iterdir()}
     assert folders == set(ids)  # the rolled-back runs' folders are gone
@@ -332,8 +337,9 @@ def test_a_sigkill_inside_the_transaction_leaves_no_child(tmp_path):
     with sqlite3.connect(store.sqlite_path) as con:
         assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
         for table in ("tags", "params", "metrics"):
-            orphans = con.execute(f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN "
-                                  "(SELECT run_uuid FROM runs)").fetchone()[0]
+            orphans = con.execute(
+                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
+            ).fetchone()[0]
             assert orphans == 0, table
     child = tracker.log_child(parent, "after", metrics={"x": 1.0})  # the store is usable
     assert tracker.client.get_run(child).info.status == "FINISHED"

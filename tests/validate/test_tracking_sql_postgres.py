@@ -10,22 +10,22 @@ the reason, where PostgreSQL's binaries are absent (test_postgres_server.py).
 from __future__ import annotations
 
 import pytest
-
-from mlflow_server import free_port
 from test_postgres_server import server_dir, skip_reason, team_server  # noqa: F401 - fixture
 from test_tracking_sql import same_child_both_ways
 
+from mlflow_server import free_port
 from validate import tracking, tracking_sql
 
 pytestmark = pytest.mark.skipif(skip_reason() is not None, reason=skip_reason() or "")
 
 
 def test_a_child_written_into_postgresql_looks_like_one_logged_through_the_api(
-    server_dir, tmp_path, monkeypatch  # noqa: F811 - the fixture
+    server_dir,  # noqa: F811 - the fixture
+    tmp_path,
+    monkeypatch,
 ):
     pytest.importorskip("psycopg2")
     from mlflow import MlflowClient
-
     from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
 
     port, pg_port = free_port(), free_port()
