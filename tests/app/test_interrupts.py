@@ -48,10 +48,12 @@ def test_sigint_during_a_case_ends_killed_with_exit_130_every_time(tmp_path):
     FINISHED (never RUNNING or FAILED), and no SystemError/internal error."""
     outcomes = []
     for i in range(TRIES):  # one store for all tries: its tables are created once
+        seen = {r.info.run_id for r in store_runs(tmp_path)} if i else set()
         proc = _start(
             tmp_path,
             "+case=tno",
             "case.seeds=[1,2]",
+            "case.resume=false",  # a new parent each time, not the last try's continued
             "scenario.approach_m=1500",  # about a second of kernel time per simulation
             f"hydra.run.dir={tmp_path / f'run{i}'}",
         )
@@ -60,7 +62,8 @@ def test_sigint_during_a_case_ends_killed_with_exit_130_every_time(tmp_path):
         sig = signal.SIGTERM if i % 5 == 4 else signal.SIGINT
         proc.send_signal(sig)
         _, err = proc.communicate(timeout=120)
-        runs = [r for r in store_runs(tmp_path) if r.data.tags.get("pid") == str(proc.pid)]
+        # this try's runs (their pid tag is the tracking worker's, not the app's)
+        runs = [r for r in store_runs(tmp_path) if r.info.run_id not in seen]
         statuses = sorted(r.info.status for r in runs)
         parent = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
         outcomes.append((proc.returncode, statuses))
