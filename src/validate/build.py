@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import dataclasses
+import pickle
+from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,6 +50,36 @@ def _vehicle(cfg: Mapping) -> Vehicle:
         raise ConfigError(
             "vehicle", params.get("name", model), "physical parameters", str(exc)
         ) from None
+
+
+_VEHICLES: OrderedDict[bytes, tuple[Vehicle, VehicleModes]] = OrderedDict()
+"""Vehicles built in this process and their modes, by the pickle of their parameters: a
+case's simulations use a handful of trucks (a worker process builds each once). The models
+are never changed once built, so the simulations that share parameters share them."""
+_VEHICLES_MAX = 16
+
+
+def _vehicle_and_modes(cfg: Mapping) -> tuple[Vehicle, VehicleModes]:
+    """:func:`_vehicle` and its :func:`vbisim.vehicle.vehicle_modes`, kept per process."""
+    params = dict(cfg["vehicle"])
+    params.pop("defaults", None)
+    try:
+        key = pickle.dumps(params, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # noqa: BLE001 - not picklable: built every time
+        key = None
+    if key is not None and b"omegaconf" in key:
+        key = None  # an OmegaConf node may interpolate other keys: built every time
+    hit = _VEHICLES.get(key) if key is not None else None
+    if hit is not None:
+        _VEHICLES.move_to_end(key)
+        return hit
+    vehicle = _vehicle(cfg)
+    built = vehicle, vehicle_modes(vehicle)
+    if key is not None:
+        _VEHICLES[key] = built
+        if len(_VEHICLES) > _VEHICLES_MAX:
+            _VEHICLES.popitem(last=False)
+    return built
 
 
 def _bridge(cfg: Mapping):
@@ -188,8 +220,7 @@ def choose_time_step(
 
 def build_models(cfg: Mapping) -> Models:
     """Build vehicle, bridge, road and scenario; raise ConfigError on any bad input."""
-    vehicle = _vehicle(cfg)
-    modes = vehicle_modes(vehicle)
+    vehicle, modes = _vehicle_and_modes(cfg)
     bridge = _bridge(cfg)
     scenario = _scenario(cfg, bridge)
     if bridge is not None:

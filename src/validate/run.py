@@ -10,7 +10,9 @@ summary figures). matplotlib is imported only when a plot is drawn.
 from __future__ import annotations
 
 import contextlib
+import pickle
 import time
+from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,10 +21,10 @@ import yaml
 
 from validate import interrupts
 from validate.build import Models, build_models
-from validate.config_tools import to_plain
+from validate.config_tools import DROP, to_plain
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
-from vbisim.spectral import channel_psds, spectral_metrics, write_psds
+from vbisim.spectral import channel_psds, channels, spectral_metrics, write_psds
 from vbisim.units import ms_to_kmh
 
 
@@ -38,12 +40,12 @@ class RunOutput:
     seconds: float
 
 
-def run_summary(models: Models, result: SimulationResult, spectra=None) -> dict:
+def run_summary(models: Models, result: SimulationResult, spectra=None, data=None) -> dict:
     """summary.json: the run's metrics plus the vehicle's and bridge's frequencies (metric keys in
     docs/architecture.md, File contract); ``spectra``: ``vbisim.spectral.channel_psds`` of the
-    result, when the caller has it already."""
+    result, and ``data``: its ``vbisim.spectral.channels``, when the caller has them already."""
     summary = summary_metrics(result)
-    summary.update(spectral_metrics(result, spectra))
+    summary.update(spectral_metrics(result, spectra, data))
     summary.update(models.modes.metrics())
     if models.bridge is not None:
         summary.update(models.bridge.metrics())
@@ -77,22 +79,25 @@ def simulate_config(
         with stage(simulation_stage(models)):
             result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
         with stage("computing the metrics and spectra"):
-            spectra = channel_psds(result)  # once, for the summary and for psd.npz
-            summary = run_summary(models, result, spectra)
+            data = channels(result)  # once, for the spectra and the band metrics
+            spectra = channel_psds(result, data)  # once, for the summary and for psd.npz
+            summary = run_summary(models, result, spectra, data)
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
     make_plots = make_plots and output.get("plots") is not False
-    kept = result.cropped(-float(output.get("record_before_m", 20.0)))
+    timeseries = bool(output.get("timeseries", True))
+    # only timeseries.parquet holds the histories: without it nothing needs the cropped copy
+    kept = result.cropped(-float(output.get("record_before_m", 20.0))) if timeseries else result
     with stage("writing the run directory"):
         files = write_run_dir(
             kept,
             run_dir,
             summary,
             dtype=str(output.get("timeseries_dtype", "float64")),
-            timeseries=bool(output.get("timeseries", True)),
+            timeseries=timeseries,
         )
     config_path = run_dir / "config_resolved.yaml"
-    config_path.write_text(yaml.safe_dump(to_plain(cfg), sort_keys=False))
+    config_path.write_text(config_yaml(cfg))
     artifacts = [*files.values(), config_path]
     if output.get("psd", False):
         artifacts.append(write_psds(result, run_dir / "psd.npz", spectra=spectra))
@@ -101,6 +106,51 @@ def simulate_config(
         draw_run_plots(out, cfg.get("road"))
     out.seconds = time.perf_counter() - t0
     return out
+
+
+_YAML_PARTS: OrderedDict[bytes, str] = OrderedDict()
+"""``config_resolved.yaml``'s text of one top-level key and its value, by the pickle of both:
+a case's simulations share most of their config (the ``case`` node above all, and the vehicle
+and bridge presets), which PyYAML's pure-Python emitter would otherwise write again for every
+one of them."""
+_YAML_PARTS_MAX = 256
+
+
+def config_yaml(cfg: Mapping) -> str:
+    """``yaml.safe_dump(to_plain(cfg), sort_keys=False)``, the text of ``config_resolved.yaml``,
+    written a top-level key at a time and each key's text kept per process.
+
+    A block mapping's document is its entries one after the other, each starting at column
+    0 on a line of its own, so the text of the whole is the texts of ``{key: value}`` joined
+    (``to_plain`` copies every node, so no entry shares a node with another, and no
+    anchor or alias can join two of them). A key is looked up by the pickle of the key and
+    its value, which tells apart every value YAML writes differently (``1``, ``1.0`` and
+    ``True``, a list and a tuple). An OmegaConf config, or one that does not pickle, is
+    written whole.
+    """
+    if not isinstance(cfg, dict):
+        return yaml.safe_dump(to_plain(cfg), sort_keys=False)
+    parts = []
+    for key, value in cfg.items():
+        if key in DROP:
+            continue
+        try:
+            fingerprint = pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL)
+        except Exception:  # noqa: BLE001 - not picklable: written as it is, not kept
+            fingerprint = None
+        if fingerprint is not None and b"omegaconf" in fingerprint:
+            fingerprint = None  # an OmegaConf node may interpolate other keys: not kept
+        text = _YAML_PARTS.get(fingerprint) if fingerprint is not None else None
+        if text is None:
+            text = yaml.safe_dump(to_plain({key: value}), sort_keys=False)
+            if fingerprint is not None:
+                _YAML_PARTS[fingerprint] = text
+                if len(_YAML_PARTS) > _YAML_PARTS_MAX:
+                    _YAML_PARTS.popitem(last=False)
+        else:
+            _YAML_PARTS.move_to_end(fingerprint)
+        parts.append(text)
+    return "".join(parts) if parts else yaml.safe_dump({}, sort_keys=False)
 
 
 def simulation_stage(models: Models) -> str:

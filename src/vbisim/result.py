@@ -104,6 +104,16 @@ class SimulationResult:
         rear = self.x_m + self.wheel_offset_m.min() if self.wheel_ids else self.x_m
         return (self.x_m >= 0.0) & (rear <= self.run_m)
 
+    def wheel_rows(self, wheel: str) -> slice | np.ndarray:
+        """The instants of :meth:`wheel_window` as a slice (they are one contiguous run for a
+        crossing at constant speed), or the boolean mask itself if they are not; indexing
+        with either selects the same samples."""
+        return window_rows(self.wheel_window(wheel))
+
+    def vehicle_rows(self) -> slice | np.ndarray:
+        """The instants of :meth:`vehicle_window` as a slice (see :meth:`wheel_rows`)."""
+        return window_rows(self.vehicle_window())
+
     def dynamic_load_N(self, wheel: str) -> np.ndarray:
         """``P(t) - P_static`` of one wheel [N]."""
         w = self.wheel_index(wheel)
@@ -184,6 +194,19 @@ class SimulationResult:
         return pd.DataFrame(self.columns(dtype), copy=False)
 
 
+def window_rows(mask: np.ndarray) -> slice | np.ndarray:
+    """``slice(first, last + 1)`` of the True entries of the boolean ``mask`` when they are
+    contiguous (a window of a monotonic position), else ``mask``: the same rows, selected
+    without a gather (a slice gives views)."""
+    count = int(np.count_nonzero(mask))
+    if count == 0:
+        return mask
+    first = int(np.argmax(mask))
+    if mask[first : first + count].all():
+        return slice(first, first + count)
+    return mask
+
+
 def summary_metrics(
     result: SimulationResult, fmin_hz: float = 0.0, fmax_hz: float | None = None
 ) -> dict[str, float]:
@@ -208,32 +231,44 @@ def summary_metrics(
             return float("nan")
         return signals.dominant_frequency(x, fs, fmin_hz=fmin_hz, fmax_hz=fmax_hz)
 
+    # Windows as row slices (the same samples as the boolean masks, without the gathers);
+    # each channel a contiguous array, as the masks gave.
     for w, wid in enumerate(result.wheel_ids):
-        mask = result.wheel_window(wid)
-        if not mask.any():
+        rows = result.wheel_rows(wid)
+        load = result.wheel_load_N[rows, w]
+        if load.size == 0:
             raise ValueError(f"wheel {wid} never enters the evaluation window")
-        dyn = result.dynamic_load_N(wid)[mask]
-        out[f"rms_kN.{wid}"] = signals.rms(dyn) / 1e3
-        out[f"dlc.{wid}"] = signals.rms(dyn) / result.static_load_N[w]
-        out[f"max_kN.{wid}"] = float(result.wheel_load_N[mask, w].max()) / 1e3
-        out[f"min_kN.{wid}"] = float(result.wheel_load_N[mask, w].min()) / 1e3
+        dyn = load - result.static_load_N[w]
+        rms = signals.rms(dyn)
+        out[f"rms_kN.{wid}"] = rms / 1e3
+        out[f"dlc.{wid}"] = rms / result.static_load_N[w]
+        out[f"max_kN.{wid}"] = float(load.max()) / 1e3
+        out[f"min_kN.{wid}"] = float(load.min()) / 1e3
         out[f"domfreq_hz.{wid}"] = domfreq(dyn)
     # Lift-off flag: the linear contact (no separation) is invalid where a load reaches 0.
     out["liftoff"] = float(np.any(result.wheel_load_N <= 0.0))
-    vmask = result.vehicle_window()
+    vrows = result.vehicle_rows()
     for i, dof in enumerate(result.dof_names):
-        out[f"domfreq_hz.{dof}"] = domfreq(result.qdd[vmask, i])
+        out[f"domfreq_hz.{dof}"] = domfreq(np.ascontiguousarray(result.qdd[vrows, i]))
     if result.response_w_m is not None:
+        difs = None  # every girder's DIF from one pass over each array
+        if result.static_response_w_m is not None:
+            try:
+                difs = signals.dif_columns(result.response_w_m, result.static_response_w_m)
+            except ValueError:  # reported below, girder by girder, as signals.dif reports it
+                difs = None
         for r, rid in enumerate(result.response_ids):
             # The dynamic part: without the quasi-static crossing shape, whose 1/T content
             # would otherwise always be the PSD's peak.
-            w_dyn = result.response_w_m[vmask, r]
+            w_dyn = result.response_w_m[vrows, r]
             if result.static_response_w_m is not None:
-                w_dyn = w_dyn - result.static_response_w_m[vmask, r]
-            out[f"domfreq_hz.{rid}"] = domfreq(w_dyn)
+                w_dyn = w_dyn - result.static_response_w_m[vrows, r]
+            out[f"domfreq_hz.{rid}"] = domfreq(np.ascontiguousarray(w_dyn))
             if result.static_response_w_m is not None:
-                out[f"dif.{rid}"] = signals.dif(
-                    result.response_w_m[:, r], result.static_response_w_m[:, r]
+                out[f"dif.{rid}"] = (
+                    difs[r]
+                    if difs is not None
+                    else signals.dif(result.response_w_m[:, r], result.static_response_w_m[:, r])
                 )
         ids = result.response_ids
         if len(ids) >= 3 and f"dif.{ids[0]}" in out:

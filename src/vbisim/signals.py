@@ -28,7 +28,9 @@ other than ``hann``, ``hamming`` and ``boxcar`` are taken from ``scipy.signal.ge
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -89,7 +91,19 @@ def dynamic_rms(load, static: float) -> float:
 
 
 def _window(name: str, n: int) -> np.ndarray:
-    """Periodic (DFT-even) window of ``n`` points, as ``scipy.signal.get_window(name, n)``."""
+    """Periodic (DFT-even) window of ``n`` points, as ``scipy.signal.get_window(name, n)``
+    (computed once per name and length in a process; read-only)."""
+    return _window_cached(name, int(n))
+
+
+@lru_cache(maxsize=64)
+def _window_cached(name: str, n: int) -> np.ndarray:
+    win = _window_values(name, n)
+    win.setflags(write=False)
+    return win
+
+
+def _window_values(name: str, n: int) -> np.ndarray:
     k = np.arange(n)
     if name in ("hann", "hanning"):
         return 0.5 - 0.5 * np.cos(2.0 * np.pi * k / n)
@@ -99,7 +113,7 @@ def _window(name: str, n: int) -> np.ndarray:
         return np.ones(n)
     from scipy.signal import get_window  # any other window; imported only when asked for
 
-    return get_window(name, n)
+    return np.array(get_window(name, n), dtype=float)
 
 
 @dataclass(frozen=True)
@@ -114,37 +128,106 @@ class _Welch:
     def on_grid(self, k0: int, m: int, n_grid: int) -> np.ndarray:
         """One-sided density at the ``m`` frequencies ``(k0 + j) fs / n_grid``, j = 0..m-1
         [unit^2/Hz]: the bins ``k0 .. k0+m-1`` of an ``n_grid``-point zero-padded FFT,
-        computed by Bluestein's chirp transform with FFTs of about nperseg + m points."""
+        computed by Bluestein's chirp transform with FFTs of about nperseg + m points.
+
+        The factors that depend only on the sizes (the chirps, the kernel's FFT) and the
+        input weights of a start bin ``k0`` are kept per process (:func:`_chirp_factors`,
+        :func:`_input_weights`): the channels of one run share their lengths and often their
+        peaks. Each is the very array the transform computed before, so the result is too.
+        """
         n = self.nperseg
         length = int(2 ** np.ceil(np.log2(n + m - 1)))
-
-        def chirp(j):  # exp(-i pi j^2 / n_grid), its phase reduced exactly in integers
-            j = np.asarray(j, dtype=np.int64)
-            return np.exp(-1j * np.pi * ((j * j) % (2 * n_grid)) / n_grid)
-
-        idx = np.arange(n, dtype=np.int64)
-        shift = np.exp(-2j * np.pi * ((k0 * idx) % n_grid) / n_grid)
-        kernel = np.zeros(length, dtype=complex)
-        kernel[:m] = np.conj(chirp(np.arange(m)))
-        if n > 1:
-            kernel[length - n + 1 :] = np.conj(chirp(np.arange(n - 1, 0, -1)))
+        kernel_fft, out_chirp = _chirp_factors(n, m, n_grid, length)
         conv = np.fft.ifft(
-            np.fft.fft(self.segments * (shift * chirp(idx)), n=length, axis=1) * np.fft.fft(kernel),
+            np.fft.fft(self.segments * _input_weights(k0, n, n_grid), n=length, axis=1)
+            * kernel_fft,
             axis=1,
         )[:, :m]
-        spectrum = conv * chirp(np.arange(m))
+        spectrum = conv * out_chirp
         k = k0 + np.arange(m)
         one_sided = np.where((k > 0) & (2 * k < n_grid), 2.0, 1.0)
         power = (spectrum.real**2 + spectrum.imag**2).mean(axis=0)
         return power * self.scale * one_sided
 
 
+def _chirp(j, n_grid: int) -> np.ndarray:
+    """``exp(-i pi j^2 / n_grid)``, its phase reduced exactly in integers."""
+    j = np.asarray(j, dtype=np.int64)
+    return np.exp(-1j * np.pi * ((j * j) % (2 * n_grid)) / n_grid)
+
+
+class _Memo:
+    """A small least-recently-used cache of read-only arrays, bounded in bytes."""
+
+    def __init__(self, max_bytes: int):
+        self.max_bytes, self.bytes, self.items = max_bytes, 0, OrderedDict()
+
+    def get(self, key, make):
+        hit = self.items.get(key)
+        if hit is not None:
+            self.items.move_to_end(key)
+            return hit
+        value = make()
+        arrays = value if isinstance(value, tuple) else (value,)
+        for a in arrays:
+            a.setflags(write=False)
+        size = sum(a.nbytes for a in arrays)
+        if size <= self.max_bytes:
+            self.items[key] = value
+            self.bytes += size
+            while self.bytes > self.max_bytes:
+                _, old = self.items.popitem(last=False)
+                self.bytes -= sum(a.nbytes for a in (old if isinstance(old, tuple) else (old,)))
+        return value
+
+
+_FACTORS = _Memo(32 << 20)
+_WEIGHTS = _Memo(32 << 20)
+
+
+def _chirp_factors(n: int, m: int, n_grid: int, length: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(FFT of the chirp kernel, output chirp)`` of a Bluestein transform of ``n`` points
+    to ``m`` bins of an ``n_grid``-point DFT, with FFTs of ``length`` points (read-only)."""
+
+    def make():
+        kernel = np.zeros(length, dtype=complex)
+        kernel[:m] = np.conj(_chirp(np.arange(m), n_grid))
+        if n > 1:
+            kernel[length - n + 1 :] = np.conj(_chirp(np.arange(n - 1, 0, -1), n_grid))
+        return np.fft.fft(kernel), _chirp(np.arange(m), n_grid)
+
+    return _FACTORS.get((n, m, n_grid, length), make)
+
+
+def _input_weights(k0: int, n: int, n_grid: int) -> np.ndarray:
+    """``exp(-2 pi i k0 j / n_grid) chirp(j)``, j = 0..n-1: the weights of the input samples
+    of a Bluestein transform starting at bin ``k0`` (read-only)."""
+
+    def make():
+        idx = np.arange(n, dtype=np.int64)
+        shift = np.exp(-2j * np.pi * ((k0 * idx) % n_grid) / n_grid)
+        chirp = _WEIGHTS.get(("chirp", n, n_grid), lambda: _chirp(idx, n_grid))
+        return shift * chirp
+
+    return _WEIGHTS.get((k0, n, n_grid), make)
+
+
 def _welch(x: np.ndarray, fs: float, nperseg: int, noverlap: int, window: str) -> _Welch:
     step = nperseg - noverlap
-    segments = np.lib.stride_tricks.sliding_window_view(x, nperseg)[::step]
+    if nperseg == x.size:  # one segment, the whole record (the default)
+        segments = x[None, :]
+    else:
+        segments = np.lib.stride_tricks.sliding_window_view(x, nperseg)[::step]
     win = _window(window, nperseg)
     segments = (segments - segments.mean(axis=1, keepdims=True)) * win
-    return _Welch(segments, 1.0 / (fs * float(np.sum(win * win))), fs, nperseg)
+    return _Welch(segments, 1.0 / (fs * _window_power(window, nperseg)), fs, nperseg)
+
+
+@lru_cache(maxsize=64)
+def _window_power(name: str, n: int) -> float:
+    """``sum(window^2)`` of :func:`_window`."""
+    win = _window(name, n)
+    return float(np.sum(win * win))
 
 
 def _segment_length(n: int, fs: float, segment_s: float | None) -> int:
@@ -195,7 +278,18 @@ def psd(
     >>> round(float(spec.psd.sum() * (spec.freq_hz[1] - spec.freq_hz[0])), 6)
     2.0
     """
-    x = _check(x, fs)
+    return _psd(_check(x, fs), fs, segment_s, overlap, df_hz, window)[0]
+
+
+def _psd(
+    x: np.ndarray,
+    fs: float,
+    segment_s: float | None = None,
+    overlap: float = 0.5,
+    df_hz: float | None = None,
+    window: str = "hann",
+) -> tuple[PSD, _Welch]:
+    """:func:`psd` of the checked signal ``x`` and its Welch estimate (segments, scale)."""
     nperseg = _segment_length(x.size, fs, segment_s)
     noverlap = int(overlap * nperseg) if nperseg < x.size else 0
     nfft = int(2 ** np.ceil(np.log2(2 * nperseg)))
@@ -207,7 +301,15 @@ def psd(
     spectrum = np.fft.rfft(est.segments, n=nfft, axis=1)
     p = (spectrum.real**2 + spectrum.imag**2).mean(axis=0) * est.scale
     p[1 : -1 if nfft % 2 == 0 else None] *= 2.0
-    return PSD(np.fft.rfftfreq(nfft, 1.0 / fs), p, fs / nperseg)
+    return PSD(_rfftfreq(nfft, fs), p, fs / nperseg), est
+
+
+@lru_cache(maxsize=64)
+def _rfftfreq(nfft: int, fs: float) -> np.ndarray:
+    """``numpy.fft.rfftfreq(nfft, 1 / fs)``, once per size and rate (read-only)."""
+    f = np.fft.rfftfreq(nfft, 1.0 / fs)
+    f.setflags(write=False)
+    return f
 
 
 def dominant_frequency(
@@ -237,7 +339,7 @@ def dominant_frequency(
     12.5
     """
     x = _check(x, fs)
-    spec = psd(x, fs, **psd_kwargs)
+    spec, est = _psd(x, fs, **psd_kwargs)
     hi = fmax_hz if fmax_hz is not None else np.inf
     lo = max(fmin_hz, 0.0)
     sel = (spec.freq_hz > lo) & (spec.freq_hz <= hi)
@@ -256,15 +358,6 @@ def dominant_frequency(
     right = np.concatenate((p[1:], [-np.inf]))
     peaks = np.flatnonzero((p >= left) & (p >= right) & (p >= 0.5 * p.max()))
     peaks = peaks[np.argsort(p[peaks])[::-1][:8]]
-    nperseg = _segment_length(x.size, fs, psd_kwargs.get("segment_s"))
-    overlap = psd_kwargs.get("overlap", 0.5)
-    est = _welch(
-        x,
-        fs,
-        nperseg,
-        int(overlap * nperseg) if nperseg < x.size else 0,
-        psd_kwargs.get("window", "hann"),
-    )
     ratio = n_fine // (spec.freq_hz.size * 2 - 2)  # fine bins per FFT bin (a power of 2)
     best_f, best_p = float(f[np.argmax(p)]), -np.inf
     for i in peaks:
@@ -298,6 +391,31 @@ def dif(dynamic, static) -> float:
     if not smax > 0:
         raise ValueError("static response has no positive maximum; DIF undefined")
     return float(np.max(d)) / smax
+
+
+def dif_columns(dynamic, static) -> list[float]:
+    """:func:`dif` of every column of two (n_t, n_r) histories [-], the same values (the
+    column maxima and minima in one pass over each array; a NaN or an infinity shows in
+    them)."""
+    d = np.asarray(dynamic, dtype=float)
+    s = np.asarray(static, dtype=float)
+    if d.ndim != 2 or s.shape != d.shape:
+        raise ValueError(f"dif_columns needs two 2-D arrays of one shape, got {d.shape}, {s.shape}")
+    if d.shape[0] == 0:
+        raise ValueError("dif of an empty response")
+    d_max, d_min = d.max(axis=0), d.min(axis=0)
+    s_max, s_min = s.max(axis=0), s.min(axis=0)
+    out = []
+    for r in range(d.shape[1]):
+        if not (np.isfinite(d_max[r]) and np.isfinite(d_min[r])):
+            raise ValueError("dynamic response contains NaN or Inf")
+        if not (np.isfinite(s_max[r]) and np.isfinite(s_min[r])):
+            raise ValueError("static response contains NaN or Inf")
+        smax = float(s_max[r])
+        if not smax > 0:
+            raise ValueError("static response has no positive maximum; DIF undefined")
+        out.append(float(d_max[r]) / smax)
+    return out
 
 
 def pearson(x, y) -> float:

@@ -24,23 +24,25 @@ HOP_BAND_HZ = (11.0, 16.0)
 def channels(result) -> dict[str, np.ndarray]:
     """``{"P_<wheel>": kN, "w_<girder>": mm}`` dynamic signals over their windows."""
     out: dict[str, np.ndarray] = {}
-    for wid in result.wheel_ids:
-        mask = result.wheel_window(wid)
-        out[f"P_{wid}"] = result.dynamic_load_N(wid)[mask] / 1e3
+    # the windows as row slices: the samples of the boolean masks, without the gathers
+    for w, wid in enumerate(result.wheel_ids):
+        rows = result.wheel_rows(wid)
+        out[f"P_{wid}"] = (result.wheel_load_N[rows, w] - result.static_load_N[w]) / 1e3
     if result.response_w_m is not None and result.static_response_w_m is not None:
-        vmask = result.vehicle_window()
+        vrows = result.vehicle_rows()
         for r, rid in enumerate(result.response_ids):
-            dyn = result.response_w_m[vmask, r] - result.static_response_w_m[vmask, r]
+            dyn = result.response_w_m[vrows, r] - result.static_response_w_m[vrows, r]
             out[f"w_{rid}"] = dyn * 1e3
     return out
 
 
-def channel_psds(result) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+def channel_psds(result, data=None) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
     """``({channel: f [Hz]}, {channel: PSD})`` of every channel of :func:`channels` (channels
-    that are constant or too short are left out)."""
+    that are constant or too short are left out); ``data``: :func:`channels` of ``result``,
+    when the caller has it already."""
     freqs, psds = {}, {}
     grids: dict[int, np.ndarray] = {}  # channels of the same length share one frequency axis
-    for name, x in channels(result).items():
+    for name, x in (channels(result) if data is None else data).items():
         if x.size < 8 or np.ptp(x) == 0:
             continue
         spectrum = signals.psd(x, result.fs_hz)
@@ -59,17 +61,18 @@ def band_fraction(f: np.ndarray, p: np.ndarray, lo_hz: float, hi_hz: float) -> f
     return float(np.sum(p[band]) / total)
 
 
-def spectral_metrics(result, spectra=None) -> dict[str, float]:
+def spectral_metrics(result, spectra=None, data=None) -> dict[str, float]:
     """Band metrics of Section 5.4 per channel.
 
     ``ms_kN2.<wheel>`` mean square of the dynamic wheel load (its PSD's area) [kN^2];
     ``ms_w_mm2.<girder>`` mean square of the dynamic midspan deflection [mm^2];
     ``hop_frac.<wheel|girder>`` share of the PSD's power in :data:`HOP_BAND_HZ` [-].
-    ``spectra``: :func:`channel_psds` of ``result``, when the caller has it already.
+    ``spectra``: :func:`channel_psds` of ``result``, and ``data``: its :func:`channels`, when
+    the caller has them already.
     """
     out: dict[str, float] = {}
-    data = channels(result)
-    freqs, psds = spectra if spectra is not None else channel_psds(result)
+    data = channels(result) if data is None else data
+    freqs, psds = spectra if spectra is not None else channel_psds(result, data)
     for name, x in data.items():
         kind, cid = name.split("_", 1)
         key = f"ms_kN2.{cid}" if kind == "P" else f"ms_w_mm2.{cid}"

@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import lru_cache
 
 import numpy as np
 from scipy import fft as sp_fft
@@ -249,6 +250,47 @@ def _harmonics(
     return k, np.sqrt(2.0 * power)
 
 
+def _seedless(
+    period: float,
+    n_min: float,
+    n_max: float,
+    gd_n0_m3: float,
+    waviness: float,
+    coherence: CoherenceSpec,
+    track_width_m: float,
+    cached: bool = True,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(k, A_k, a_k)``: the harmonics' indices and amplitudes [m] (:func:`_harmonics`) and
+    the half-widths a_k [rad] of their left/right phase differences (module docstring), the
+    part of a realisation that does not depend on the seed.
+
+    ``cached``: kept per process for a coherence given by name or number (the Bessel
+    functions of the isotropic model cost more than the rest of a realisation); a callable
+    coherence is evaluated every time. The arrays are read-only.
+    """
+    if cached and not callable(coherence):
+        try:
+            return _seedless_cached(
+                period, n_min, n_max, gd_n0_m3, waviness, coherence, track_width_m
+            )
+        except TypeError:  # an unhashable argument: computed below, not kept
+            pass
+    c_of_n = coherence_function(coherence, track_width_m, waviness)
+    k, amplitude = _harmonics(period, n_min, n_max, gd_n0_m3, waviness)
+    c = np.clip(np.asarray(c_of_n(k / period), dtype=float), 0.0, 1.0)
+    spread = phase_spread_for_coherency(np.sqrt(c))
+    for a in (k, amplitude, spread):
+        a.setflags(write=False)
+    return k, amplitude, spread
+
+
+@lru_cache(maxsize=32, typed=True)
+def _seedless_cached(period, n_min, n_max, gd_n0_m3, waviness, coherence, track_width_m):
+    return _seedless(
+        period, n_min, n_max, gd_n0_m3, waviness, coherence, track_width_m, cached=False
+    )
+
+
 def _sum_harmonics(
     i_grid: np.ndarray, n_fft: int, k: np.ndarray, amplitude: np.ndarray, phase: np.ndarray
 ) -> np.ndarray:
@@ -328,14 +370,13 @@ def iso8608(
     i_hi = math.ceil(x_end / dx - 1e-9)
     while i_hi - i_lo >= n_fft:
         period, n_fft = 2.0 * period, 2 * n_fft
-    c_of_n = coherence_function(coherence, track_width_m, waviness)
-
-    k, amplitude = _harmonics(period, n_min, n_max, gd, waviness)
+    k, amplitude, spread = _seedless(
+        period, n_min, n_max, gd, waviness, coherence, track_width_m, cached=True
+    )
     rng = np.random.default_rng(seed)
     phase_left = rng.uniform(0.0, 2.0 * np.pi, k.size)
     unit = rng.uniform(-1.0, 1.0, k.size)
-    c = np.clip(np.asarray(c_of_n(k / period), dtype=float), 0.0, 1.0)
-    phase_right = phase_left + phase_spread_for_coherency(np.sqrt(c)) * unit
+    phase_right = phase_left + spread * unit
 
     i_grid = np.arange(i_lo, i_hi + 1)
     left = _sum_harmonics(i_grid, n_fft, k, amplitude, phase_left)
