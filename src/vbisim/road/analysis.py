@@ -29,7 +29,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import linalg
 
 from vbisim.road.profile import SIDES, RoadProfile
 from vbisim.road.roughness import (
@@ -181,6 +180,8 @@ def golden_car_matrices(dt_s: float) -> tuple[np.ndarray, np.ndarray]:
         ]
     )
     b = np.array([0.0, 0.0, 0.0, k1 / mu])
+    from scipy import linalg  # only here: not with vbisim.road (a run's preflight imports it)
+
     st = linalg.expm(a * dt_s)
     pr = np.linalg.solve(a, (st - np.eye(4)) @ b)
     return st, pr

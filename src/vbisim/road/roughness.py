@@ -61,8 +61,6 @@ from collections.abc import Callable
 from functools import lru_cache
 
 import numpy as np
-from scipy import fft as sp_fft
-from scipy import special
 
 from vbisim.road.profile import RoadProfile
 
@@ -172,6 +170,8 @@ def isotropic_coherency(n, track_width_m: float, waviness: float = DEFAULT_WAVIN
     nu = 0.5 * waviness
     rho = np.ones_like(z)
     pos = z > 0
+    from scipy import special  # imported by the synthesis only, not with vbisim.road
+
     with np.errstate(under="ignore"):
         rho[pos] = 2.0 / special.gamma(nu) * (0.5 * z[pos]) ** nu * special.kv(nu, z[pos])
     return np.clip(np.nan_to_num(rho, nan=0.0), 0.0, 1.0)
@@ -298,6 +298,8 @@ def _sum_harmonics(
     of the period, sampled with wrap-around)."""
     spectrum = np.zeros(n_fft // 2 + 1, dtype=complex)
     spectrum[k] = 0.5 * n_fft * amplitude * np.exp(1j * phase)
+    from scipy import fft as sp_fft  # imported by the synthesis only, not with vbisim.road
+
     one_period = sp_fft.irfft(spectrum, n=n_fft)
     return one_period[np.mod(i_grid, n_fft)]
 

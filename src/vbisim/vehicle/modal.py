@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import eig, eigh
 
+from vbisim.vehicle.assignment import linear_sum_assignment  # SciPy's, without scipy.optimize
 from vbisim.vehicle.model import Vehicle
 
 
@@ -82,8 +83,6 @@ class VehicleModes:
 
 
 def _assign_labels(share: np.ndarray, dof_names) -> tuple[str, ...]:
-    from scipy.optimize import linear_sum_assignment  # only here: 0.3 s and 22 MB to import
-
     rows, cols = linear_sum_assignment(-share)  # rows: DOFs, cols: modes
     labels = [""] * share.shape[1]
     for r, c in zip(rows, cols, strict=True):
@@ -117,8 +116,6 @@ def vehicle_modes(vehicle: Vehicle) -> VehicleModes:
     dshare = np.array([m * np.abs(v) ** 2 / np.sum(m * np.abs(v) ** 2) for v in shapes]).T
     # Overdamped systems have 2 real poles per mode; keep the n best matches to the n modes.
     similarity = share.T @ dshare  # (modes, poles)
-    from scipy.optimize import linear_sum_assignment
-
     mi, pj = linear_sum_assignment(-similarity)
     fd = np.zeros(n)
     zeta = np.zeros(n)
