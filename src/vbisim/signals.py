@@ -181,8 +181,8 @@ class _Memo:
         return value
 
 
-_FACTORS = _Memo(32 << 20)
-_WEIGHTS = _Memo(32 << 20)
+_FACTORS = _Memo(16 << 20)
+_WEIGHTS = _Memo(16 << 20)
 
 
 def _chirp_factors(n: int, m: int, n_grid: int, length: int) -> tuple[np.ndarray, np.ndarray]:

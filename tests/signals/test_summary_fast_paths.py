@@ -1,0 +1,60 @@
+"""The faster paths of the summary metrics give the values of the plain ones."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from vbisim import signals
+from vbisim.result import window_rows
+
+
+def test_window_rows():
+    mask = np.zeros(20, dtype=bool)
+    mask[5:12] = True
+    assert window_rows(mask) == slice(5, 12)
+    data = np.arange(20.0)
+    np.testing.assert_array_equal(data[window_rows(mask)], data[mask])
+    holes = mask.copy()
+    holes[8] = False
+    assert window_rows(holes) is holes
+    empty = np.zeros(5, dtype=bool)
+    assert data[:5][window_rows(empty)].size == 0
+    full = np.ones(5, dtype=bool)
+    assert window_rows(full) == slice(0, 5)
+
+
+def test_dif_columns_equals_dif():
+    rng = np.random.default_rng(3)
+    d = rng.random((500, 4))
+    s = rng.random((500, 4)) + 0.1
+    got = signals.dif_columns(d, s)
+    assert got == [signals.dif(d[:, r], s[:, r]) for r in range(4)]
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_dif_columns_refuses_non_finite(bad):
+    d = np.ones((10, 2))
+    s = np.ones((10, 2))
+    d[3, 1] = bad
+    with pytest.raises(ValueError, match="dynamic response"):
+        signals.dif_columns(d, s)
+    with pytest.raises(ValueError, match="static response"):
+        signals.dif_columns(s, d)
+    with pytest.raises(ValueError, match="positive maximum"):
+        signals.dif_columns(np.ones((3, 1)), -np.ones((3, 1)))
+
+
+def test_dominant_frequency_same_with_kept_factors():
+    rng = np.random.default_rng(11)
+    fs = 2600.0
+    t = np.arange(3000) / fs
+    signals_ = [np.sin(2 * np.pi * f * t) + 0.3 * rng.standard_normal(t.size) for f in (3, 9.7)]
+    first = [signals.dominant_frequency(x, fs) for x in signals_]
+    again = [signals.dominant_frequency(x, fs) for x in signals_]  # factors from the memo
+    assert first == again
+    # the memo's arrays are read-only: a caller cannot change what later transforms use
+    est = signals._welch(signals_[0], fs, t.size, 0, "hann")
+    kernel, chirp = signals._chirp_factors(t.size, 9, 1 << 18, 4096)
+    assert not kernel.flags.writeable and not chirp.flags.writeable
+    assert est.on_grid(100, 9, 1 << 18).shape == (9,)
