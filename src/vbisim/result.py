@@ -294,6 +294,27 @@ def _jsonable(value):
     return value
 
 
+def summary_json(summary: dict) -> str:
+    """The text of ``summary.json``: ``json.dumps(summary, indent=2, sort_keys=True)`` with
+    non-finite values as ``null``. A flat mapping of scalars (what a run's summary is) is
+    written entry by entry with the C encoder (the same text; ``indent`` alone would select
+    the pure-Python encoder, some 1 ms for a run's 150 metrics); anything else as above."""
+    data = _jsonable(summary)
+    if (
+        not isinstance(data, dict)
+        or not data
+        or not all(v is None or type(v) in (str, int, float, bool) for v in data.values())
+        or not all(type(k) is str for k in data)
+    ):
+        return json.dumps(data, indent=2, sort_keys=True)
+    encode = json.dumps
+    return (
+        "{\n"
+        + ",\n".join(f"  {encode(k)}: {encode(data[k])}" for k in sorted(data))
+        + "\n}"
+    )
+
+
 def write_run_dir(
     result: SimulationResult,
     path,
@@ -319,7 +340,7 @@ def write_run_dir(
         files["timeseries"] = ts
     sm = path / "summary.json"
     tmp = path / ".summary.json.tmp"
-    tmp.write_text(json.dumps(_jsonable(summary), indent=2, sort_keys=True))
+    tmp.write_text(summary_json(summary))
     tmp.replace(sm)
     files["summary"] = sm
     return files

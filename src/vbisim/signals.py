@@ -403,8 +403,8 @@ def dif_columns(dynamic, static) -> list[float]:
         raise ValueError(f"dif_columns needs two 2-D arrays of one shape, got {d.shape}, {s.shape}")
     if d.shape[0] == 0:
         raise ValueError("dif of an empty response")
-    d_max, d_min = d.max(axis=0), d.min(axis=0)
-    s_max, s_min = s.max(axis=0), s.min(axis=0)
+    d_max, d_min = _column_reduce(d, np.maximum), _column_reduce(d, np.minimum)
+    s_max, s_min = _column_reduce(s, np.maximum), _column_reduce(s, np.minimum)
     out = []
     for r in range(d.shape[1]):
         if not (np.isfinite(d_max[r]) and np.isfinite(d_min[r])):
@@ -415,6 +415,21 @@ def dif_columns(dynamic, static) -> list[float]:
         if not smax > 0:
             raise ValueError("static response has no positive maximum; DIF undefined")
         out.append(float(d_max[r]) / smax)
+    return out
+
+
+def _column_reduce(a: np.ndarray, op) -> np.ndarray:
+    """``op.reduce(a, axis=0)`` for ``op`` = ``np.maximum`` or ``np.minimum`` (exact in any
+    order; NaN propagates), over rows of some 2 000 values at a time: a C-ordered (n_t, n_r)
+    history with a few columns is reduced row by row, 5-10x slower."""
+    n, width = a.shape
+    m = max(1, 2048 // max(width, 1))
+    k = n // m
+    if k < 2 or not a.flags.c_contiguous:
+        return op.reduce(a, axis=0)
+    out = op.reduce(op.reduce(a[: k * m].reshape(k, m * width), axis=0).reshape(m, width), axis=0)
+    if k * m < n:
+        out = op(out, op.reduce(a[k * m :], axis=0))
     return out
 
 

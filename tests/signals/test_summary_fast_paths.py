@@ -58,3 +58,39 @@ def test_dominant_frequency_same_with_kept_factors():
     kernel, chirp = signals._chirp_factors(t.size, 9, 1 << 18, 4096)
     assert not kernel.flags.writeable and not chirp.flags.writeable
     assert est.on_grid(100, 9, 1 << 18).shape == (9,)
+
+
+@pytest.mark.parametrize("shape", [(1, 3), (7, 5), (4096, 1), (126003, 5), (5000, 12)])
+def test_column_reduce_equals_numpy(shape):
+    rng = np.random.default_rng(shape[0])
+    a = rng.standard_normal(shape)
+    for op in (np.maximum, np.minimum):
+        np.testing.assert_array_equal(signals._column_reduce(a, op), op.reduce(a, axis=0))
+    a[shape[0] // 2, shape[1] - 1] = np.nan
+    assert np.isnan(signals._column_reduce(a, np.maximum)[-1])
+    assert np.isnan(signals._column_reduce(a, np.minimum)[-1])
+
+
+def test_summary_json_same_text():
+    import json
+
+    from vbisim.result import _jsonable, summary_json
+
+    rng = np.random.default_rng(5)
+    summary = {f"rms_kN.W{i}": float(v) for i, v in enumerate(rng.standard_normal(50) * 1e3)}
+    summary.update(
+        {
+            "domfreq_hz.bounce": float("nan"),
+            "liftoff": 0.0,
+            "n": 3,
+            "flag": True,
+            "np": np.float64(1.25),
+            "name": "tno_7dof ü",
+            "tiny": 5e-324,
+            "big": 1.7976931348623157e308,
+            "neg_zero": -0.0,
+            "inf": float("inf"),
+        }
+    )
+    for case in (summary, {}, {"a": [1, 2]}, {"a": {"b": 1.0}}, {"only": None}):
+        assert summary_json(case) == json.dumps(_jsonable(case), indent=2, sort_keys=True)
