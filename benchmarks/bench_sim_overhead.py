@@ -46,7 +46,7 @@ def main() -> None:
     ap.add_argument("--case", default="parametric")
     ap.add_argument("--every", type=int, default=11)
     ap.add_argument("--warmup", type=int, default=4)
-    ap.add_argument("--profile", help="pyinstrument profile of the timed loop (HTML; text if it ends in .txt)")
+    ap.add_argument("--profile", help="pyinstrument profile (HTML; text if .txt)")
     ap.add_argument("--summaries", help="write {key: summary} as JSON")
     ap.add_argument("overrides", nargs="*")
     a = ap.parse_args()
@@ -88,7 +88,9 @@ def main() -> None:
             profiler.stop()
             text = a.profile.endswith(".txt")
             Path(a.profile).write_text(
-                profiler.output_text(unicode=True, show_all=False) if text else profiler.output_html()
+                profiler.output_text(unicode=True, show_all=False)
+                if text
+                else profiler.output_html()
             )
         validate.run.simulate = original
     n = len(picked)

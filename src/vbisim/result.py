@@ -308,11 +308,7 @@ def summary_json(summary: dict) -> str:
     ):
         return json.dumps(data, indent=2, sort_keys=True)
     encode = json.dumps
-    return (
-        "{\n"
-        + ",\n".join(f"  {encode(k)}: {encode(data[k])}" for k in sorted(data))
-        + "\n}"
-    )
+    return "{\n" + ",\n".join(f"  {encode(k)}: {encode(data[k])}" for k in sorted(data)) + "\n}"
 
 
 def write_run_dir(
