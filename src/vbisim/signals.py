@@ -146,8 +146,7 @@ class _Welch:
         spectrum = conv * out_chirp
         k = k0 + np.arange(m)
         one_sided = np.where((k > 0) & (2 * k < n_grid), 2.0, 1.0)
-        power = (spectrum.real**2 + spectrum.imag**2).mean(axis=0)
-        return power * self.scale * one_sided
+        return _segment_mean(spectrum.real**2 + spectrum.imag**2) * self.scale * one_sided
 
 
 def _chirp(j, n_grid: int) -> np.ndarray:
@@ -210,6 +209,12 @@ def _input_weights(k0: int, n: int, n_grid: int) -> np.ndarray:
         return shift * chirp
 
     return _WEIGHTS.get((k0, n, n_grid), make)
+
+
+def _segment_mean(power: np.ndarray) -> np.ndarray:
+    """The mean over the segments (axis 0) of a Welch estimate's power; for one segment its
+    row itself (what the mean of one row is, exactly: the row divided by 1)."""
+    return power[0] if power.shape[0] == 1 else power.mean(axis=0)
 
 
 def _welch(x: np.ndarray, fs: float, nperseg: int, noverlap: int, window: str) -> _Welch:
@@ -299,7 +304,7 @@ def _psd(
         nfft = max(nfft, int(2 ** np.ceil(np.log2(fs / df_hz))))
     est = _welch(x, fs, nperseg, noverlap, window)
     spectrum = np.fft.rfft(est.segments, n=nfft, axis=1)
-    p = (spectrum.real**2 + spectrum.imag**2).mean(axis=0) * est.scale
+    p = _segment_mean(spectrum.real**2 + spectrum.imag**2) * est.scale
     p[1 : -1 if nfft % 2 == 0 else None] *= 2.0
     return PSD(_rfftfreq(nfft, fs), p, fs / nperseg), est
 
