@@ -61,6 +61,14 @@ def sources(items) -> dict:
     ``quantity:`` and ``where:`` in the case's spec override or add to them (a reading).
     """
     by_id = {item.id: item for item in items}
+    study_rows: dict = {}  # reading -> (table, its rows): the same frame for every item
+
+    def rows_of(sweep, reading):
+        table = sweep.table
+        kept = study_rows.get(reading)
+        if kept is None or kept[0] is not sweep._table:
+            kept = study_rows[reading] = (sweep._table, reading_rows(table, reading))
+        return kept[1]
 
     def from_catalogue(sweep, spec: Mapping):
         item = by_id[spec["item_id"]]
@@ -69,7 +77,7 @@ def sources(items) -> dict:
         try:
             if (spec.get("quantity") or item.quantity) == "road_gd_n0_m3":
                 return road_level(sweep, conditions)
-            rows = reading_rows(sweep.table, conditions.get(READING))
+            rows = rows_of(sweep, conditions.get(READING))
             return item_value(item, rows, spec.get("quantity"), where)
         except QuantityError as exc:
             # The sweep cannot form it (e.g. a reduced case.speeds_kmh): reported by

@@ -26,6 +26,7 @@ import pandas as pd
 from validate.cases.parametric.rows import (  # noqa: F401 - re-exported for tables, tests
     CONDITION_COLUMNS,
     LR_PAIRS,
+    MEMO,
     PAIR_KEYS,
     ROW,
     Channels,
@@ -234,11 +235,19 @@ def quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
     raise QuantityError(f"unknown parametric quantity {name!r}")
 
 
+def _by_speed(rows: pd.DataFrame) -> list[tuple[float, pd.DataFrame]]:
+    def split():
+        speeds = np.sort(rows["speed_kmh"].unique())
+        return [(v, rows[rows["speed_kmh"] == v]) for v in speeds]
+
+    return MEMO.get(rows, "by_speed", split)
+
+
 def trend_vs_speed(name: str, table, rows, ch) -> tuple[np.ndarray, np.ndarray]:
     """(speeds [km/h], the quantity at each speed)."""
-    speeds = np.sort(rows["speed_kmh"].unique())
-    values = [quantity(name, table, rows[rows["speed_kmh"] == v], ch) for v in speeds]
-    return speeds.astype(float), np.asarray(values, dtype=float)
+    split = _by_speed(rows)
+    values = [quantity(name, table, at, ch) for _, at in split]
+    return np.array([v for v, _ in split], dtype=float), np.asarray(values, dtype=float)
 
 
 def trend_xy(name: str, x_name: str, table, rows, ch) -> tuple[np.ndarray, np.ndarray]:
@@ -263,9 +272,12 @@ def _channels(conditions: Mapping) -> Channels:
 
 
 def _by_seed(rows: pd.DataFrame) -> list[pd.DataFrame]:
-    if "seed" not in rows or rows["seed"].isna().all():
-        return [rows]
-    return [group for _, group in sorted(rows.groupby("seed"), key=lambda kv: kv[0])]
+    def split():
+        if "seed" not in rows or rows["seed"].isna().all():
+            return [rows]
+        return [group for _, group in sorted(rows.groupby("seed"), key=lambda kv: kv[0])]
+
+    return MEMO.get(rows, "by_seed", split)
 
 
 def _per_seed(values: list):
@@ -273,7 +285,9 @@ def _per_seed(values: list):
 
 
 def _seed_rows(table: pd.DataFrame, seed) -> pd.DataFrame:
-    return table if seed is None else table[table["seed"] == seed]
+    if seed is None:
+        return table
+    return MEMO.get(table, ("seed", repr(seed)), lambda: table[table["seed"] == seed])
 
 
 def item_value(item, table: pd.DataFrame, quantity_name: str | None = None, where=None):

@@ -32,8 +32,48 @@ def _as_list(value) -> list:
     return list(value) if isinstance(value, list | tuple) else [value]
 
 
+class FrameMemo:
+    """Selections already made from a DataFrame, by the frame's identity and a key.
+
+    The items of a parametric case select from the same few frames thousands of times (the
+    study's rows, one seed's rows, one speed's rows); each selection copies every column. A
+    hit needs the very same frame object (its identity, kept alive by the memo, so an id is
+    never reused for another frame); the selected frames are never modified by the callers.
+    At most ``size`` selections are kept, the least recently used dropped first."""
+
+    def __init__(self, size: int = 256):
+        from collections import OrderedDict
+
+        self.size = size
+        self._kept: OrderedDict = OrderedDict()
+
+    def get(self, frame, key, make: Callable):
+        slot = (id(frame), key)
+        hit = self._kept.get(slot)
+        if hit is not None and hit[0] is frame:
+            self._kept.move_to_end(slot)
+            return hit[1]
+        value = make()
+        self._kept[slot] = (frame, value)
+        if len(self._kept) > self.size:
+            self._kept.popitem(last=False)
+        return value
+
+    def clear(self) -> None:
+        self._kept.clear()
+
+
+#: The selections of :func:`select` and of the quantities' splits by seed and by speed.
+MEMO = FrameMemo()
+
+
 def select(table: pd.DataFrame, conditions: Mapping) -> pd.DataFrame:
     """Rows matching an item's conditions (``speeds_kmh: sweep`` = every speed)."""
+    key = ("select", repr(sorted((str(k), repr(v)) for k, v in conditions.items())))
+    return MEMO.get(table, key, lambda: _select(table, conditions))
+
+
+def _select(table: pd.DataFrame, conditions: Mapping) -> pd.DataFrame:
     mask = np.ones(len(table), dtype=bool)
     for key, column in CONDITION_COLUMNS.items():
         if key not in conditions or conditions[key] is None:
@@ -63,6 +103,14 @@ class Channels:
     wheels: tuple[str, ...] | None = None
 
     def wheel_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
+        key = ("wheel_cols", prefix, self.wheels)
+        return list(MEMO.get(rows, key, lambda: self._wheel_cols(rows, prefix)))
+
+    def girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
+        key = ("girder_cols", prefix)
+        return list(MEMO.get(rows, key, lambda: self._girder_cols(rows, prefix)))
+
+    def _wheel_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
         cols = [c for c in rows.columns if c.startswith(prefix + ".")]
         names = [c.split(".", 1)[1] for c in cols]
         keep = [
@@ -72,7 +120,7 @@ class Channels:
         ]
         return _with_values(rows, keep)
 
-    def girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
+    def _girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
         cols = [
             c for c in rows.columns if c.startswith(prefix + ".") and _is_girder(c.split(".", 1)[1])
         ]
