@@ -345,3 +345,18 @@ def test_the_case_key_follows_the_config_and_not_the_tracking_store():
     cfg = composed(*SMALL)
     assert runner.case_key(cfg) == runner.case_key({**cfg, "tracking": {"uri": "elsewhere"}})
     assert runner.case_key(cfg) != runner.case_key({**cfg, "speed_kmh": 61.0})
+
+
+def test_each_variant_is_spread_over_the_whole_run():
+    """The run order interleaves the variants (each in its own order), so that every half of
+    the run holds half of each variant, whichever the plan lists last."""
+    groups = ["7"] * 60 + ["8"] * 30 + ["reading"] * 10
+    order = runner.interleaved(list(range(100)), groups)
+    assert sorted(order) == list(range(100))
+    first_half = order[:50]
+    assert sum(1 for i in first_half if groups[i] == "7") == 30
+    assert sum(1 for i in first_half if groups[i] == "8") == 15
+    assert sum(1 for i in first_half if groups[i] == "reading") == 5
+    for g in ("7", "8", "reading"):  # each variant keeps its own order
+        mine = [i for i in order if groups[i] == g]
+        assert mine == sorted(mine)

@@ -391,7 +391,9 @@ def run_simulations(
             twins.setdefault(first[plan.entries[i]], []).append(i)
         else:
             first[plan.entries[i]] = i
-    todo = list(first.values())
+    todo = interleaved(
+        list(first.values()), [sims[i].labels.get("variant") for i in first.values()]
+    )
 
     def collect(i: int) -> None:
         """Record the finished entry of simulation ``i`` (and of its identical twins)."""
@@ -447,6 +449,23 @@ def start_fork_server(case: Mapping | None = None) -> bool:
     except (OSError, ValueError, RuntimeError, AssertionError):
         return False  # the pool will start it, or say why it cannot
     return True
+
+
+def interleaved(indices: Sequence[int], groups: Sequence) -> list[int]:
+    """``indices`` in the order they run: the members of each group (a case's run variant:
+    a truck, a road, a reading ...) spread evenly over the whole run, each group in its own
+    order. The simulations of one variant cost alike and another's may cost twice as much, so
+    every stretch of the run then holds its share of each: the ETA holds from the first lines
+    on, and a case interrupted half way has done half of its work, whichever variants the
+    plan lists last. The records keep the plan's order."""
+    members: dict = {}
+    for i, g in zip(indices, groups, strict=True):
+        members.setdefault(g, []).append(i)
+    placed = []
+    for group in members.values():
+        n = len(group)
+        placed.extend(((k + 0.5) / n, i) for k, i in enumerate(group))
+    return [i for _, i in sorted(placed, key=lambda p: p[0])]
 
 
 def _pool(n_workers: int):
