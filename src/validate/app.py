@@ -49,11 +49,6 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     progress = console.Progress(enabled=HydraConfig.get().mode != RunMode.MULTIRUN)
     progress.note(f"single run: {console.describe(cfg)}")
     background = tracking_glue.start_background(cfg)  # MLflow's import beside ours
-    plots_wanted = (cfg.get("output") or {}).get("plots")
-    if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
-        plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
-    if plots_wanted:
-        _import_beside("validate.plots")  # matplotlib, while the models build and run
     try:
         with progress.stage(_build_stage(cfg)):
             from validate.build import build_models
@@ -77,6 +72,9 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     for line in console.summary_lines(cfg, out.summary, result.wheel_ids, result.response_ids):
         log.info("%s", line)
     log.info("run directory %s (simulated in %.2f s)", out.run_dir, out.seconds)
+    plots_wanted = (cfg.get("output") or {}).get("plots")
+    if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
+        plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
     work = ["drawing the plots"] if plots_wanted else []
     if tracking_glue.enabled(cfg):
         work.append("logging to MLflow")
@@ -94,20 +92,6 @@ def run_single(cfg: dict, out_dir: Path) -> None:
             log.info("%s", line)
     elif run_id:
         log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
-
-
-def _import_beside(module: str) -> None:
-    """Import ``module`` in a background thread: it proceeds while the main thread waits in
-    code that releases the GIL (the compiled kernel, numpy, file writes); a later import of
-    it waits for this one to complete. An import error is left for that later import."""
-    import importlib
-    import threading
-
-    def run() -> None:
-        with contextlib.suppress(Exception):
-            importlib.import_module(module)
-
-    threading.Thread(target=run, name=f"import-{module}", daemon=True).start()
 
 
 def _point_at_runs_page(cfg: dict) -> None:
