@@ -124,6 +124,7 @@ def test_submitit_local_sweep_matches_the_basic_launcher(tmp_path):
     )
 
 
+@pytest.mark.slow  # run by .ci/run after the default suite
 def test_case_through_submitit_local_gives_the_default_scorecard(tmp_path):
     """``-m hydra/launcher=submitit_local +case=tno``: the case runs inside one submitit job."""
     case = ("+case=tno", "case.seeds=[1,2]", "output.plots=false")

@@ -250,6 +250,7 @@ def test_dask_executor_gives_the_same_summaries(tmp_path, small_sims):
         assert json.dumps(a.summary, sort_keys=True) == json.dumps(b.summary, sort_keys=True)
 
 
+@pytest.mark.slow  # run by .ci/run after the default suite
 def test_a_case_through_dask_gives_the_default_scorecard(tmp_path):
     """+case=tno with case.executor=dask on a local cluster: the scorecard of the default
     runner, byte for byte (issue 10, "Scale out")."""

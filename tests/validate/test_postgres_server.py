@@ -101,6 +101,7 @@ def psql_count(folder: Path, pg_port: int, sql: str) -> str:
     return done.stdout.strip()
 
 
+@pytest.mark.slow  # run by .ci/run after the default suite
 def test_a_case_from_two_processes_lands_in_the_postgres_server(server_dir, tmp_path):
     from mlflow import MlflowClient
 

@@ -19,6 +19,7 @@ from validate import tracking, tracking_sql
 pytestmark = pytest.mark.skipif(skip_reason() is not None, reason=skip_reason() or "")
 
 
+@pytest.mark.slow  # run by .ci/run after the default suite
 def test_a_child_written_into_postgresql_looks_like_one_logged_through_the_api(
     server_dir,  # noqa: F811 - the fixture
     tmp_path,
