@@ -1,0 +1,174 @@
+"""Where a case's simulations run (``case.executor``), for :mod:`validate.cases.runner`.
+
+- ``local`` (default): ``case.n_jobs`` worker processes on this machine (default: every core
+  the process may use); ``n_jobs: 1`` runs in this process. Workers come from a fork server
+  that has imported the simulation code once, ignore SIGINT (the parent handles Ctrl-C and
+  ends them) and use one BLAS thread each.
+- ``dask``: the tasks go to a Dask distributed scheduler at ``case.dask_address``
+  (``tcp://host:8786``); the cache directory must be reachable by the workers under the same
+  path (a shared file system).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import time
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+
+def _worker_init(parent_pid: int | None = None) -> None:
+    """Workers leave Ctrl-C to the parent (which ends them), use one BLAS thread, and exit
+    when the parent is gone (a SIGKILLed parent cannot end them: without this they would
+    wait on the task queue for ever, holding its terminal and pipes)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    with contextlib.suppress(Exception):
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(1)
+    if parent_pid:
+        import threading
+
+        def watch() -> None:
+            while _alive(parent_pid):
+                time.sleep(0.5)
+            os._exit(1)
+
+        threading.Thread(target=watch, name="vbisim-parent-watch", daemon=True).start()
+
+
+def _alive(pid: int) -> bool:
+    """True while process ``pid`` exists and is not a zombie (a killed parent stays a zombie
+    until its own parent reaps it, which may wait for these workers' pipes to close)."""
+    try:
+        os.kill(pid, 0)
+    except (ProcessLookupError, PermissionError):
+        return False
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return True  # no /proc (not Linux): existence is all we can tell
+    return stat.rsplit(")", 1)[-1].split()[0] != "Z"
+
+
+def available_cores() -> int:
+    """Cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def resolve_n_jobs(n_jobs) -> int:
+    """``case.n_jobs``: None / 0 / "all" = every available core; a negative n = all but |n|-1."""
+    cores = available_cores()
+    if n_jobs in (None, 0, "all"):
+        return cores
+    n = int(n_jobs)
+    return max(1, cores + 1 + n) if n < 0 else n
+
+
+#: What the fork server imports once, so that every worker forks from it warm.
+PRELOAD = ["validate.run", "validate.cases.runner"]
+
+
+def _forkserver_context():
+    import multiprocessing as mp
+
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(PRELOAD)
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    return ctx
+
+
+def start_fork_server(case: Mapping | None = None) -> bool:
+    """Start the workers' fork server now (its imports, a second or two, then run beside the
+    case's planning and input check instead of after them), if the case will run its
+    simulations on local worker processes. True if it was started (or already ran)."""
+    case = case or {}
+    if str(case.get("executor") or "local") != "local" or resolve_n_jobs(case.get("n_jobs")) < 2:
+        return False
+    try:
+        from multiprocessing import forkserver
+
+        _forkserver_context()
+        forkserver.ensure_running()
+    except (OSError, ValueError, RuntimeError, AssertionError):
+        return False  # the pool will start it, or say why it cannot
+    return True
+
+
+def _pool(n_workers: int):
+    from concurrent.futures import ProcessPoolExecutor
+
+    ctx = _forkserver_context()
+    return ProcessPoolExecutor(
+        max_workers=n_workers,
+        mp_context=ctx,
+        initializer=_worker_init,
+        initargs=(os.getpid(),),
+    )
+
+
+def _terminate(executor) -> None:
+    """End a pool's workers now. ``ProcessPoolExecutor`` has no public way to stop running
+    tasks before Python 3.14's ``terminate_workers``, so its process table is used."""
+    processes = list((getattr(executor, "_processes", None) or {}).values())
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.terminate()
+    executor.shutdown(wait=False, cancel_futures=True)
+    for proc in processes:
+        with contextlib.suppress(Exception):
+            proc.join(timeout=5)
+
+
+def run_pool(task: Callable, tasks: Mapping[int, tuple], n_workers: int, collect) -> None:
+    """``task(*tasks[i])`` for every ``i`` on ``n_workers`` local worker processes (in the
+    order of ``tasks``); ``collect(i)`` in this process as each finishes. A worker's
+    exception, or an interrupt here, ends every worker and propagates."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    executor = _pool(n_workers)
+    try:
+        pending = {executor.submit(task, *args): i for i, args in tasks.items()}
+        while pending:
+            done, _ = wait(pending, timeout=1.0, return_when=FIRST_COMPLETED)
+            for future in done:
+                i = pending.pop(future)
+                future.result()  # a worker's exception surfaces here
+                collect(i)
+    except BaseException:
+        _terminate(executor)
+        raise
+    executor.shutdown(wait=True)
+
+
+def run_dask(
+    task: Callable, tasks: Mapping[int, tuple], names: Mapping[int, str], address, collect
+) -> None:
+    """``task(*tasks[i])`` for every ``i`` on the Dask scheduler at ``address`` (task key
+    ``names[i]``); ``collect(i)`` here as each finishes; on an error or an interrupt the
+    remaining tasks are cancelled."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError as exc:  # pragma: no cover - depends on the install
+        raise RuntimeError(
+            "case.executor=dask needs the distributed package: pip install 'vbisim[cluster]'"
+        ) from exc
+    if not address:
+        raise ValueError("case.executor=dask needs case.dask_address (tcp://host:port)")
+    with Client(address, timeout=10) as client:
+        futures = {}
+        for i, args in tasks.items():
+            futures[client.submit(task, *args, pure=False, key=names[i])] = i
+        try:
+            for fut in as_completed(list(futures)):
+                fut.result()
+                collect(futures[fut])
+        except BaseException:
+            client.cancel(list(futures))
+            raise
