@@ -29,7 +29,7 @@ def plain_value(cfg: Mapping, key: str) -> Any:
         if isinstance(node, DictConfig | ListConfig):
             return OmegaConf.to_container(node, resolve=True, throw_on_missing=False)
         return cfg[key]
-    return _copy(cfg[key])
+    return plain_copy(cfg[key])
 
 
 def to_plain(cfg: Any, drop: tuple[str, ...] = DROP) -> Any:
@@ -50,14 +50,18 @@ def to_plain(cfg: Any, drop: tuple[str, ...] = DROP) -> Any:
         return {str(k): plain_value(cfg, k) for k in cfg.keys() if k not in drop}
     if isinstance(cfg, ListConfig):
         return OmegaConf.to_container(cfg, resolve=True, throw_on_missing=False)
-    return _copy(cfg)
+    return plain_copy(cfg)
 
 
-def _copy(value: Any) -> Any:
+def plain_copy(value: Any) -> Any:
+    """A copy of ``value``'s containers as plain Python (mappings as ``dict`` with ``str``
+    keys, sequences as ``list``, OmegaConf nodes resolved); the leaves (numbers, strings) are
+    shared, being immutable. For a resolved config as plain containers this is what
+    ``copy.deepcopy`` gives, at a fraction of its cost."""
     if isinstance(value, DictConfig | ListConfig):
         return OmegaConf.to_container(value, resolve=True, throw_on_missing=False)
     if isinstance(value, Mapping):
-        return {str(k): _copy(v) for k, v in value.items()}
+        return {str(k): plain_copy(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
-        return [_copy(v) for v in value]
+        return [plain_copy(v) for v in value]
     return value

@@ -9,7 +9,6 @@ forms the simulated value of each reference item.
 
 from __future__ import annotations
 
-import copy
 import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -18,6 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from validate.build import Models, build_models
+from validate.config_tools import plain_copy
 from validate.errors import ConfigError
 from validate.presets import load_preset, options
 from validate.run import RunOutput
@@ -48,21 +48,6 @@ class Simulation:
         self._models = value
 
 
-def _plain_copy(node):
-    """A copy of a resolved config's containers (dicts and lists; the leaves, numbers and
-    strings, are immutable and shared): what ``copy.deepcopy`` gives for plain configs, at
-    a fraction of its cost (a parametric case copies a config a thousand times)."""
-    if isinstance(node, dict):
-        return {k: _plain_copy(v) for k, v in node.items()}
-    if isinstance(node, list):
-        return [_plain_copy(v) for v in node]
-    if isinstance(node, tuple):
-        return tuple(_plain_copy(v) for v in node)
-    if node is None or isinstance(node, str | int | float | bool):
-        return node
-    return copy.deepcopy(node)
-
-
 class _Presets:
     """``conf/<group>/<option>.yaml`` read once per plan (:func:`load_preset` parses YAML);
     every use gets its own copy."""
@@ -74,7 +59,7 @@ class _Presets:
         key = (group, str(option))
         if key not in self._loaded:
             self._loaded[key] = load_preset(group, option)
-        return _plain_copy(self._loaded[key])
+        return plain_copy(self._loaded[key])
 
 
 def _set(cfg: dict, dotted: str, value) -> None:
@@ -164,7 +149,7 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     for variant in variants:
         for speed in variant["speeds"]:
             for seed in variant["seeds"]:
-                c = _plain_copy(base)
+                c = plain_copy(base)
                 c["case"] = case
                 c["speed_kmh"] = float(speed)
                 for group_name, option in (variant.get("presets") or {}).items():
@@ -177,7 +162,7 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                             f"one of {options(group_name)}",
                         ) from exc
                 for key, value in (variant.get("set") or {}).items():
-                    _set(c, key, _plain_copy(value))
+                    _set(c, key, plain_copy(value))
                 for key, factor in variant["scale"].items():
                     _set(c, key, _scaled(c, key, factor, variant["name"]))
                 if seed is not None:  # after the presets, which would replace the road node
@@ -234,7 +219,7 @@ def _twins(key: str, cfg: dict, labels: dict, presets=load_preset) -> list[tuple
     name = bridge.get("name", bridge.get("model"))
     on_bridge = {**labels, "surface": "bridge", "bridge": name, "span": name, "run_m": span}
     # the case node, the same in every simulation and never changed, is shared
-    twin = {k: (v if k == "case" else _plain_copy(v)) for k, v in cfg.items()}
+    twin = {k: (v if k == "case" else plain_copy(v)) for k, v in cfg.items()}
     twin["bridge"] = presets("bridge", "rigid")
     twin["scenario"]["run_m"] = float(span)
     on_rigid = {**labels, "surface": "rigid", "bridge": "rigid", "span": name, "run_m": span}

@@ -17,7 +17,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from validate.cases.extract import NotInSweep
-from validate.cases.parametric.quantities import QuantityError, item_value
+from validate.cases.parametric.quantities import MEMO, QuantityError, item_value
 
 #: Label of the runs made under another reading of the paper (``case.runs[].labels``): the
 #: study's own items, tables and figures never pool them; an item whose conditions name a
@@ -61,14 +61,6 @@ def sources(items) -> dict:
     ``quantity:`` and ``where:`` in the case's spec override or add to them (a reading).
     """
     by_id = {item.id: item for item in items}
-    study_rows: dict = {}  # reading -> (table, its rows): the same frame for every item
-
-    def rows_of(sweep, reading):
-        table = sweep.table
-        kept = study_rows.get(reading)
-        if kept is None or kept[0] is not sweep._table:
-            kept = study_rows[reading] = (sweep._table, reading_rows(table, reading))
-        return kept[1]
 
     def from_catalogue(sweep, spec: Mapping):
         item = by_id[spec["item_id"]]
@@ -77,7 +69,8 @@ def sources(items) -> dict:
         try:
             if (spec.get("quantity") or item.quantity) == "road_gd_n0_m3":
                 return road_level(sweep, conditions)
-            rows = rows_of(sweep, conditions.get(READING))
+            reading = conditions.get(READING)  # the reading's rows, selected once (MEMO)
+            rows = MEMO.get(sweep, ("reading", reading), lambda: reading_rows(sweep.table, reading))
             return item_value(item, rows, spec.get("quantity"), where)
         except QuantityError as exc:
             # The sweep cannot form it (e.g. a reduced case.speeds_kmh): reported by

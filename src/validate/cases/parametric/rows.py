@@ -48,6 +48,8 @@ class FrameMemo:
         self._kept: OrderedDict = OrderedDict()
 
     def get(self, frame, key, make: Callable):
+        """``make()``, or what it gave for this very ``frame`` (any object: its identity is
+        the key with ``key``) before."""
         slot = (id(frame), key)
         hit = self._kept.get(slot)
         if hit is not None and hit[0] is frame:
