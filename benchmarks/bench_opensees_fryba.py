@@ -64,7 +64,7 @@ import numpy as np  # noqa: E402
 import openseespy.opensees as ops  # noqa: E402
 from threadpoolctl import threadpool_limits  # noqa: E402
 
-from peer_timing import FACTOR_ONCE, best_times  # noqa: E402
+from peer_timing import best_times, run_linear_transient  # noqa: E402
 from vbisim.bridge import build_bridge  # noqa: E402
 from vbisim.road.profile import RoadProfile  # noqa: E402
 from vbisim.solve import Scenario, simulate  # noqa: E402
@@ -169,14 +169,7 @@ def opensees_run(n_el, speed, dt, n_steps, loading, system, record):
             load[dof] = 1.0
             ops.load(node, *load)
     ops.recorder("Node", "-file", str(record), "-node", n_el // 2, "-dof", 2, "disp")
-    ops.constraints("Plain")
-    ops.numberer("RCM")
-    ops.system(system)
-    ops.algorithm("Linear", *FACTOR_ONCE)
-    ops.integrator("Newmark", 0.5, 0.25)
-    ops.analysis("Transient")
-    ops.analyze(n_steps, dt)
-    ops.wipe()  # closes the recorder
+    run_linear_transient(ops, n_steps, dt, system)  # wipes the model: the record is closed
     return np.concatenate([[0.0], -np.loadtxt(record, ndmin=1)])  # recorded after each step
 
 

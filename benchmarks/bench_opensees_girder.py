@@ -56,7 +56,7 @@ sys.path[:0] = [str(ROOT / "tests" / "bridge"), str(ROOT / "tests")]
 import openseespy.opensees as ops  # noqa: E402
 from test_opensees_crosscheck import build_opensees_grillage  # noqa: E402
 
-from peer_timing import FACTOR_ONCE, best_time  # noqa: E402
+from peer_timing import best_time, run_linear_transient  # noqa: E402
 from validate.presets import load_preset  # noqa: E402
 from vbisim.bridge import build_bridge  # noqa: E402
 from vbisim.bridge.girder import build_girder_fe, read_girder_params  # noqa: E402
@@ -131,14 +131,7 @@ def opensees_run(model, alpha, beta, loads, speed, dt, system, record_dir):
     mid = [int(model.node(model.midspan_row, j)) for j in model.girder_columns]
     out = Path(record_dir) / "mid.out"
     ops.recorder("Node", "-file", str(out), "-node", *mid, "-dof", 3, "disp")
-    ops.constraints("Plain")
-    ops.numberer("RCM")
-    ops.system(system)
-    ops.algorithm("Linear", *FACTOR_ONCE)
-    ops.integrator("Newmark", 0.5, 0.25)
-    ops.analysis("Transient")
-    ops.analyze(x.size - 1, dt)
-    ops.wipe()  # closes the recorder
+    run_linear_transient(ops, x.size - 1, dt, system)  # wipes the model: the record is closed
     w = -np.loadtxt(out, ndmin=2)
     return np.vstack([np.zeros((1, len(mid))), w])  # the record starts after the first step
 

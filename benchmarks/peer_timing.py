@@ -1,5 +1,5 @@
-"""Timing helpers shared by the OpenSees peer benchmarks (``bench_opensees_girder.py``,
-``bench_opensees_fryba.py``): CPU time best of n, and the OpenSees algorithm option both use."""
+"""Helpers shared by the OpenSees peer benchmarks (``bench_opensees_girder.py``,
+``bench_opensees_fryba.py``): CPU time best of n, and the transient analysis both run."""
 
 from __future__ import annotations
 
@@ -42,3 +42,18 @@ def best_times(fn, repeats, min_cpu_s=0.0):
         best_cpu = min(best_cpu, (CLOCK() - t0) / number)
         best_wall = min(best_wall, (time.perf_counter() - w0) / number)
     return best_cpu, best_wall, out
+
+
+def run_linear_transient(ops, n_steps: int, dt: float, system: str) -> None:
+    """The transient both benchmarks hand OpenSees once the model, its loads and its recorder
+    exist: plain constraints, RCM numbering, ``system``, a linear algorithm factorised once
+    (:data:`FACTOR_ONCE`), Newmark average acceleration, ``n_steps`` steps of ``dt``; the
+    model is wiped afterwards, which closes the recorder."""
+    ops.constraints("Plain")
+    ops.numberer("RCM")
+    ops.system(system)
+    ops.algorithm("Linear", *FACTOR_ONCE)
+    ops.integrator("Newmark", 0.5, 0.25)
+    ops.analysis("Transient")
+    ops.analyze(n_steps, dt)
+    ops.wipe()
