@@ -34,7 +34,7 @@ import os
 import shutil
 import time
 import uuid
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -248,19 +248,10 @@ class SqlChildWriter:
         the key alone); a value is checked for its length, as MLflow does."""
         v = self._validation
         seen = self._keys
-        params, tags = [], []
-        for key, value in child.params.items():
-            if key not in seen["param"] or len(value) > self._max_param:
-                checked = v._validate_param(key, value)
-                key, value = checked.key, checked.value
-                seen["param"].add(key)
-            params.append((key, value))
-        for key, value in child.tags.items():
-            if key not in seen["tag"] or len(value) > self._max_tag:
-                checked = v._validate_tag(key, value)
-                key, value = checked.key, checked.value
-                seen["tag"].add(key)
-            tags.append((key, value))
+        params = self._checked_texts(
+            child.params, seen["param"], self._max_param, v._validate_param
+        )
+        tags = self._checked_texts(child.tags, seen["tag"], self._max_tag, v._validate_tag)
         for key, value in child.metrics.items():
             if type(value) is not float:  # noqa: E721 - exactly what the check was for
                 raise TypeError(f"metric {key!r} is not a float: {value!r}")
@@ -270,6 +261,20 @@ class SqlChildWriter:
         if len({k for k, _ in params}) != len(params):
             v._validate_param_keys_unique([v.Param(k, x) for k, x in params])
         return params, tags
+
+    @staticmethod
+    def _checked_texts(items: Mapping, seen: set, max_len: int, validate) -> list:
+        """``(key, value)`` of params or tags through MLflow's ``validate`` (key and value
+        checks, value truncation), skipped for a key already passed with a value short
+        enough."""
+        out = []
+        for key, value in items.items():
+            if key not in seen or len(value) > max_len:
+                checked = validate(key, value)
+                key, value = checked.key, checked.value
+                seen.add(key)
+            out.append((key, value))
+        return out
 
     @staticmethod
     def _remove(folders) -> None:
