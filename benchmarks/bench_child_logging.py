@@ -134,7 +134,7 @@ def run(n: int, profile: bool, batch: int = 1) -> tuple[float, Counter, str]:
             out = io.StringIO()
             stats = pstats.Stats(profiler, stream=out).sort_stats("cumulative")
             stats.print_stats(
-                r"(tracking_runs|tracking_sql|client\.py|sqlalchemy_store|local_artifact|"
+                r"(tracking_runs|tracking_children|tracking_sql|client\.py|sqlalchemy_store|local_artifact|"
                 r"fsync|execute|commit)",
                 40,
             )
