@@ -24,21 +24,27 @@ exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below
 
 
 @njit(**KERNEL)
-def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP):
+def _contact_rows(
+    kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, ga, gb
+):  # fmt: skip
     """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
     first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
+    ``dP`` receives ``ga[w] P[w] + gb[w] phi'_w`` per wheel: the slopes themselves with
+    ``ga = 0, gb = 1``; the coupled kernel asks directly for its contact rows
+    ``h_w = g_w phi_w + v c_w phi'_w``, so it neither copies nor stores the slopes.
 
     ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1)).
     ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
     ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes by rotation:
     n = 1..8 one after the other, then in blocks of 8 (one vector rotation by 8 theta).
-    ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied) or -1.
+    ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied when
+    its ``ga, gb`` are the same) or -1.
     """
     nw, nm = P.shape
     nk = X.size
     for w in range(nw):
         twin = same[w]
-        if twin >= 0:  # an earlier wheel at the same point of the same line: same rows
+        if twin >= 0 and ga[twin] == ga[w] and gb[twin] == gb[w]:  # same point, same rows
             for i in range(nm):
                 P[w, i] = P[twin, i]
                 dP[w, i] = dP[twin, i]
@@ -67,9 +73,12 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr,
             for i in range(8, nmodes):
                 P[w, i] = P[w, i - 8] * c8 + dP[w, i - 8] * s8
                 dP[w, i] = dP[w, i - 8] * c8 - P[w, i - 8] * s8
+            aw = ga[w]
+            bw = gb[w] * amp * kx
             for i in range(nmodes):
-                P[w, i] = amp * P[w, i]
-                dP[w, i] = amp * kx * (i + 1) * dP[w, i]
+                pwi = amp * P[w, i]
+                P[w, i] = pwi
+                dP[w, i] = aw * pwi + bw * (i + 1) * dP[w, i]
             continue
         p = ptr[w]
         while p > 0 and xw < X[p]:
@@ -80,12 +89,14 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr,
         h = X[p + 1] - X[p]
         s = (xw - X[p]) / h
         ln = line[w]
+        aw = ga[w]
+        bw = gb[w]
         if kind == 0:  # bilinear plate field along a line: linear, element slope ahead
             for i in range(nm):
                 v0 = V[ln, p, i]
-                P[w, i] = v0 + s * (V[ln, p + 1, i] - v0)
-            for i in range(nm):
-                dP[w, i] = S[ln, p, i]
+                pwi = v0 + s * (V[ln, p + 1, i] - v0)
+                P[w, i] = pwi
+                dP[w, i] = aw * pwi + bw * S[ln, p, i]
         else:  # cubic Hermite
             s2 = s * s
             s3 = s2 * s
@@ -102,8 +113,9 @@ def _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr,
                 t0 = S[ln, p, i]
                 v1 = V[ln, p + 1, i]
                 t1 = S[ln, p + 1, i]
-                P[w, i] = h00 * v0 + h10 * t0 + h01 * v1 + h11 * t1
-                dP[w, i] = d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1
+                pwi = h00 * v0 + h10 * t0 + h01 * v1 + h11 * t1
+                P[w, i] = pwi
+                dP[w, i] = aw * pwi + bw * (d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1)
 
 
 @njit(**KERNEL)
@@ -170,6 +182,6 @@ def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
         lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
         lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), _twins(line_of_wheel, offset),
         offset, float(x_front),
-        np.zeros(nw, dtype=np.int64), cth, sth, P, dP,
+        np.zeros(nw, dtype=np.int64), cth, sth, P, dP, np.zeros(nw), np.ones(nw),
     )  # fmt: skip
     return P, dP

@@ -17,8 +17,9 @@ from vbisim.solve.contact import RESYNC_STEPS, _angles, _contact_rows
 @njit(**KERNEL)
 def _solve_in_place(A, b):  # pragma: no cover
     """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
-    whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
-    Whole-row operations keep every update one SIMD instruction wide."""
+    whole vector) by Gaussian elimination with partial pivoting and back substitution; ``b``
+    becomes ``x`` and ``A`` is overwritten. Whole-row operations keep every update one SIMD
+    instruction wide."""
     n = b.size
     width = A.shape[1]
     for col in range(n):
@@ -33,15 +34,17 @@ def _solve_in_place(A, b):  # pragma: no cover
                 A[col, j], A[piv, j] = A[piv, j], A[col, j]
             b[col], b[piv] = b[piv], b[col]
         inv = 1.0 / A[col, col]
-        for j in range(width):
-            A[col, j] *= inv
-        b[col] *= inv
-        for r in range(n):
-            if r != col:
-                f = A[r, col]
-                for j in range(width):
-                    A[r, j] -= f * A[col, j]
-                b[r] -= f * b[col]
+        bc = b[col]
+        for r in range(col + 1, n):
+            f = A[r, col] * inv
+            for j in range(width):
+                A[r, j] -= f * A[col, j]
+            b[r] -= f * bc
+    for col in range(n - 1, -1, -1):
+        s = b[col]
+        for j in range(col + 1, n):
+            s -= A[col, j] * b[j]
+        b[col] = s / A[col, col]
 
 
 @njit(**KERNEL)
@@ -118,7 +121,10 @@ def _coupled_kernel(
     # row 0 of the outputs, from the initial state
     if kind == 2:
         _angles(span, offset, x[0], cth, sth)
-    _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP)
+    _contact_rows(
+        kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP,
+        np.zeros(nw), np.ones(nw),
+    )  # fmt: skip
     _outputs_at(0, P, dP, Gm, Gs, Gw, Ge, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out, w_out, e_out)  # fmt: skip
     if keep_a:
@@ -151,7 +157,9 @@ def _coupled_kernel(
             cth,
             sth,
             P,
-            dP,
+            H,
+            g,
+            vc,
         )
         # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
         for w in range(nwp):
@@ -165,8 +173,8 @@ def _coupled_kernel(
             ca[i] = cai
             rbD[i] = c0 * cur[i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
             fs[i] = 0.0
-        # per wheel: road input, the history part of the contact rate, modal load weights,
-        # P / D and the contact rows h_w = g_w phi_w + v c_w phi'_w
+        # (the contact rows h_w = g_w phi_w + v c_w phi'_w are in H, from _contact_rows)
+        # per wheel: road input, the history part of the contact rate, modal load weights, P / D
         for w in range(nw):
             rw = k[w] * r[m, w] + c[w] * rd[m, w]
             s = 0.0
@@ -178,14 +186,11 @@ def _coupled_kernel(
             u[w] = rw + c[w] * s
             f = Ps[w] + rw + c[w] * (s - bcq)
             ps = Ps[w]
-            gw = g[w]
-            vw = vc[w]
             for i in range(nm):
                 pwi = P[w, i]
                 rbD[i] += pwi * f
                 fs[i] += pwi * ps
                 PD[w, i] = pwi * Dinv[i]
-                H[w, i] = gw * pwi + vw * dP[w, i]
         for i in range(nm):
             rbD[i] *= Dinv[i]
         # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
