@@ -48,6 +48,39 @@ def _solve_in_place(A, b):  # pragma: no cover
 
 
 @njit(**KERNEL)
+def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
+    """``A = I + E F`` and ``z = beta + E diag(g) sigma`` for rows padded to 8 (at most 8
+    wheels): each row of ``A`` is accumulated in eight scalars, which the compiler keeps in
+    two vector registers (a loop over a row held in memory re-reads and re-writes it for
+    every term, about 3 times slower here)."""
+    nw = z.size
+    for j in range(nw):
+        a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = 0.0
+        s = beta[j]
+        for l in range(nw):
+            e = E[j, l]
+            s += e * g[l] * sigma[l]
+            a0 += e * F[l, 0]
+            a1 += e * F[l, 1]
+            a2 += e * F[l, 2]
+            a3 += e * F[l, 3]
+            a4 += e * F[l, 4]
+            a5 += e * F[l, 5]
+            a6 += e * F[l, 6]
+            a7 += e * F[l, 7]
+        A[j, 0] = a0
+        A[j, 1] = a1
+        A[j, 2] = a2
+        A[j, 3] = a3
+        A[j, 4] = a4
+        A[j, 5] = a5
+        A[j, 6] = a6
+        A[j, 7] = a7
+        A[j, j] += 1.0
+        z[j] = s
+
+
+@njit(**KERNEL)
 def _coupled_kernel(
     TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
@@ -224,17 +257,20 @@ def _coupled_kernel(
             for w in range(nwp):
                 sigma[w] += B[i, w] * qi
         # A = I + E F (whole padded rows), rhs = beta + E diag(g) sigma
-        for j in range(nw):
-            for w in range(nwp):
-                A[j, w] = 0.0
-            A[j, j] = 1.0
-            s = beta_[j]
-            for l in range(nw):
-                e = E[j, l]
-                s += e * g[l] * sigma[l]
+        if nwp == 8:
+            _eight_row_product(E, F, g, sigma, beta_, A, z)
+        else:
+            for j in range(nw):
                 for w in range(nwp):
-                    A[j, w] += e * F[l, w]
-            z[j] = s
+                    A[j, w] = 0.0
+                A[j, j] = 1.0
+                s = beta_[j]
+                for l in range(nw):
+                    e = E[j, l]
+                    s += e * g[l] * sigma[l]
+                    for w in range(nwp):
+                        A[j, w] += e * F[l, w]
+                z[j] = s
         _solve_in_place(A, z)
         for i in range(nv):
             q[m, i] = qv[i]
