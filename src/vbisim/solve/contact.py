@@ -25,13 +25,14 @@ exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below
 
 @njit(**KERNEL)
 def _contact_rows(
-    kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, ga, gb
+    kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, ga, gb, ds
 ):  # fmt: skip
     """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
     first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
-    ``dP`` receives ``ga[w] P[w] + gb[w] phi'_w`` per wheel: the slopes themselves with
-    ``ga = 0, gb = 1``; the coupled kernel asks directly for its contact rows
-    ``h_w = g_w phi_w + v c_w phi'_w``, so it neither copies nor stores the slopes.
+    ``dP`` receives ``(ga[w] P[w] + gb[w] phi'_w) * ds`` per wheel (``ds`` scales each mode):
+    the slopes themselves with ``ga = 0, gb = 1, ds = 1``; the coupled kernel asks directly
+    for its contact rows ``h_w = g_w phi_w + v c_w phi'_w`` scaled by ``1 / D``, so it
+    neither copies nor stores the slopes.
 
     ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1)).
     ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
@@ -78,7 +79,7 @@ def _contact_rows(
             for i in range(nmodes):
                 pwi = amp * P[w, i]
                 P[w, i] = pwi
-                dP[w, i] = aw * pwi + bw * (i + 1) * dP[w, i]
+                dP[w, i] = (aw * pwi + bw * (i + 1) * dP[w, i]) * ds[i]
             continue
         p = ptr[w]
         while p > 0 and xw < X[p]:
@@ -96,7 +97,7 @@ def _contact_rows(
                 v0 = V[ln, p, i]
                 pwi = v0 + s * (V[ln, p + 1, i] - v0)
                 P[w, i] = pwi
-                dP[w, i] = aw * pwi + bw * S[ln, p, i]
+                dP[w, i] = (aw * pwi + bw * S[ln, p, i]) * ds[i]
         else:  # cubic Hermite
             s2 = s * s
             s3 = s2 * s
@@ -115,7 +116,7 @@ def _contact_rows(
                 t1 = S[ln, p + 1, i]
                 pwi = h00 * v0 + h10 * t0 + h01 * v1 + h11 * t1
                 P[w, i] = pwi
-                dP[w, i] = aw * pwi + bw * (d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1)
+                dP[w, i] = (aw * pwi + bw * (d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1)) * ds[i]
 
 
 @njit(**KERNEL)
@@ -183,5 +184,6 @@ def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
         lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), _twins(line_of_wheel, offset),
         offset, float(x_front),
         np.zeros(nw, dtype=np.int64), cth, sth, P, dP, np.zeros(nw), np.ones(nw),
+        np.ones(P.shape[1]),
     )  # fmt: skip
     return P, dP

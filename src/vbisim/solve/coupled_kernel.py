@@ -122,7 +122,7 @@ def _coupled_kernel(
     vc = speed * c
     P = np.zeros((nw, nm))
     dP = np.zeros((nw, nm))
-    PD = np.empty((nw, nm))
+    pz = np.empty(nm)
     H = np.empty((nw, nm))
     ptr = np.zeros(nw, dtype=np.int64)
     cur = np.zeros(nm)
@@ -156,7 +156,7 @@ def _coupled_kernel(
         _angles(span, offset, x[0], cth, sth)
     _contact_rows(
         kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP,
-        np.zeros(nw), np.ones(nw),
+        np.zeros(nw), np.ones(nw), np.ones(nm),
     )  # fmt: skip
     _outputs_at(0, P, dP, Gm, Gs, Gw, Ge, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out, w_out, e_out)  # fmt: skip
@@ -193,6 +193,7 @@ def _coupled_kernel(
             H,
             g,
             vc,
+            Dinv,
         )
         # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
         for w in range(nwp):
@@ -207,7 +208,7 @@ def _coupled_kernel(
             rbD[i] = c0 * cur[i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
             fs[i] = 0.0
         # (the contact rows h_w = g_w phi_w + v c_w phi'_w are in H, from _contact_rows)
-        # per wheel: road input, the history part of the contact rate, modal load weights, P / D
+        # per wheel: road input, the history part of the contact rate, modal load weights
         for w in range(nw):
             rw = k[w] * r[m, w] + c[w] * rd[m, w]
             s = 0.0
@@ -223,10 +224,7 @@ def _coupled_kernel(
                 pwi = P[w, i]
                 rbD[i] += pwi * f
                 fs[i] += pwi * ps
-                PD[w, i] = pwi * Dinv[i]
-        for i in range(nm):
-            rbD[i] *= Dinv[i]
-        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
+        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma, with H = h / D
         for j in range(nw):
             s = 0.0
             for i in range(nm):
@@ -235,8 +233,10 @@ def _coupled_kernel(
             for w in range(nw):
                 t = 0.0
                 for i in range(nm):
-                    t += H[j, i] * PD[w, i]
+                    t += H[j, i] * P[w, i]
                 E[j, w] = t
+        for i in range(nm):
+            rbD[i] *= Dinv[i]
         # vehicle predictor qv = Tq q + Tqd q' + Tqdd q'' - Y u (axpy form)
         for i in range(nv):
             qv[i] = 0.0
@@ -289,11 +289,13 @@ def _coupled_kernel(
         # new modal coordinates; Newmark updates of the bridge (ad, add) in place
         for i in range(nm):
             ca[i] = cur[i]  # a at step n
-            cur[i] = rbD[i]
+            pz[i] = 0.0
         for w in range(nw):
             zw = zz[w]
             for i in range(nm):
-                cur[i] -= PD[w, i] * zw
+                pz[i] += P[w, i] * zw
+        for i in range(nm):
+            cur[i] = rbD[i] - Dinv[i] * pz[i]
         for i in range(nm):
             acc = c0 * (cur[i] - ca[i]) - c2 * ad[i] - c3 * add[i]
             ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
