@@ -17,8 +17,9 @@ from vbisim.solve.contact import RESYNC_STEPS, _angles, _contact_rows
 @njit(**KERNEL)
 def _solve_in_place(A, b):  # pragma: no cover
     """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
-    whole vector) by Gauss-Jordan elimination with partial pivoting; ``b`` becomes ``x``.
-    Whole-row operations keep every update one SIMD instruction wide."""
+    whole vector) by Gaussian elimination with partial pivoting and back substitution; ``b``
+    becomes ``x`` and ``A`` is overwritten. Whole-row operations keep every update one SIMD
+    instruction wide."""
     n = b.size
     width = A.shape[1]
     for col in range(n):
@@ -33,15 +34,50 @@ def _solve_in_place(A, b):  # pragma: no cover
                 A[col, j], A[piv, j] = A[piv, j], A[col, j]
             b[col], b[piv] = b[piv], b[col]
         inv = 1.0 / A[col, col]
-        for j in range(width):
-            A[col, j] *= inv
-        b[col] *= inv
-        for r in range(n):
-            if r != col:
-                f = A[r, col]
-                for j in range(width):
-                    A[r, j] -= f * A[col, j]
-                b[r] -= f * b[col]
+        bc = b[col]
+        for r in range(col + 1, n):
+            f = A[r, col] * inv
+            for j in range(width):
+                A[r, j] -= f * A[col, j]
+            b[r] -= f * bc
+    for col in range(n - 1, -1, -1):
+        s = b[col]
+        for j in range(col + 1, n):
+            s -= A[col, j] * b[j]
+        b[col] = s / A[col, col]
+
+
+@njit(**KERNEL)
+def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
+    """``A = I + E F`` and ``z = beta + E diag(g) sigma`` for rows padded to 8 (at most 8
+    wheels): each row of ``A`` is accumulated in eight scalars, which the compiler keeps in
+    two vector registers (a loop over a row held in memory re-reads and re-writes it for
+    every term, about 3 times slower here)."""
+    nw = z.size
+    for j in range(nw):
+        a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = 0.0
+        s = beta[j]
+        for l in range(nw):
+            e = E[j, l]
+            s += e * g[l] * sigma[l]
+            a0 += e * F[l, 0]
+            a1 += e * F[l, 1]
+            a2 += e * F[l, 2]
+            a3 += e * F[l, 3]
+            a4 += e * F[l, 4]
+            a5 += e * F[l, 5]
+            a6 += e * F[l, 6]
+            a7 += e * F[l, 7]
+        A[j, 0] = a0
+        A[j, 1] = a1
+        A[j, 2] = a2
+        A[j, 3] = a3
+        A[j, 4] = a4
+        A[j, 5] = a5
+        A[j, 6] = a6
+        A[j, 7] = a7
+        A[j, j] += 1.0
+        z[j] = s
 
 
 @njit(**KERNEL)
@@ -86,7 +122,7 @@ def _coupled_kernel(
     vc = speed * c
     P = np.zeros((nw, nm))
     dP = np.zeros((nw, nm))
-    PD = np.empty((nw, nm))
+    pz = np.empty(nm)
     H = np.empty((nw, nm))
     ptr = np.zeros(nw, dtype=np.int64)
     cur = np.zeros(nm)
@@ -118,7 +154,10 @@ def _coupled_kernel(
     # row 0 of the outputs, from the initial state
     if kind == 2:
         _angles(span, offset, x[0], cth, sth)
-    _contact_rows(kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP)
+    _contact_rows(
+        kind, X, V, S, amp, span, nmodes, line, same, offset, x[0], ptr, cth, sth, P, dP,
+        np.zeros(nw), np.ones(nw), np.ones(nm),
+    )  # fmt: skip
     _outputs_at(0, P, dP, Gm, Gs, Gw, Ge, B, k, c, Ps, speed, q, qd, cur, ad, add, r, rd,
                 wc_out, load_out, racc_out, rstat_out, w_out, e_out)  # fmt: skip
     if keep_a:
@@ -151,7 +190,10 @@ def _coupled_kernel(
             cth,
             sth,
             P,
-            dP,
+            H,
+            g,
+            vc,
+            Dinv,
         )
         # Newmark history terms (vbisim.solve.newmark): ca = a1 a + a4 a' + a5 a''
         for w in range(nwp):
@@ -165,8 +207,8 @@ def _coupled_kernel(
             ca[i] = cai
             rbD[i] = c0 * cur[i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
             fs[i] = 0.0
-        # per wheel: road input, the history part of the contact rate, modal load weights,
-        # P / D and the contact rows h_w = g_w phi_w + v c_w phi'_w
+        # (the contact rows h_w = g_w phi_w + v c_w phi'_w are in H, from _contact_rows)
+        # per wheel: road input, the history part of the contact rate, modal load weights
         for w in range(nw):
             rw = k[w] * r[m, w] + c[w] * rd[m, w]
             s = 0.0
@@ -178,17 +220,11 @@ def _coupled_kernel(
             u[w] = rw + c[w] * s
             f = Ps[w] + rw + c[w] * (s - bcq)
             ps = Ps[w]
-            gw = g[w]
-            vw = vc[w]
             for i in range(nm):
                 pwi = P[w, i]
                 rbD[i] += pwi * f
                 fs[i] += pwi * ps
-                PD[w, i] = pwi * Dinv[i]
-                H[w, i] = gw * pwi + vw * dP[w, i]
-        for i in range(nm):
-            rbD[i] *= Dinv[i]
-        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma
+        # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma, with H = h / D
         for j in range(nw):
             s = 0.0
             for i in range(nm):
@@ -197,8 +233,10 @@ def _coupled_kernel(
             for w in range(nw):
                 t = 0.0
                 for i in range(nm):
-                    t += H[j, i] * PD[w, i]
+                    t += H[j, i] * P[w, i]
                 E[j, w] = t
+        for i in range(nm):
+            rbD[i] *= Dinv[i]
         # vehicle predictor qv = Tq q + Tqd q' + Tqdd q'' - Y u (axpy form)
         for i in range(nv):
             qv[i] = 0.0
@@ -219,17 +257,20 @@ def _coupled_kernel(
             for w in range(nwp):
                 sigma[w] += B[i, w] * qi
         # A = I + E F (whole padded rows), rhs = beta + E diag(g) sigma
-        for j in range(nw):
-            for w in range(nwp):
-                A[j, w] = 0.0
-            A[j, j] = 1.0
-            s = beta_[j]
-            for l in range(nw):
-                e = E[j, l]
-                s += e * g[l] * sigma[l]
+        if nwp == 8:
+            _eight_row_product(E, F, g, sigma, beta_, A, z)
+        else:
+            for j in range(nw):
                 for w in range(nwp):
-                    A[j, w] += e * F[l, w]
-            z[j] = s
+                    A[j, w] = 0.0
+                A[j, j] = 1.0
+                s = beta_[j]
+                for l in range(nw):
+                    e = E[j, l]
+                    s += e * g[l] * sigma[l]
+                    for w in range(nwp):
+                        A[j, w] += e * F[l, w]
+                z[j] = s
         _solve_in_place(A, z)
         for i in range(nv):
             q[m, i] = qv[i]
@@ -248,11 +289,13 @@ def _coupled_kernel(
         # new modal coordinates; Newmark updates of the bridge (ad, add) in place
         for i in range(nm):
             ca[i] = cur[i]  # a at step n
-            cur[i] = rbD[i]
+            pz[i] = 0.0
         for w in range(nw):
             zw = zz[w]
             for i in range(nm):
-                cur[i] -= PD[w, i] * zw
+                pz[i] += P[w, i] * zw
+        for i in range(nm):
+            cur[i] = rbD[i] - Dinv[i] * pz[i]
         for i in range(nm):
             acc = c0 * (cur[i] - ca[i]) - c2 * ad[i] - c3 * add[i]
             ad[i] = ad[i] + dt * ((1.0 - gamma) * add[i] + gamma * acc)
