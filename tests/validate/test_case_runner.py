@@ -313,7 +313,7 @@ def test_a_reused_simulation_is_checked_but_not_built_again(tmp_path):
     assert "dt_s" in second.outputs[0].tags  # the time-step advice's tags, kept in record.json
     assert second.outputs[0].models.vehicle is not None  # built on first use
     bad = plan_sweep(cfg)
-    bad[0].cfg["scenario"]["approach_m"] = -1.0  # a reused cell with bad input still stops
+    bad[0].cfg["scenario"]["approach_m"] = -1.0  # the first config (its case node) is checked
     with pytest.raises(ConfigError, match="scenario.approach_m"):
         build_all(bad, done=[True] * len(bad))
 

@@ -242,19 +242,23 @@ def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
     """Check every simulation's config and build the models of those still to run, first,
     so bad input stops the case before anything runs or is tracked.
 
-    Every config's ranges are checked. The models are built once per group of simulations
-    that differ only in the road's seed (:func:`_model_group`: the seeds of one cell of the
-    matrix), since synthesising a road realisation cannot fail where another seed's did
-    not; the others build theirs on first use (the runner's workers build their own).
+    Every config to run has its ranges checked. The models are built once per group of
+    simulations that differ only in the road's seed (:func:`_model_group`: the seeds of one
+    cell of the matrix), since synthesising a road realisation cannot fail where another
+    seed's did not; the others build theirs on first use (the runner's workers build their
+    own).
     ``done[i]`` marks a simulation the runner reuses from its cache: its config (the whole
     of it and the code version: the entry's key) was built and checked when the entry was
-    made, so only its ranges are checked again. The ``case`` node, the same in every
-    simulation, is checked once.
+    made, so it is not checked again. The ``case`` node, the same in every simulation, is
+    checked once, with the first simulation's config.
     """
     done = list(done) + [False] * (len(sims) - len(done))
     built: set[str] = set()
     for n, (sim, reused) in enumerate(zip(sims, done, strict=True)):
-        check_ranges(sim.cfg if n == 0 else {k: v for k, v in sim.cfg.items() if k != "case"})
+        if n == 0:
+            check_ranges(sim.cfg)
+        elif not reused:
+            check_ranges({k: v for k, v in sim.cfg.items() if k != "case"})
         if reused:
             continue
         group = _model_group(sim.cfg)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import fnmatch
+import functools
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -84,14 +85,22 @@ CHOICES: dict[str, tuple[str, ...]] = {
 }
 
 
+@functools.lru_cache(maxsize=4096)
+def rule_for(key: str) -> Rule | None:
+    """The first rule of :data:`RULES` matching ``key`` (a pure function of the key: a case
+    checks the same few hundred keys in each of its hundreds of configs)."""
+    for rule in RULES:
+        if fnmatch.fnmatchcase(key, rule.pattern):
+            return rule
+    return None
+
+
 def allowed_range(key: str) -> str | None:
     """The allowed-range text of the first rule matching ``key``."""
     if key in CHOICES:
         return " | ".join(CHOICES[key])
-    for rule in RULES:
-        if fnmatch.fnmatchcase(key, rule.pattern):
-            return rule.allowed
-    return None
+    rule = rule_for(key)
+    return rule.allowed if rule is not None else None
 
 
 def _leaves(node: Any, prefix: str = "", lists: bool = False):
@@ -130,11 +139,9 @@ def check_ranges(cfg: Mapping) -> None:
             raise ConfigError(key, value, " | ".join(CHOICES[key]))
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
-        for rule in RULES:
-            if fnmatch.fnmatchcase(key, rule.pattern):
-                if not rule.ok(value):
-                    raise ConfigError(key, value, rule.allowed)
-                break
+        rule = rule_for(key)
+        if rule is not None and not rule.ok(value):
+            raise ConfigError(key, value, rule.allowed)
     case = cfg.get("case")
     if isinstance(case, Mapping):
         _check_case_lists(case)

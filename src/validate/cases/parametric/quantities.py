@@ -216,7 +216,14 @@ def distance_quantity(name: str, table, rows, ch):
 
 
 def quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
-    """The value of quantity ``name`` over ``rows`` (one seed's runs)."""
+    """The value of quantity ``name`` over ``rows`` (one seed's runs). Memoized with the two
+    frames: many items (and Table 3) form the same quantity over the same selection."""
+    key = ("quantity", name, ch)
+    value = MEMO.get((table, rows), key, lambda: _quantity(name, table, rows, ch))
+    return value.copy() if isinstance(value, np.ndarray) else value
+
+
+def _quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
     if rows.empty:
         raise QuantityError(f"no runs for {name!r}")
     ratio = ratio_quantity(name, table, rows, ch) if ":" in name else None

@@ -8,6 +8,7 @@ building blocks of :mod:`validate.cases.parametric.quantities`.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -49,10 +50,11 @@ class FrameMemo:
 
     def get(self, frame, key, make: Callable):
         """``make()``, or what it gave for this very ``frame`` (any object: its identity is
-        the key with ``key``) before."""
-        slot = (id(frame), key)
+        the key with ``key``; a tuple of frames: the identity of each) before."""
+        ids = tuple(map(id, frame)) if isinstance(frame, tuple) else id(frame)
+        slot = (ids, key)
         hit = self._kept.get(slot)
-        if hit is not None and hit[0] is frame:
+        if hit is not None and _same(hit[0], frame):
             self._kept.move_to_end(slot)
             return hit[1]
         value = make()
@@ -65,8 +67,32 @@ class FrameMemo:
         self._kept.clear()
 
 
-#: The selections of :func:`select` and of the quantities' splits by seed and by speed.
-MEMO = FrameMemo()
+def _same(kept, frame) -> bool:
+    if isinstance(frame, tuple):
+        return len(kept) == len(frame) and all(a is b for a, b in zip(kept, frame, strict=True))
+    return kept is frame
+
+
+#: The selections of :func:`select`, the quantities' splits by seed and by speed, the
+#: selected frames' columns as float arrays and the quantities already formed from them.
+MEMO = FrameMemo(size=8192)
+
+
+def column(rows: pd.DataFrame, col: str) -> np.ndarray:
+    """Column ``col`` of ``rows`` as a float array (memoized: never modify it)."""
+    return MEMO.get(rows, ("column", col), lambda: rows[col].to_numpy(dtype=float))
+
+
+def columns(rows: pd.DataFrame, cols: Sequence[str]) -> np.ndarray:
+    """Columns ``cols`` of ``rows`` as an (n_rows, n_cols) float array (memoized)."""
+    cols = tuple(cols)
+
+    def stack():
+        if not cols:
+            return np.empty((len(rows), 0))
+        return np.column_stack([column(rows, c) for c in cols])
+
+    return MEMO.get(rows, ("columns", cols), stack)
 
 
 def select(table: pd.DataFrame, conditions: Mapping) -> pd.DataFrame:
@@ -133,7 +159,7 @@ def _with_values(rows: pd.DataFrame, cols: list[str]) -> list[str]:
     """The columns of ``cols`` with at least one value in ``rows`` (one array operation)."""
     if not cols:
         return []
-    present = ~np.isnan(rows[cols].to_numpy(dtype=float)).all(axis=0)
+    present = ~np.isnan(columns(rows, cols)).all(axis=0)
     return [c for c, ok in zip(cols, present, strict=True) if ok]
 
 
@@ -145,16 +171,29 @@ def _is_girder(name: str) -> bool:
     return name.startswith("G") and name[1:].isdigit()
 
 
-def _row_mean(rows: pd.DataFrame, cols: Sequence[str], what: str) -> pd.Series:
+def _row_stat(rows: pd.DataFrame, cols: Sequence[str], what: str, stat) -> pd.Series:
+    """``stat`` (``np.nanmean`` or ``np.nanmedian``) of each row over ``cols``, NaN where a
+    row has no value (memoized with the frame)."""
     if not cols:
         raise QuantityError(f"no {what} channels in the selected runs")
-    return rows[list(cols)].mean(axis=1, skipna=True)
+
+    def make():
+        values = columns(rows, cols)
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows: NaN
+            return pd.Series(stat(values, axis=1), index=rows.index)
+
+    return MEMO.get(rows, ("row_stat", stat.__name__, tuple(cols)), make)
+
+
+def _row_mean(rows: pd.DataFrame, cols: Sequence[str], what: str) -> pd.Series:
+    return _row_stat(rows, cols, what, np.nanmean)
 
 
 def _pooled(rows: pd.DataFrame, cols: Sequence[str], what: str) -> np.ndarray:
     if not cols:
         raise QuantityError(f"no {what} channels in the selected runs")
-    values = rows[list(cols)].to_numpy(dtype=float).ravel()
+    values = columns(rows, cols).ravel()
     return values[np.isfinite(values)]
 
 
@@ -231,18 +270,12 @@ def row_hop_girders(rows, ch):
 
 def row_domfreq_wheels(rows, ch):
     """Median dominant frequency of the run's wheel loads [Hz]."""
-    cols = ch.wheel_cols(rows, "domfreq_hz")
-    if not cols:
-        raise QuantityError("no wheel dominant frequencies")
-    return rows[cols].median(axis=1)
+    return _row_stat(rows, ch.wheel_cols(rows, "domfreq_hz"), "wheel frequency", np.nanmedian)
 
 
 def row_domfreq_girders(rows, ch):
     """Median dominant frequency of the run's girder responses [Hz]."""
-    cols = ch.girder_cols(rows, "domfreq_hz")
-    if not cols:
-        raise QuantityError("no girder dominant frequencies")
-    return rows[cols].median(axis=1)
+    return _row_stat(rows, ch.girder_cols(rows, "domfreq_hz"), "girder frequency", np.nanmedian)
 
 
 ROW: dict[str, Callable] = {
