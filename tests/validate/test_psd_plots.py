@@ -88,3 +88,26 @@ def test_band_limit_beyond_the_axis_is_named_not_drawn(runs):
     assert mark.get_label().endswith("(off axis)") and len(mark.get_xdata()) == 0
     assert not [c for c in ax.collections if isinstance(c, PolyCollection)]  # one run: no band
     plt.close(fig)
+
+
+def test_log_tick_labels_are_plain_text_with_the_same_ticks():
+    """The study's log axes label their ticks as plain text (no mathtext to parse), with the
+    ticks and values matplotlib's own formatter chooses."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from validate.cases.parametric.plot_common import _plain_power, plain_log_ticks
+
+    assert _plain_power(r"$\mathdefault{10^{-3}}$") == "10⁻³"
+    assert _plain_power(r"$\mathdefault{2\times10^{-1}}$") == "2×10⁻¹"
+    assert _plain_power(r"$\mathdefault{10^{12}}$") == "10¹²"
+    assert _plain_power(r"$\mathdefault{1}$") == "1"
+    assert _plain_power("text") == "text"
+    fig = Figure()
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    ax.semilogy([1, 2], [1e-6, 1e-1])
+    plain_log_ticks(ax, "y")
+    fig.canvas.draw()
+    labels = [t.get_text() for t in ax.get_yticklabels() if t.get_text()]
+    assert "10⁻³" in labels and all("$" not in t for t in labels)

@@ -26,6 +26,7 @@ from validate.cases.parametric.plot_common import (  # noqa: F401 - shared names
     _title,
     _trucks,
     _unique_value,
+    plain_log_ticks,
 )
 from vbisim.spectral import HOP_BAND_HZ, read_psds
 
@@ -69,6 +70,7 @@ def _psd_panel(ax, curve, colour, ylabel, what: str, marks: Sequence[tuple[str, 
 
     f, mean, lo, hi, n_ch, n_runs = curve
     ax.semilogy(f, mean, color=colour, lw=1.1, label=f"mean over {n_ch} {what}, {n_runs} seeds")
+    plain_log_ticks(ax, "y")
     ax.fill_between(
         f, np.maximum(lo, 1e-300), hi, color=colour, alpha=0.18, lw=0, label="range over seeds"
     )
@@ -160,7 +162,7 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
                         (
                             (
                                 wheel,
-                                "PSD of wheel load [kN$^2$/Hz]",
+                                "PSD of wheel load [kN²/Hz]",
                                 "wheels",
                                 [
                                     ("bounce eigenfreq.", f_bounce, "--"),
@@ -170,7 +172,7 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
                             ),
                             (
                                 girder,
-                                "PSD of deflection [mm$^2$/Hz]",
+                                "PSD of deflection [mm²/Hz]",
                                 "girders",
                                 [("bounce eigenfreq.", f_bounce, "--"), ("bridge f1", f1, ":")],
                             ),
