@@ -78,6 +78,13 @@ def _same(kept, frame) -> bool:
 MEMO = FrameMemo(size=8192)
 
 
+def column_names(rows: pd.DataFrame) -> list[str]:
+    """The column labels of ``rows`` as a Python list, made once per columns index (row
+    selections share their frame's; iterating an Arrow-backed index costs a conversion per
+    label)."""
+    return MEMO.get(rows.columns, "names", rows.columns.tolist)
+
+
 def column(rows: pd.DataFrame, col: str) -> np.ndarray:
     """Column ``col`` of ``rows`` as a float array (memoized: never modify it)."""
     return MEMO.get(rows, ("column", col), lambda: rows[col].to_numpy(dtype=float))
@@ -139,7 +146,7 @@ class Channels:
         return list(MEMO.get(rows, key, lambda: self._girder_cols(rows, prefix)))
 
     def _wheel_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
-        cols = [c for c in rows.columns if c.startswith(prefix + ".")]
+        cols = [c for c in column_names(rows) if c.startswith(prefix + ".")]
         names = [c.split(".", 1)[1] for c in cols]
         keep = [
             c
@@ -150,7 +157,9 @@ class Channels:
 
     def _girder_cols(self, rows: pd.DataFrame, prefix: str) -> list[str]:
         cols = [
-            c for c in rows.columns if c.startswith(prefix + ".") and _is_girder(c.split(".", 1)[1])
+            c
+            for c in column_names(rows)
+            if c.startswith(prefix + ".") and _is_girder(c.split(".", 1)[1])
         ]
         return _with_values(rows, cols)
 
