@@ -35,6 +35,7 @@ from validate.cases.parametric.rows import (  # noqa: F401 - re-exported for tab
     _front,
     _pooled,
     _rear,
+    column,
     row_dif_mean,
     row_domfreq_girders,
     row_domfreq_wheels,
@@ -42,6 +43,7 @@ from validate.cases.parametric.rows import (  # noqa: F401 - re-exported for tab
     row_rms_front,
     row_rms_rear,
     select,
+    take,
 )
 from validate.reference import Curve
 from validate.scoring import Seeds
@@ -244,8 +246,8 @@ def _quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
 
 def _by_speed(rows: pd.DataFrame) -> list[tuple[float, pd.DataFrame]]:
     def split():
-        speeds = np.sort(rows["speed_kmh"].unique())
-        return [(v, rows[rows["speed_kmh"] == v]) for v in speeds]
+        speed = column(rows, "speed_kmh")
+        return [(v, take(rows, speed == v)) for v in np.unique(speed[~np.isnan(speed)])]
 
     return MEMO.get(rows, "by_speed", split)
 
@@ -282,7 +284,8 @@ def _by_seed(rows: pd.DataFrame) -> list[pd.DataFrame]:
     def split():
         if "seed" not in rows or rows["seed"].isna().all():
             return [rows]
-        return [group for _, group in sorted(rows.groupby("seed"), key=lambda kv: kv[0])]
+        seed = column(rows, "seed")
+        return [take(rows, seed == s) for s in np.unique(seed[~np.isnan(seed)])]
 
     return MEMO.get(rows, "by_seed", split)
 
@@ -294,7 +297,7 @@ def _per_seed(values: list):
 def _seed_rows(table: pd.DataFrame, seed) -> pd.DataFrame:
     if seed is None:
         return table
-    return MEMO.get(table, ("seed", repr(seed)), lambda: table[table["seed"] == seed])
+    return MEMO.get(table, ("seed", repr(seed)), lambda: take(table, column(table, "seed") == seed))
 
 
 def item_value(item, table: pd.DataFrame, quantity_name: str | None = None, where=None):

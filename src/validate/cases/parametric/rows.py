@@ -85,9 +85,30 @@ def column_names(rows: pd.DataFrame) -> list[str]:
     return MEMO.get(rows.columns, "names", rows.columns.tolist)
 
 
+def origin(rows: pd.DataFrame) -> tuple[pd.DataFrame, np.ndarray]:
+    """``(root, positions)``: the frame ``rows`` was selected from by :func:`take` (through
+    any number of selections) and the positions of its rows there; a frame made otherwise
+    (or forgotten by the memo) is its own root."""
+    return MEMO.get(rows, "origin", lambda: (rows, np.arange(len(rows))))
+
+
+def take(parent: pd.DataFrame, mask: np.ndarray) -> pd.DataFrame:
+    """``parent[mask]``, remembering where its rows come from (:func:`origin`), so that its
+    columns are read from the root's arrays instead of a pandas selection each."""
+    mask = np.asarray(mask, dtype=bool)
+    root, positions = origin(parent)
+    child = parent[mask]
+    MEMO.get(child, "origin", lambda: (root, positions[mask]))
+    return child
+
+
 def column(rows: pd.DataFrame, col: str) -> np.ndarray:
     """Column ``col`` of ``rows`` as a float array (memoized: never modify it)."""
-    return MEMO.get(rows, ("column", col), lambda: rows[col].to_numpy(dtype=float))
+    root, positions = origin(rows)
+    whole = MEMO.get(root, ("column", col), lambda: root[col].to_numpy(dtype=float))
+    if root is rows:
+        return whole
+    return MEMO.get(rows, ("column", col), lambda: whole[positions])
 
 
 def columns(rows: pd.DataFrame, cols: Sequence[str]) -> np.ndarray:
@@ -125,7 +146,7 @@ def _select(table: pd.DataFrame, conditions: Mapping) -> pd.DataFrame:
         mask &= np.isin(
             np.round(table["speed_kmh"].astype(float), 6), np.round(_as_list(speeds), 6)
         )
-    picked = table[mask]
+    picked = take(table, mask)
     if picked.empty:
         raise QuantityError(f"no simulation matches {dict(conditions)}")
     return picked
