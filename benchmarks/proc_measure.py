@@ -18,7 +18,9 @@ warm-up run fills them), and prints for each run and the best:
   without the pages of shared libraries (numba/LLVM, scipy, pyarrow, matplotlib); a forked
   worker's copy-on-write pages still count once per process;
 * ``peak PSS, tree``: the same sum of proportional set sizes (each shared page divided among
-  the processes that map it): the physical memory the tree holds, counted once.
+  the processes that map it): the physical memory the tree holds, counted once; and each
+  process's share at that instant (``app``, ``fork server``, ``worker``, ``spawned``: the
+  tracking worker, if it is spawned, ...).
 
 CPU: ``RUSAGE_CHILDREN`` only counts processes that were waited for up the chain; a worker
 its parent never reaps is missing there, so the sampled sum of every process's CPU time
@@ -53,15 +55,64 @@ PAGE = os.sysconf("SC_PAGE_SIZE")
 TICK = os.sysconf("SC_CLK_TCK")
 
 
-def _tree_sample(proc: psutil.Process, cpu_seen: dict) -> tuple[int, int, int]:
+def _role(p: psutil.Process, roles: dict[int, str], root: int) -> str:
+    """What process ``p`` of the tree is: ``app`` (the root), ``fork server``, ``worker`` (forked
+    by the fork server), ``spawned`` (e.g. MLflow's tracking worker), ``resource tracker``,
+    ``tracking worker`` (forked from the app, SQLAlchemy loaded) or ``forked`` (forked from the
+    app: a case worker); remembered per pid once known."""
+    if p.pid in roles:
+        return roles[p.pid]
+    if p.pid == root:
+        role = "app"
+        try:
+            roles["cmd"] = " ".join(p.cmdline())
+        except psutil.Error:
+            pass
+    else:
+        try:
+            cmd = " ".join(p.cmdline())
+            parent = p.ppid()
+        except psutil.Error:
+            return "?"
+        if "resource_tracker" in cmd:
+            role = "resource tracker"
+        elif roles.get(parent) == "fork server":
+            role = "worker"
+        elif "forkserver" in cmd:
+            role = "fork server"
+        elif "spawn_main" in cmd:
+            role = "spawned"
+        elif parent == root and cmd == roles.get("cmd"):
+            role = "forked"  # from the app: told apart by :func:`_forked_role` at a peak
+        else:
+            role = "other"
+    roles[p.pid] = role
+    return role
+
+
+def _forked_role(pid: int) -> str:
+    """A process forked from the app: ``tracking worker`` once it has loaded SQLAlchemy (MLflow's
+    store), else ``worker`` (a case worker)."""
+    try:
+        with open(f"/proc/{pid}/maps") as f:
+            return "tracking worker" if "sqlalchemy" in f.read() else "worker"
+    except OSError:
+        return "forked"
+
+
+def _tree_sample(
+    proc: psutil.Process, cpu_seen: dict, roles: dict | None = None, parts: list | None = None
+) -> tuple[int, int, int]:
     """``(rss, anon, pss)`` bytes summed over ``proc`` and its descendants at this instant;
-    ``cpu_seen[pid]`` is updated with each process's CPU seconds so far."""
+    ``cpu_seen[pid]`` is updated with each process's CPU seconds so far; ``parts``, if given,
+    receives ``(role, pid, pss)`` of each process."""
     rss = anon = pss = 0
     try:
         procs = [proc, *proc.children(recursive=True)]
     except psutil.NoSuchProcess:
         return 0, 0, 0
-    for p in procs:
+    roles = {} if roles is None else roles
+    for p in sorted(procs, key=lambda q: q.pid):
         try:
             with open(f"/proc/{p.pid}/statm") as f:
                 fields = f.read().split()
@@ -76,7 +127,10 @@ def _tree_sample(proc: psutil.Process, cpu_seen: dict) -> tuple[int, int, int]:
         anon += resident - shared
         for line in rollup.splitlines():
             if line.startswith("Pss:"):
-                pss += int(line.split()[1]) * 1024
+                own = int(line.split()[1]) * 1024
+                pss += own
+                if parts is not None:
+                    parts.append((_role(p, roles, proc.pid), p.pid, own))
                 break
         cpu_seen[p.pid] = (int(stat[11]) + int(stat[12])) / TICK  # utime + stime
     return rss, anon, pss
@@ -99,11 +153,19 @@ def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable)
     proc = psutil.Process(child.pid)
     peak = {"rss": 0, "anon": 0, "pss": 0}
     cpu_seen: dict[int, float] = {}
+    roles: dict[int, str] = {}
+    at_peak: list = []  # (role, pid, pss) of each process when the PSS sum peaked
     done = threading.Event()
 
     def sample():
         while not done.is_set():
-            sampled = _tree_sample(proc, cpu_seen)
+            parts: list = []
+            sampled = _tree_sample(proc, cpu_seen, roles, parts)
+            if sampled[2] > peak["pss"]:
+                at_peak[:] = [
+                    (_forked_role(pid) if role == "forked" else role, pid, own)
+                    for role, pid, own in parts
+                ]
             for key, value in zip(("rss", "anon", "pss"), sampled, strict=True):
                 peak[key] = max(peak[key], value)
             time.sleep(interval)
@@ -127,6 +189,7 @@ def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable)
         "tree_rss_mb": peak["rss"] / 1e6,
         "tree_anon_mb": peak["anon"] / 1e6,
         "tree_pss_mb": peak["pss"] / 1e6,
+        "pss_at_peak_mb": [[role, pid, own / 1e6] for role, pid, own in at_peak],
         "stderr_tail": err.strip().splitlines()[-3:],
     }
 
@@ -151,6 +214,8 @@ def measure(args, repeats=3, warmup=True, interval=0.01, label=None, python=sys.
             f"{r['tree_rss_mb']:.0f} MB, anon {r['tree_anon_mb']:.0f} MB, PSS "
             f"{r['tree_pss_mb']:.0f} MB"
         )
+        parts = ", ".join(f"{role} {mb:.0f}" for role, _, mb in r.get("pss_at_peak_mb", ()))
+        print(f"    PSS at the tree's peak [MB]: {parts}")
     return results
 
 

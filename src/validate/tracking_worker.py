@@ -2,10 +2,13 @@
 single run outside a multirun).
 
 Importing MLflow takes 2-3 s and each child run costs a few SQLite transactions; a case logs
-one child per simulation. :class:`BackgroundTracker` starts one worker process (``spawn``:
-a fresh interpreter, nothing inherited from the numba/BLAS state of the app) as soon as the
-case starts; the worker imports MLflow on the other core while the app imports numba and
-runs the first simulation, and logs each child while the next simulation runs. The app only
+one child per simulation. :class:`BackgroundTracker` starts one worker process as soon as
+the case starts: forked from the app once it has imported what the two share
+(:func:`validate.cases.executors.warm_up`: numpy, scipy, pandas, pyarrow ...), so that they
+hold those modules' memory once, where the app may fork (no thread runs in it); else
+spawned (a fresh interpreter). The worker imports MLflow on the other core while the app
+plans the case and runs the first simulation, and logs each child while the next simulation
+runs. The app only
 queues messages (a ``multiprocessing`` queue, which never blocks the sender) and waits
 once, at :meth:`BackgroundTracker.finish`, for the worker to end the parent run and report.
 
@@ -57,8 +60,9 @@ def _paths(paths: Sequence[Path] | None) -> list[str]:
 
 def _worker(tracking_uri: str | None, inbox, outbox, app_pid: int) -> None:
     """Worker process: apply the app's messages in order until ``finish``."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, _terminated)
+    from validate.cases.executors import forked_child_init
+
+    forked_child_init(sigint=signal.SIG_IGN, sigterm=_terminated)
     try:
         session = _Session(tracking_uri)
     except Exception as exc:  # noqa: BLE001 - reported to the app at finish
@@ -150,7 +154,12 @@ class BackgroundTracker:
         self.parent_id: str | None = None
         if background:
             try:
-                ctx = multiprocessing.get_context("spawn")
+                from validate.cases import executors
+
+                fork = executors.can_fork()
+                if fork:
+                    executors.warm_up()
+                ctx = multiprocessing.get_context("fork" if fork else "spawn")
                 self._inbox, self._outbox = ctx.Queue(), ctx.Queue()
                 self._process = ctx.Process(
                     target=_worker,
@@ -158,7 +167,8 @@ class BackgroundTracker:
                     name="vbisim-tracking",
                     daemon=False,
                 )
-                self._process.start()
+                with executors.signals_blocked():  # until the worker has its own handlers
+                    self._process.start()
                 # Never exit with the worker waiting for messages (multiprocessing would join
                 # it forever): an unfinished tracker ends its parent FAILED at exit.
                 atexit.register(self._finish_at_exit)

@@ -1,9 +1,14 @@
 """Where a case's simulations run (``case.executor``), for :mod:`validate.cases.runner`.
 
 - ``local`` (default): ``case.n_jobs`` worker processes on this machine (default: every core
-  the process may use); ``n_jobs: 1`` runs in this process. Workers come from a fork server
-  that has imported the simulation code once, ignore SIGINT (the parent handles Ctrl-C and
-  ends them) and use one BLAS thread each.
+  the process may use); ``n_jobs: 1`` runs in this process. The workers are forked from the
+  app itself at the start of the case (:func:`start_fork_server`), once it has imported what
+  they and MLflow's tracking worker share (:data:`SHARED`) and before it runs any thread, so
+  those modules are in memory once for the whole process tree (copy-on-write pages, frozen
+  out of the garbage collector's reach so that no collection copies them); where the app
+  cannot fork safely (a thread runs), they come from a fork server that has imported the
+  simulation code once. Workers ignore SIGINT (the parent handles Ctrl-C and ends them) and
+  use one BLAS thread each.
 - ``dask``: the tasks go to a Dask distributed scheduler at ``case.dask_address``
   (``tcp://host:8786``); the cache directory must be reachable by the workers under the same
   path (a shared file system).
@@ -18,12 +23,75 @@ import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
+#: What the app imports before it forks its case workers and MLflow's tracking worker: the
+#: simulation code (numpy, scipy, numba), pandas and pyarrow (the case's tables and MLflow's
+#: own imports). The app needs every one of them during a case anyway.
+SHARED = ("validate.run", "validate.cases.runner", "pandas", "pyarrow")
+#: Signals blocked while a child is forked from the app, until the child has set its own
+#: handlers (:func:`forked_child_init`); a signal meant for the app waits the few ms.
+SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+def can_fork() -> bool:
+    """True where this process may fork a child that runs Python on: a Linux-like system,
+    no other thread running (a thread holding a lock at the fork would leave it held in the
+    child for ever) and not a daemonic process (which may have no children)."""
+    import multiprocessing as mp
+    import threading
+
+    return (
+        "fork" in mp.get_all_start_methods()
+        and threading.active_count() == 1
+        and not mp.current_process().daemon
+    )
+
+
+def warm_up(modules=SHARED) -> None:
+    """Import ``modules`` here, then move every object that exists to the garbage
+    collector's permanent generation (``gc.freeze``): neither this process nor a child forked
+    from it then writes to those objects' pages when it collects, so they stay shared."""
+    import gc
+    import importlib
+
+    for name in modules:
+        importlib.import_module(name)
+    gc.freeze()
+
+
+@contextlib.contextmanager
+def signals_blocked():
+    """SIGINT and SIGTERM held back in this thread for the block (children forked inside it
+    start with them blocked, and unblock them in :func:`forked_child_init`)."""
+    signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)
+
+
+def forked_child_init(sigint=signal.SIG_IGN, sigterm=signal.SIG_DFL) -> None:
+    """A child forked from the app starts as a spawned one would: SIGINT and SIGTERM with the
+    handlers given (not the app's, :mod:`validate.interrupts`), then unblocked; the standard
+    streams without the app's echo into its log file (:func:`validate.console.echo_to_log`)
+    and logging without the app's handlers (Python's last resort: warnings to stderr)."""
+    import logging
+    import sys
+
+    signal.signal(signal.SIGINT, sigint)
+    signal.signal(signal.SIGTERM, sigterm)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)
+    sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
+    root = logging.getLogger()
+    for handler in list(root.handlers):
+        root.removeHandler(handler)
+    root.setLevel(logging.WARNING)
+
 
 def _worker_init(parent_pid: int | None = None) -> None:
     """Workers leave Ctrl-C to the parent (which ends them), use one BLAS thread, and exit
     when the parent is gone (a SIGKILLed parent cannot end them: without this they would
     wait on the task queue for ever, holding its terminal and pipes)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    forked_child_init()
     with contextlib.suppress(Exception):
         from threadpoolctl import threadpool_limits
 
@@ -84,13 +152,29 @@ def _forkserver_context():
     return ctx
 
 
+#: The workers forked by :func:`start_fork_server`, until :func:`run_pool` takes them.
+_started: dict = {}
+
+
 def start_fork_server(case: Mapping | None = None) -> bool:
-    """Start the workers' fork server now (its imports, a second or two, then run beside the
-    case's planning and input check instead of after them), if the case will run its
-    simulations on local worker processes. True if it was started (or already ran)."""
+    """Start the case's workers now, if it will run its simulations on local worker
+    processes: forked from this process after :func:`warm_up` where it :func:`can_fork`
+    (they are ready at once and share its imports), else from the fork server (its imports,
+    a second or two, then run beside the case's planning and input check instead of after
+    them). True if they or the fork server were started (or already ran)."""
     case = case or {}
-    if str(case.get("executor") or "local") != "local" or resolve_n_jobs(case.get("n_jobs")) < 2:
+    n_jobs = resolve_n_jobs(case.get("n_jobs"))
+    if str(case.get("executor") or "local") != "local" or n_jobs < 2:
         return False
+    if "pool" in _started:
+        return True
+    if can_fork():
+        try:
+            warm_up()
+            _started["pool"] = _forked_pool(n_jobs)
+            return True
+        except (OSError, ValueError, RuntimeError):
+            _started.pop("pool", None)  # the fork server below, or the pool says why not
     try:
         from multiprocessing import forkserver
 
@@ -101,9 +185,34 @@ def start_fork_server(case: Mapping | None = None) -> bool:
     return True
 
 
+def _noop() -> None:
+    """A task that makes a pool start its processes."""
+
+
+def _forked_pool(n_workers: int):
+    """``n_workers`` worker processes forked from this process now (no thread runs here:
+    :func:`can_fork`); a fork pool starts all its processes at its first task, and no more
+    later."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    executor = ProcessPoolExecutor(
+        max_workers=n_workers,
+        mp_context=mp.get_context("fork"),
+        initializer=_worker_init,
+        initargs=(os.getpid(),),
+    )
+    with signals_blocked():
+        executor.submit(_noop)
+    return executor
+
+
 def _pool(n_workers: int):
     from concurrent.futures import ProcessPoolExecutor
 
+    started = _started.pop("pool", None)
+    if started is not None:
+        return started
     ctx = _forkserver_context()
     return ProcessPoolExecutor(
         max_workers=n_workers,

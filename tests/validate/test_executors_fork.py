@@ -1,0 +1,106 @@
+"""Case workers and the tracking worker forked from the app (validate.cases.executors)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+
+import pytest
+
+from validate.cases import executors
+
+
+def _worker_state() -> tuple:
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, [])
+    return (
+        os.getppid(),
+        signal.getsignal(signal.SIGINT),
+        signal.getsignal(signal.SIGTERM),
+        sorted(int(s) for s in blocked & set(executors.SIGNALS)),
+    )
+
+
+@pytest.fixture
+def no_started_pool():
+    executors._started.pop("pool", None)
+    yield
+    pool = executors._started.pop("pool", None)
+    if pool is not None:
+        pool.shutdown(wait=True)
+
+
+def test_workers_are_forked_from_the_app_with_their_own_signal_handlers(no_started_pool):
+    if not executors.can_fork():
+        pytest.skip("a thread runs in this process: the fork server is used instead")
+    before = signal.pthread_sigmask(signal.SIG_BLOCK, [])
+    assert executors.start_fork_server({"n_jobs": 2})
+    pool = executors._started["pool"]
+    assert pool._mp_context.get_start_method() == "fork"
+    assert signal.pthread_sigmask(signal.SIG_BLOCK, []) == before  # unblocked again here
+    seen = {}
+    executors.run_pool(_worker_state, {0: (), 1: ()}, 2, lambda i: seen.setdefault(i, True))
+    assert sorted(seen) == [0, 1]
+    assert "pool" not in executors._started  # taken by run_pool and shut down
+    # the states themselves, from a pool of the same kind
+    executors.start_fork_server({"n_jobs": 2})
+    pool = executors._started.pop("pool")
+    try:
+        ppid, sigint, sigterm, blocked = pool.submit(_worker_state).result(timeout=60)
+    finally:
+        pool.shutdown(wait=True)
+    assert ppid == os.getpid()
+    assert sigint == signal.SIG_IGN
+    assert sigterm == signal.SIG_DFL
+    assert blocked == []
+
+
+def test_no_fork_while_a_thread_runs():
+    release = threading.Event()
+    thread = threading.Thread(target=release.wait)
+    thread.start()
+    try:
+        assert not executors.can_fork()
+    finally:
+        release.set()
+        thread.join()
+
+
+def test_one_job_starts_nothing(no_started_pool):
+    assert not executors.start_fork_server({"n_jobs": 1})
+    assert "pool" not in executors._started
+
+
+def test_tracking_worker_forked_from_a_thread_free_app(tmp_path):
+    """In a process with no other thread (the app at a case's start), MLflow's worker is
+    forked from it and logs as a spawned one does."""
+    import subprocess
+    import sys
+    import textwrap
+
+    from mlflow import MlflowClient
+
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    script = textwrap.dedent(
+        f"""
+        import sys
+        from validate.tracking_worker import BackgroundTracker
+        bt = BackgroundTracker({uri!r})
+        print(type(bt._process).__name__)
+        bt.start_parent("forked", "case", tags={{"case": "unit"}}, params={{"speed_kmh": 1.0}})
+        bt.log_child("sim0", params={{"speed_kmh": 1.0}}, metrics={{"rms_kN.FL": 2.0}})
+        print(bt.finish("FINISHED", metrics={{"score.total": 1.0}}))
+        """
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, check=True
+    )
+    kind, parent_id = out.stdout.split()
+    assert kind == "ForkProcess"
+    client = MlflowClient(uri)
+    exp = client.get_experiment_by_name("forked")
+    runs = {r.info.run_name: r for r in client.search_runs([exp.experiment_id])}
+    assert runs["case"].info.run_id == parent_id
+    assert runs["case"].info.status == "FINISHED"
+    assert runs["sim0"].data.tags["mlflow.parentRunId"] == parent_id
+    assert runs["sim0"].data.metrics["rms_kN.FL"] == 2.0
