@@ -31,8 +31,20 @@ def no_started_pool():
 
 
 def test_workers_are_forked_from_the_app_with_their_own_signal_handlers(no_started_pool):
-    if not executors.can_fork():
-        pytest.skip("a thread runs in this process: the fork server is used instead")
+    if not executors.can_fork():  # a thread of another test runs here: in a fresh process
+        import subprocess
+        import sys
+
+        test = f"{__file__}::test_workers_are_forked_from_the_app_with_their_own_signal_handlers"
+        out = subprocess.run(
+            [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", test],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert out.returncode == 0, out.stdout[-2000:]
+        assert "1 passed" in out.stdout
+        return
     before = signal.pthread_sigmask(signal.SIG_BLOCK, [])
     assert executors.start_fork_server({"n_jobs": 2})
     pool = executors._started["pool"]
@@ -104,3 +116,12 @@ def test_tracking_worker_forked_from_a_thread_free_app(tmp_path):
     assert runs["case"].info.status == "FINISHED"
     assert runs["sim0"].data.tags["mlflow.parentRunId"] == parent_id
     assert runs["sim0"].data.metrics["rms_kN.FL"] == 2.0
+
+
+def test_cached_kernels_loaded_without_compiling():
+    """A second load finds every cached signature loaded already; nothing is compiled that
+    the cache does not hold (a kernel's overloads all come from the cache index)."""
+    import validate.run  # noqa: F401 - the simulation kernels
+
+    executors.load_cached_kernels()
+    assert executors.load_cached_kernels() == 0

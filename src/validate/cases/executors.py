@@ -24,9 +24,20 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 
 #: What the app imports before it forks its case workers and MLflow's tracking worker: the
-#: simulation code (numpy, scipy, numba), pandas and pyarrow (the case's tables and MLflow's
-#: own imports). The app needs every one of them during a case anyway.
-SHARED = ("validate.run", "validate.cases.runner", "pandas", "pyarrow")
+#: simulation code (numpy, scipy, numba, the bridge builders), pandas and pyarrow (the case's
+#: tables, the run directories' Parquet files and MLflow's own imports). The app needs every
+#: one of them during a case anyway, and each worker would import them at its first
+#: simulation.
+SHARED = (
+    "validate.run",
+    "validate.cases.runner",
+    "vbisim.bridge.build",
+    "scipy.sparse.linalg",
+    "pandas",
+    "pyarrow",
+    "pyarrow.parquet",
+    "threadpoolctl",
+)
 #: Signals blocked while a child is forked from the app, until the child has set its own
 #: handlers (:func:`forked_child_init`); a signal meant for the app waits the few ms.
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -47,7 +58,8 @@ def can_fork() -> bool:
 
 
 def warm_up(modules=SHARED) -> None:
-    """Import ``modules`` here, then move every object that exists to the garbage
+    """Import ``modules`` here and load the simulation kernels numba has compiled into its
+    cache (:func:`load_cached_kernels`), then move every object that exists to the garbage
     collector's permanent generation (``gc.freeze``): neither this process nor a child forked
     from it then writes to those objects' pages when it collects, so they stay shared."""
     import gc
@@ -55,7 +67,46 @@ def warm_up(modules=SHARED) -> None:
 
     for name in modules:
         importlib.import_module(name)
+    if not _started.get("kernels"):
+        _started["kernels"] = True
+        with contextlib.suppress(Exception):
+            load_cached_kernels()
     gc.freeze()
+
+
+def load_cached_kernels(prefix: str = "vbisim.") -> int:
+    """Load every compiled kernel that numba's on-disk cache holds for the current source of
+    the imported modules under ``prefix`` (what a worker's first simulation would load, some
+    20 MB of machine code and numba's own tables, then shared by every child forked from
+    here). A kernel without a valid cache entry is left to compile where it is first called,
+    as before. Returns the number of signatures loaded."""
+    import sys
+
+    from numba.core.registry import CPUDispatcher
+
+    seen: set[int] = set()
+    loaded = 0
+    for name, module in list(sys.modules.items()):
+        if not name.startswith(prefix) or module is None:
+            continue
+        for value in list(vars(module).values()):
+            if not isinstance(value, CPUDispatcher) or id(value) in seen:
+                continue
+            seen.add(id(value))
+            cache = getattr(value, "_cache", None)
+            index_file = getattr(cache, "_cache_file", None)
+            if index_file is None:
+                continue
+            codegen = value.targetctx.codegen()
+            for key in index_file._load_index():  # empty when the source file changed
+                signature = key[0]
+                # the entry numba would look up for this signature (this machine, this
+                # bytecode): a hit, never a compilation
+                if signature in value.overloads or cache._index_key(signature, codegen) != key:
+                    continue
+                value.compile(signature)
+                loaded += 1
+    return loaded
 
 
 @contextlib.contextmanager
