@@ -8,9 +8,9 @@ the case starts: forked from the app once it has imported what the two share
 hold those modules' memory once, where the app may fork (no thread runs in it); else
 spawned (a fresh interpreter). The worker imports MLflow on the other core while the app
 plans the case and runs the first simulation, and logs each child while the next simulation
-runs. The app only
-queues messages (a ``multiprocessing`` queue, which never blocks the sender) and waits
-once, at :meth:`BackgroundTracker.finish`, for the worker to end the parent run and report.
+runs. The app only queues messages (a ``multiprocessing`` queue, which never blocks the
+sender) and waits once, at :meth:`BackgroundTracker.finish`, for the worker to end the
+parent run and report.
 
 The order of work is unchanged: every run directory is complete before its child is queued,
 so a tracking failure loses no result. A failure in the worker stops its logging, ends the
@@ -29,6 +29,7 @@ this process, one after the other, as before.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import multiprocessing
 import os
 import queue
@@ -158,7 +159,8 @@ class BackgroundTracker:
 
                 fork = executors.can_fork()
                 if fork:
-                    executors.warm_up()
+                    with contextlib.suppress(ImportError):  # sharing only: MLflow's worker
+                        executors.warm_up()  # imports what it needs itself
                 ctx = multiprocessing.get_context("fork" if fork else "spawn")
                 self._inbox, self._outbox = ctx.Queue(), ctx.Queue()
                 self._process = ctx.Process(
@@ -167,7 +169,9 @@ class BackgroundTracker:
                     name="vbisim-tracking",
                     daemon=False,
                 )
-                with executors.signals_blocked():  # until the worker has its own handlers
+                # a forked worker starts with the app's handlers: signals wait until it has
+                # its own (a spawned one starts with Python's)
+                with executors.signals_blocked() if fork else contextlib.nullcontext():
                     self._process.start()
                 # Never exit with the worker waiting for messages (multiprocessing would join
                 # it forever): an unfinished tracker ends its parent FAILED at exit.

@@ -224,7 +224,7 @@ def start_fork_server(case: Mapping | None = None) -> bool:
             warm_up()
             _started["pool"] = _forked_pool(n_jobs)
             return True
-        except (OSError, ValueError, RuntimeError):
+        except (ImportError, OSError, ValueError, RuntimeError):
             _started.pop("pool", None)  # the fork server below, or the pool says why not
     try:
         from multiprocessing import forkserver
