@@ -23,6 +23,7 @@ import subprocess
 import time
 import warnings
 from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -57,6 +58,16 @@ PARAMS_TAGS_PER_BATCH = 100
 METRICS_PER_BATCH = 1000
 
 RUN_STATUSES = ("FINISHED", "FAILED", "KILLED")
+
+
+@dataclass(frozen=True)
+class ChildState:
+    """A child run a reopened parent holds: its id and status, and the whole run where it
+    was loaded anyway (else fetched when needed: only an unfinished child needs more)."""
+
+    run_id: str
+    status: str
+    run: Any = None
 
 
 @lru_cache(maxsize=8)
@@ -324,6 +335,30 @@ class Tracker(ChildRuns):
             token = page.token
             if not token:
                 return runs
+
+    def child_states(self, parent_id: str) -> dict[str, ChildState]:
+        """The active children of ``parent_id`` by run name (the oldest of a name):
+        :class:`ChildState`, read straight from a SQL store's tables where the child writer
+        can (:meth:`validate.tracking_sql.SqlChildWriter.children_of`), else through
+        :meth:`children`."""
+        writer = self._fast_writer()
+        states: dict[str, ChildState] = {}
+        if writer is not None:
+            try:
+                rows = writer.children_of(parent_id)
+            except Exception:  # noqa: BLE001 - the client API answers as it always did
+                rows = None
+            if rows is not None:
+                for run_id, name, status, stage in rows:
+                    if stage == "active":
+                        states.setdefault(name, ChildState(run_id, status))
+                return states
+        for child in self.children(parent_id):
+            if child.info.lifecycle_stage == "active":
+                states.setdefault(
+                    child.info.run_name, ChildState(child.info.run_id, child.info.status, child)
+                )
+        return states
 
     def close_abandoned_runs(self, announce: bool = True) -> int:
         """Mark KILLED the RUNNING runs of this host whose process no longer exists

@@ -43,7 +43,7 @@ class _Session:
         self.tracker = tracking.Tracker(tracking.resolve_store(tracking_uri))
         self.parent_id: str | None = None
         self.error: str | None = None
-        #: run name -> child run (``mlflow.entities.Run``) of a reopened parent
+        #: run name -> the child a reopened parent holds (``tracking_runs.ChildState``)
         self.children: dict[str, Any] = {}
         self.resumed = False
         self.logged = 0  # new children logged by this session
@@ -112,9 +112,7 @@ class _Session:
         self.tracker.set_tags(run_id, {**tags, **self.tracking.process_tags()})
         if KILLED_BY_TAG in parents[0].data.tags:  # it is running again
             client.delete_tag(run_id, KILLED_BY_TAG)
-        for child in self.tracker.children(run_id):
-            if child.info.lifecycle_stage == "active":
-                self.children.setdefault(child.info.run_name, child)
+        self.children.update(self.tracker.child_states(run_id))
         self.resumed = True
         return run_id
 
@@ -161,10 +159,11 @@ class _Session:
                 ]
             )
             return
-        if held.info.status == "FINISHED":
+        if held.status == "FINISHED":
             return
-        run_id = held.info.run_id  # an interrupted child: complete it
-        have_params, have_metrics = held.data.params, held.data.metrics
+        run_id = held.run_id  # an interrupted child: complete it
+        run = held.run if held.run is not None else self.tracker.client.get_run(run_id)
+        have_params, have_metrics = run.data.params, run.data.metrics
         new_params = {
             k: v for k, v in self.tracking.flatten(params or {}).items() if k not in have_params
         }
@@ -172,7 +171,7 @@ class _Session:
             k: v for k, v in (metrics or {}).items() if mlflow_key(k) not in have_metrics
         }
         self.tracker.set_tags(run_id, tags or {})
-        if KILLED_BY_TAG in held.data.tags:
+        if KILLED_BY_TAG in run.data.tags:
             self.tracker.client.delete_tag(run_id, KILLED_BY_TAG)
         self.tracker.log_params(run_id, new_params)
         self.tracker.log_metrics(run_id, new_metrics)

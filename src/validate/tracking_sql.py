@@ -345,6 +345,23 @@ class SqlChildWriter:
                 if rows[name]:
                     session.execute(sqlalchemy.insert(self.tables[name]), rows[name])
 
+    def children_of(self, parent_id: str) -> list[tuple[str, str, str, str]]:
+        """``(run_id, run name, status, lifecycle stage)`` of every child run of
+        ``parent_id``, oldest first: what a resumed case needs to know of the children it
+        holds, read from two columns instead of loading every run with its params,
+        metrics and tags (5 s of CPU for 500 children through ``search_runs``)."""
+        import sqlalchemy
+
+        runs, tags = self.tables["runs"], self.tables["tags"]
+        query = (
+            sqlalchemy.select(runs.c.run_uuid, runs.c.name, runs.c.status, runs.c.lifecycle_stage)
+            .join(tags, tags.c.run_uuid == runs.c.run_uuid)
+            .where(tags.c.key == "mlflow.parentRunId", tags.c.value == parent_id)
+            .order_by(runs.c.start_time, runs.c.run_uuid)
+        )
+        with self.store.ManagedSessionMaker() as session:
+            return [tuple(row) for row in session.execute(query)]
+
     def existing(self, run_ids: Sequence[str]) -> set[str]:
         """Which of ``run_ids`` are in the store (after a commit that raised)."""
         import sqlalchemy

@@ -400,3 +400,31 @@ def test_the_worker_logs_a_lone_child_within_the_window(monkeypatch):
     thread.join()
     assert snapshot == [("log_children", ["sim0"])]  # written before finish came
     assert session.calls == [("log_children", ["sim0"]), ("finish", [])]
+
+
+def test_a_reopened_parents_children_are_read_from_two_columns_as_the_api_reads_them(
+    tracker, store, tmp_path
+):
+    """``child_states`` (what a resumed case knows of the children it holds) from the SQL
+    tables equals what the client API's search returns: the oldest active child of each
+    name, with its id and status; a deleted child is not held."""
+    run_dir = _run_dir(tmp_path)
+    parent = tracker.start_parent("sql", "states")
+    ids = tracker.log_children(parent, [_child(run_dir, f"sim{k}") for k in range(3)])
+    again = tracker.log_child(parent, "sim0", metrics={"x": 2.0})  # a second "sim0"
+    unfinished = tracker.client.create_run(
+        tracker.client.get_run(parent).info.experiment_id,
+        run_name="sim3",
+        tags={"mlflow.parentRunId": parent},
+    ).info.run_id
+    tracker.client.delete_run(ids[2])
+    fast = tracker.child_states(parent)
+    assert tracker._fast_writer() is not None
+    api_only = tracking.Tracker(store, root=store.artifact_root.parent)
+    api_only._writer = False
+    slow = api_only.child_states(parent)
+    assert {k: (v.run_id, v.status) for k, v in fast.items()} == {
+        k: (v.run_id, v.status) for k, v in slow.items()
+    }
+    assert fast["sim0"].run_id == ids[0] != again and "sim2" not in fast
+    assert fast["sim3"].run_id == unfinished and fast["sim3"].status == "RUNNING"
