@@ -23,9 +23,11 @@ import sys
 from collections.abc import Mapping
 from pathlib import Path
 
-from validate import tracking_glue
 from validate.errors import EXIT_GATE_FAILED, EXIT_OK, ConfigError
 from validate.reference import catalogue_dir, digitised_dir, load_catalogue, load_digitised
+
+# validate.tracking_glue (and through it validate.tracking) is imported where a case runs:
+# a figure process of the parametric case imports this package for its plots only.
 
 
 def _items(case: Mapping):
@@ -42,6 +44,8 @@ def _items(case: Mapping):
 
 def run_case(cfg: Mapping, out_dir: Path) -> int:
     """Run the case in ``cfg["case"]`` into ``out_dir``; return the exit code."""
+    from validate import tracking_glue
+
     # The tracking worker starts before the simulation stack is imported (numba, scipy ...),
     # so that the two imports run side by side; it opens no run until the input is checked.
     tracker = None
@@ -65,6 +69,7 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
 
 
 def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
+    from validate import tracking_glue
     from validate.cases.runner import case_key, plan_case, start_fork_server
 
     case = cfg["case"]

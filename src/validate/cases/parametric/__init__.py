@@ -16,8 +16,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
-from validate.cases.extract import NotInSweep
-from validate.cases.parametric.quantities import MEMO, QuantityError, item_value
+# Only light modules at import: the figure processes import this package for its plots and
+# need neither the scoring (scipy.stats) nor the simulation stack (numba).
+from validate.cases.parametric.rows import MEMO, QuantityError
 
 #: Label of the runs made under another reading of the paper (``case.runs[].labels``): the
 #: study's own items, tables and figures never pool them; an item whose conditions name a
@@ -60,6 +61,9 @@ def sources(items) -> dict:
     ``from: catalogue`` forms the value from the item's own quantity and conditions;
     ``quantity:`` and ``where:`` in the case's spec override or add to them (a reading).
     """
+    from validate.cases.extract import NotInSweep
+    from validate.cases.parametric.quantities import item_value
+
     by_id = {item.id: item for item in items}
 
     def from_catalogue(sweep, spec: Mapping):
