@@ -69,11 +69,28 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
 
 
 def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
-    from validate import tracking_glue
-    from validate.cases.runner import case_key, plan_case, start_fork_server
+    from validate.cases.runner import start_fork_server
 
     case = cfg["case"]
     start_fork_server(case)  # the workers' imports beside this process's and its planning
+    figures = None
+    if case.get("study") == "parametric":
+        from validate.cases import parametric
+
+        figures = parametric.start_figure_pool(case)  # their imports beside the planning
+    try:
+        return _run_case_with(cfg, out_dir, tracker, figures)
+    except BaseException:
+        if figures is not None:
+            figures.stop()
+        raise
+
+
+def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures) -> int:
+    from validate import tracking_glue
+    from validate.cases.runner import case_key, plan_case
+
+    case = cfg["case"]
 
     from validate.cases import report
     from validate.cases.extract import simulated_values
@@ -125,7 +142,7 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
     if study == "parametric":
         from validate.cases import parametric
 
-        plots = parametric.start_plots(cfg, sweep, out_dir)  # drawn while the items are scored
+        plots = parametric.start_plots(cfg, sweep, out_dir, figures)  # while items are scored
         extra = parametric.sources(items)
     values = simulated_values(sweep, case.get("items") or {}, extra=extra, digitised=digitised)
     card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)

@@ -101,12 +101,75 @@ def write_readings(card, table, out_dir: Path) -> tuple[list[Path], dict]:
     return files, readings.metrics(summary)
 
 
+def _warm_figure_process() -> None:
+    """Initializer of a figure process: SIGINT left to the case (which stops the process),
+    the figure code and matplotlib imported before any figure is asked for."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    from matplotlib import figure  # noqa: F401
+    from matplotlib.backends import backend_agg  # noqa: F401
+
+    from validate.cases.parametric import plots  # noqa: F401
+
+
+def _ready() -> bool:
+    return True
+
+
+class FigurePool:
+    """The two processes that draw the study's figures (:data:`plots.PARTS`), started when
+    the case starts, so that their start and imports (about 1 s of CPU each) overlap the
+    case's planning instead of delaying its end. :meth:`stop` ends them (an interrupted
+    case); a :class:`PlotJob` that used them shuts them down when its figures are in."""
+
+    def __init__(self):
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+
+        from validate.cases.parametric import plots
+
+        self.executor = ProcessPoolExecutor(
+            max_workers=len(plots.PARTS),
+            mp_context=mp.get_context("forkserver"),
+            initializer=_warm_figure_process,
+        )
+        # one call per process: each is started (and warmed) now, not at the first figure
+        self._started = [self.executor.submit(_ready) for _ in plots.PARTS]
+
+    def stop(self) -> None:
+        """End the processes now, drawing or not (an interrupted or failed case)."""
+        for process in list(getattr(self.executor, "_processes", {}).values()):
+            if process.is_alive():
+                process.terminate()
+        self.executor.shutdown(wait=False, cancel_futures=True)
+
+
+def start_figure_pool(case: Mapping) -> FigurePool | None:
+    """The figure processes of a parametric case that draws its figures in the background
+    (``case.study_plots``, ``case.n_jobs`` not 1), else None."""
+    if not case.get("study_plots", True) or case.get("n_jobs") == 1:
+        return None
+    try:
+        return FigurePool()
+    except (OSError, AssertionError, ValueError, RuntimeError):
+        return None
+
+
 class PlotJob:
     """The study's figures, drawn in two worker processes while the case scores its items
-    (:func:`start_plots`); :meth:`files` waits for them. Where no process can be started
-    (``case.n_jobs: 1``, a daemonic process) they are drawn by :meth:`files` itself."""
+    (:func:`start_plots`; the processes of ``pool``, else new ones); :meth:`files` waits for
+    them. Where no process can be started (``case.n_jobs: 1``, a daemonic process) they are
+    drawn by :meth:`files` itself."""
 
-    def __init__(self, table, psd_files: dict, plot_dir: Path, background: bool = True):
+    def __init__(
+        self,
+        table,
+        psd_files: dict,
+        plot_dir: Path,
+        background: bool = True,
+        pool: FigurePool | None = None,
+    ):
         from validate.cases.parametric import plots
 
         self._args = (table, psd_files, plot_dir)
@@ -114,12 +177,9 @@ class PlotJob:
         if not background:
             return
         try:
-            import multiprocessing as mp
-            from concurrent.futures import ProcessPoolExecutor
-
-            self._executor = ProcessPoolExecutor(
-                max_workers=len(plots.PARTS), mp_context=mp.get_context("forkserver")
-            )
+            if pool is None:
+                pool = FigurePool()
+            self._executor = pool.executor
             self._futures = [
                 self._executor.submit(plots.study_plots, *self._args, (part,))
                 for part in plots.PARTS
@@ -139,8 +199,11 @@ class PlotJob:
             self._executor.shutdown(wait=True, cancel_futures=True)
 
 
-def start_plots(cfg: Mapping, sweep, out_dir: Path) -> PlotJob | None:
-    """Start drawing the study's figures (``case.study_plots``) into ``out_dir/plots``."""
+def start_plots(
+    cfg: Mapping, sweep, out_dir: Path, pool: FigurePool | None = None
+) -> PlotJob | None:
+    """Start drawing the study's figures (``case.study_plots``) into ``out_dir/plots``, in
+    the processes of ``pool`` (:func:`start_figure_pool`) where given."""
     case = cfg["case"]
     if not case.get("study_plots", True):
         return None
@@ -151,7 +214,7 @@ def start_plots(cfg: Mapping, sweep, out_dir: Path) -> PlotJob | None:
         for s, o in zip(sweep.sims, sweep.outputs, strict=True)
         if s.key in keys
     }
-    return PlotJob(table, psd_files, out_dir / "plots", case.get("n_jobs") != 1)
+    return PlotJob(table, psd_files, out_dir / "plots", case.get("n_jobs") != 1, pool)
 
 
 def report(

@@ -242,7 +242,6 @@ class _Canvas:
         )
         path = self.plot_dir / name
         fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": 1})  # zlib's fastest level
-        fig.clear()  # release the artists; the figure belongs to no pyplot manager
         self.written.append(path)
         return path
 
