@@ -213,9 +213,23 @@ class _Canvas:
         self.plot_dir = Path(plot_dir)
         self.plot_dir.mkdir(parents=True, exist_ok=True)
         self.written: list[Path] = []
+        #: saved figures by layout, to be drawn again (:meth:`subplots` ``reuse``)
+        self._spare: dict = {}
+        self._layouts: dict = {}
+        self._axes: dict = {}
 
-    def subplots(self, nrows, ncols, width, height, **kw):
-        """``nrows`` x ``ncols`` panels of ``width`` x ``height`` [inch] each (with gaps)."""
+    def subplots(self, nrows, ncols, width, height, reuse: bool = False, **kw):
+        """``nrows`` x ``ncols`` panels of ``width`` x ``height`` [inch] each (with gaps).
+
+        ``reuse``: a figure of the same layout saved before is emptied and handed out again
+        (its axes, and the tick objects matplotlib made for them, are kept: a family of
+        figures of one layout, such as the 12 PSD figures, is then laid out once)."""
+        layout = (nrows, ncols, width, height, tuple(sorted(kw.items())))
+        if reuse and layout in self._spare:
+            fig, axes = self._spare.pop(layout)
+            _empty(fig)
+            self._layouts[id(fig)], self._axes[id(fig)] = layout, axes
+            return fig, axes
         left, right, top, bottom = self.MARGINS_IN
         fig_w, fig_h = width * ncols + left + right, height * nrows + top + bottom
         fig = self._figure(figsize=(fig_w, fig_h))
@@ -230,6 +244,9 @@ class _Canvas:
             wspace=gap_w / width,
             hspace=0.9 / height,
         )
+        if reuse:
+            self._layouts[id(fig)] = layout
+            self._axes[id(fig)] = axes
         return fig, axes
 
     def save(self, fig, name: str, title: str) -> Path:
@@ -243,7 +260,35 @@ class _Canvas:
         path = self.plot_dir / name
         fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": 1})  # zlib's fastest level
         self.written.append(path)
+        layout = self._layouts.pop(id(fig), None)
+        if layout is not None:
+            self._spare[layout] = (fig, self._axes.pop(id(fig)))
         return path
+
+
+def _empty(fig) -> None:
+    """Remove what was drawn into ``fig`` (its data artists, legends, titles, labels, the
+    suptitle) and reset its axes' scales, limits and colour cycles, keeping the axes."""
+    for ax in fig.axes:
+        for artist in [*ax.lines, *ax.collections, *ax.patches, *ax.texts, *ax.images]:
+            artist.remove()
+        legend = ax.get_legend()
+        if legend is not None:
+            legend.remove()
+        for loc in ("left", "center", "right"):
+            ax.set_title("", loc=loc)
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+        ax.set_xscale("linear")
+        ax.set_yscale("linear")
+        ax.grid(False)
+        ax.set_prop_cycle(None)  # the default colour cycle from its start again
+        ax.relim()
+        ax.set_autoscale_on(True)
+        ax.autoscale_view()
+    if fig._suptitle is not None:
+        fig._suptitle.remove()
+        fig._suptitle = None
 
 
 def _line_band(ax, speeds, values, label, colour, style="-", marker="o", spread="band"):

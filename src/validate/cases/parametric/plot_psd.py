@@ -155,7 +155,7 @@ def fig24_29(cv: _Canvas, table, psd_files: Mapping[str, Path]) -> None:
                 cells = [c for c in cells if c[2] is not None or c[3] is not None]
                 if not cells:
                     continue
-                fig, axes = cv.subplots(len(cells), 2, 5.2, 2.8, sharex=True)
+                fig, axes = cv.subplots(len(cells), 2, 5.2, 2.8, reuse=True, sharex=True)
                 for i, (span, span_label, wheel, girder) in enumerate(cells):
                     f1 = _unique_value(sel[sel["span"] == span], "bridge_freq_hz.1")
                     for j, (curve, ylabel, what, marks) in enumerate(
