@@ -73,20 +73,17 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
 
     case = cfg["case"]
     start_fork_server(case)  # the workers' imports beside this process's and its planning
-    figures = None
-    if case.get("study") == "parametric":
-        from validate.cases import parametric
-
-        figures = parametric.start_figure_pool(case)  # their imports beside the planning
+    figures: list = []  # the parametric study's figure processes, once started
     try:
         return _run_case_with(cfg, out_dir, tracker, figures)
     except BaseException:
-        if figures is not None:
-            figures.stop()
+        for pool in figures:
+            if pool is not None:
+                pool.stop()
         raise
 
 
-def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures) -> int:
+def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures: list) -> int:
     from validate import tracking_glue
     from validate.cases.runner import case_key, plan_case
 
@@ -136,13 +133,17 @@ def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures) -> int:
                 base_dir=out.run_dir,
             )
 
-    sweep = run_sweep(sims, out_dir / "sims", on_done=log_child, case=case, plan=plan)
     study = case.get("study")
-    extra = plots = None
     if study == "parametric":
         from validate.cases import parametric
 
-        plots = parametric.start_plots(cfg, sweep, out_dir, figures)  # while items are scored
+        # started with the simulations, so that the figures start drawing as soon as the
+        # last one ends (their start and imports, about 1 s of CPU each, are done by then)
+        figures.append(parametric.start_figure_pool(case))
+    sweep = run_sweep(sims, out_dir / "sims", on_done=log_child, case=case, plan=plan)
+    extra = plots = None
+    if study == "parametric":
+        plots = parametric.start_plots(cfg, sweep, out_dir, figures[0])  # while items are scored
         extra = parametric.sources(items)
     values = simulated_values(sweep, case.get("items") or {}, extra=extra, digitised=digitised)
     card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
