@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from validate.plot_ticks import _plain_power, plain_log_ticks  # noqa: F401 - shared
 from vbisim.signals import pearson
 
 #: Label columns :func:`study_plots` needs in the table.
@@ -161,37 +162,6 @@ def _pearson_text(x, y) -> str:
 
 
 # -------------------------------------------------------------------------------- drawing
-
-_SUPERSCRIPT = str.maketrans("0123456789-+.", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺·")
-
-
-def _plain_power(text: str) -> str:
-    """``$\\mathdefault{2\\times10^{-3}}$`` (matplotlib's log-axis tick text) as plain text
-    with Unicode superscripts, ``2×10⁻³``; any other text unchanged."""
-    import re
-
-    match = re.fullmatch(r"\$\\mathdefault\{(.*)\}\$", text)
-    if not match:
-        return text
-    body = match.group(1).replace("\\times", "×").replace("{", "").replace("}", "")
-    body = re.sub(r"\^(-?[0-9.]+)", lambda m: m.group(1).translate(_SUPERSCRIPT), body)
-    return body if "\\" not in body else text
-
-
-def plain_log_ticks(ax, which: str = "both") -> None:
-    """Log-axis tick labels as plain text (``10⁻³``) instead of mathtext: the same ticks
-    and labels, without parsing a TeX expression for every label (about 1.5 s of CPU over
-    the study's PSD figures)."""
-    from matplotlib.ticker import LogFormatterSciNotation
-
-    class PlainLogFormatter(LogFormatterSciNotation):
-        def __call__(self, x, pos=None):
-            return _plain_power(super().__call__(x, pos))
-
-    axes = {"x": (ax.xaxis,), "y": (ax.yaxis,), "both": (ax.xaxis, ax.yaxis)}[which]
-    for axis in axes:
-        axis.set_major_formatter(PlainLogFormatter())
-        axis.set_minor_formatter(PlainLogFormatter(labelOnlyBase=False))
 
 
 class _Canvas:
