@@ -16,6 +16,7 @@
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import os
 import signal
@@ -223,6 +224,7 @@ def start_fork_server(case: Mapping | None = None) -> bool:
         try:
             warm_up()
             _started["pool"] = _forked_pool(n_jobs)
+            atexit.register(release_started)  # in case no pool takes them
             return True
         except (ImportError, OSError, ValueError, RuntimeError):
             _started.pop("pool", None)  # the fork server below, or the pool says why not
@@ -234,6 +236,15 @@ def start_fork_server(case: Mapping | None = None) -> bool:
     except (OSError, ValueError, RuntimeError, AssertionError):
         return False  # the pool will start it, or say why it cannot
     return True
+
+
+def release_started() -> None:
+    """End the workers :func:`start_fork_server` forked if no pool took them (a case whose
+    simulations all run here, or elsewhere): an idle pool left to the interpreter's exit
+    would be collected after the modules it needs are gone."""
+    started = _started.pop("pool", None)
+    if started is not None:
+        _terminate(started)
 
 
 def _noop() -> None:

@@ -356,11 +356,13 @@ def run_simulations(
 
     tasks = {i: (sims[i].cfg, str(plan.entries[i]), keep_results) for i in todo}
     if executor == "dask":
+        executors.release_started()
         names = {i: f"vbisim-{plan.entries[i].name}" for i in todo}
         executors.run_dask(simulate_entry, tasks, names, dask_address, collect)
     elif executor != "local":
         raise ValueError(f"case.executor must be local or dask, got {executor!r}")
     elif jobs == 1 or len(todo) == 1:
+        executors.release_started()  # the workers forked at the start are not needed
         for i, args in tasks.items():
             simulate_entry(*args)
             collect(i)
