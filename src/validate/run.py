@@ -24,7 +24,7 @@ from validate.build import Models, build_models
 from validate.config_tools import DROP, to_plain
 from vbisim.result import SimulationResult, summary_metrics, write_run_dir
 from vbisim.solve import simulate
-from vbisim.spectral import channel_psds, channels, spectral_metrics, write_psds
+from vbisim.spectral import spectral_metrics, spectral_summary, write_psds
 from vbisim.units import ms_to_kmh
 
 
@@ -40,12 +40,19 @@ class RunOutput:
     seconds: float
 
 
-def run_summary(models: Models, result: SimulationResult, spectra=None, data=None) -> dict:
+PSD_MAX_HZ = 30.0
+"""The band of the spectra stored in ``psd.npz`` (``output.psd``) [Hz]."""
+
+
+def run_summary(
+    models: Models, result: SimulationResult, spectra=None, data=None, band=None
+) -> dict:
     """summary.json: the run's metrics plus the vehicle's and bridge's frequencies (metric keys in
     docs/architecture.md, File contract); ``spectra``: ``vbisim.spectral.channel_psds`` of the
-    result, and ``data``: its ``vbisim.spectral.channels``, when the caller has them already."""
+    result, and ``data``: its ``vbisim.spectral.channels``, when the caller has them already;
+    ``band``: its ``vbisim.spectral.spectral_metrics`` (then neither is needed)."""
     summary = summary_metrics(result)
-    summary.update(spectral_metrics(result, spectra, data))
+    summary.update(band if band is not None else spectral_metrics(result, spectra, data))
     summary.update(models.modes.metrics())
     if models.bridge is not None:
         summary.update(models.bridge.metrics())
@@ -73,17 +80,19 @@ def simulate_config(
     t0 = time.perf_counter()
     models = models or build_models(cfg)
     stage = progress.stage if progress is not None else _quiet
+    run_dir = Path(run_dir)
+    output = cfg.get("output") or {}
     # simulate() runs BLAS on one thread itself; an interrupt is deferred to the end of the
     # simulation: no KeyboardInterrupt inside a compiled kernel.
     with interrupts.deferred():
         with stage(simulation_stage(models)):
             result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
         with stage("computing the metrics and spectra"):
-            data = channels(result)  # once, for the spectra and the band metrics
-            spectra = channel_psds(result, data)  # once, for the summary and for psd.npz
-            summary = run_summary(models, result, spectra, data)
-    run_dir = Path(run_dir)
-    output = cfg.get("output") or {}
+            # a channel at a time; of the spectra only what psd.npz stores is kept
+            band, spectra = spectral_summary(
+                result, PSD_MAX_HZ if output.get("psd", False) else None
+            )
+            summary = run_summary(models, result, band=band)
     make_plots = make_plots and output.get("plots") is not False
     timeseries = bool(output.get("timeseries", True))
     # only timeseries.parquet holds the histories: without it nothing needs the cropped copy
@@ -100,7 +109,9 @@ def simulate_config(
     config_path.write_text(config_yaml(cfg))
     artifacts = [*files.values(), config_path]
     if output.get("psd", False):
-        artifacts.append(write_psds(result, run_dir / "psd.npz", spectra=spectra))
+        artifacts.append(
+            write_psds(result, run_dir / "psd.npz", f_max_hz=PSD_MAX_HZ, spectra=spectra)
+        )
     out = RunOutput(run_dir, result, summary, models, artifacts, 0.0)
     if make_plots:
         draw_run_plots(out, cfg.get("road"))

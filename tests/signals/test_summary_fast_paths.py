@@ -94,3 +94,48 @@ def test_summary_json_same_text():
     )
     for case in (summary, {}, {"a": [1, 2]}, {"a": {"b": 1.0}}, {"only": None}):
         assert summary_json(case) == json.dumps(_jsonable(case), indent=2, sort_keys=True)
+
+
+def test_spectral_summary_equals_the_metrics_and_spectra_of_all_channels():
+    """A channel at a time (vbisim.spectral.spectral_summary) gives spectral_metrics' values
+    and the part of channel_psds that psd.npz stores, bit for bit; a constant channel has no
+    PSD in either."""
+    from test_summary_windows import bridge_fields, make_result
+
+    from vbisim import spectral
+
+    rng = np.random.default_rng(5)
+
+    def dynamic(xw, t):
+        return 800.0 * np.sin(2 * np.pi * 13.0 * t + xw) + 50.0 * rng.standard_normal(xw.shape)
+
+    res = make_result(
+        dt_s=0.002,
+        speed_m_s=2.0,
+        approach_m=2.0,
+        exit_m=2.0,
+        dynamic=dynamic,
+        bridge=bridge_fields((1.08, 1.31, 1.12)),
+    )
+    flat = make_result(dt_s=0.01, speed_m_s=1.0, approach_m=1.0, exit_m=1.0, dynamic=no_dynamic)
+    for result in (res, flat):
+        data = spectral.channels(result)
+        freqs, psds = spectral.channel_psds(result, data)
+        expected = spectral.spectral_metrics(result, (freqs, psds), data)
+        band, (f_kept, p_kept) = spectral.spectral_summary(result, 30.0)
+        assert list(band) == list(expected)
+        np.testing.assert_array_equal(list(band.values()), list(expected.values()))
+        alone = spectral.spectral_metrics(result)  # without spectra: a channel at a time too
+        assert list(alone) == list(band)
+        np.testing.assert_array_equal(list(alone.values()), list(band.values()))
+        assert list(p_kept) == list(psds)
+        for name in psds:
+            keep = freqs[name] <= 30.0
+            assert f_kept[name].tobytes() == freqs[name][keep].tobytes()
+            assert p_kept[name].tobytes() == psds[name][keep].tobytes()
+        assert spectral.spectral_summary(result)[1] == ({}, {})
+    assert psds == {}  # the flat result's channels are constant
+
+
+def no_dynamic(xw, t):
+    return np.zeros_like(xw)
