@@ -211,6 +211,15 @@ def _input_weights(k0: int, n: int, n_grid: int) -> np.ndarray:
     return _WEIGHTS.get((k0, n, n_grid), make)
 
 
+def _power(spectrum: np.ndarray) -> np.ndarray:
+    """``spectrum.real**2 + spectrum.imag**2`` of a C-contiguous complex128 spectrum, the same
+    values, squared in the spectrum's own memory (which is overwritten): one array of the
+    power's size is allocated, not three (two squares and their sum)."""
+    parts = spectrum.view(np.float64)  # real and imaginary parts interleaved on the last axis
+    np.square(parts, out=parts)
+    return parts[..., 0::2] + parts[..., 1::2]
+
+
 def _segment_mean(power: np.ndarray) -> np.ndarray:
     """The mean over the segments (axis 0) of a Welch estimate's power; for one segment its
     row itself (what the mean of one row is, exactly: the row divided by 1)."""
@@ -303,8 +312,9 @@ def _psd(
             raise ValueError(f"df_hz must be > 0, got {df_hz}")
         nfft = max(nfft, int(2 ** np.ceil(np.log2(fs / df_hz))))
     est = _welch(x, fs, nperseg, noverlap, window)
-    spectrum = np.fft.rfft(est.segments, n=nfft, axis=1)
-    p = _segment_mean(spectrum.real**2 + spectrum.imag**2) * est.scale
+    power = _power(np.fft.rfft(est.segments, n=nfft, axis=1))
+    p = _segment_mean(power)
+    p *= est.scale  # in place: the values of ``_segment_mean(power) * est.scale``
     p[1 : -1 if nfft % 2 == 0 else None] *= 2.0
     return PSD(_rfftfreq(nfft, fs), p, fs / nperseg), est
 

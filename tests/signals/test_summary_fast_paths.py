@@ -139,3 +139,11 @@ def test_spectral_summary_equals_the_metrics_and_spectra_of_all_channels():
 
 def no_dynamic(xw, t):
     return np.zeros_like(xw)
+
+
+def test_power_in_place_equals_the_sum_of_squares():
+    rng = np.random.default_rng(8)
+    spectrum = np.fft.rfft(rng.standard_normal((3, 1000)), n=4096, axis=1)
+    expected = spectrum.real**2 + spectrum.imag**2
+    got = signals._power(spectrum.copy())
+    assert got.shape == expected.shape and got.tobytes() == expected.tobytes()
