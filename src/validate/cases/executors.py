@@ -244,7 +244,7 @@ def release_started() -> None:
     would be collected after the modules it needs are gone."""
     started = _started.pop("pool", None)
     if started is not None:
-        _terminate(started)
+        terminate_pool(started)
 
 
 def _noop() -> None:
@@ -284,7 +284,7 @@ def _pool(n_workers: int):
     )
 
 
-def _terminate(executor) -> None:
+def terminate_pool(executor) -> None:
     """End a pool's workers now. ``ProcessPoolExecutor`` has no public way to stop running
     tasks before Python 3.14's ``terminate_workers``, so its process table is used."""
     processes = list((getattr(executor, "_processes", None) or {}).values())
@@ -313,7 +313,7 @@ def run_pool(task: Callable, tasks: Mapping[int, tuple], n_workers: int, collect
                 future.result()  # a worker's exception surfaces here
                 collect(i)
     except BaseException:
-        _terminate(executor)
+        terminate_pool(executor)
         raise
     executor.shutdown(wait=True)
 

@@ -139,10 +139,9 @@ class FigurePool:
 
     def stop(self) -> None:
         """End the processes now, drawing or not (an interrupted or failed case)."""
-        for process in list(getattr(self.executor, "_processes", {}).values()):
-            if process.is_alive():
-                process.terminate()
-        self.executor.shutdown(wait=False, cancel_futures=True)
+        from validate.cases.executors import terminate_pool
+
+        terminate_pool(self.executor)
 
 
 def start_figure_pool(case: Mapping) -> FigurePool | None:
