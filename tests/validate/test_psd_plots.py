@@ -96,7 +96,7 @@ def test_log_tick_labels_are_plain_text_with_the_same_ticks():
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from validate.cases.parametric.plot_common import _plain_power, plain_log_ticks
+    from validate.plot_ticks import _plain_power, plain_log_ticks
 
     assert _plain_power(r"$\mathdefault{10^{-3}}$") == "10⁻³"
     assert _plain_power(r"$\mathdefault{2\times10^{-1}}$") == "2×10⁻¹"

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from validate.plot_ticks import _plain_power, plain_log_ticks  # noqa: F401 - shared
+from validate.plot_ticks import plain_log_ticks
 from vbisim.signals import pearson
 
 #: Label columns :func:`study_plots` needs in the table.
@@ -183,10 +183,10 @@ class _Canvas:
         self.plot_dir = Path(plot_dir)
         self.plot_dir.mkdir(parents=True, exist_ok=True)
         self.written: list[Path] = []
-        #: saved figures by layout, to be drawn again (:meth:`subplots` ``reuse``)
+        #: saved figures by layout, to be drawn again (:meth:`subplots` ``reuse``), and the
+        #: figures handed out with ``reuse`` until they are saved: id -> (layout, axes)
         self._spare: dict = {}
-        self._layouts: dict = {}
-        self._axes: dict = {}
+        self._reusable: dict = {}
 
     def subplots(self, nrows, ncols, width, height, reuse: bool = False, **kw):
         """``nrows`` x ``ncols`` panels of ``width`` x ``height`` [inch] each (with gaps).
@@ -198,7 +198,7 @@ class _Canvas:
         if reuse and layout in self._spare:
             fig, axes = self._spare.pop(layout)
             _empty(fig)
-            self._layouts[id(fig)], self._axes[id(fig)] = layout, axes
+            self._reusable[id(fig)] = (layout, axes)
             return fig, axes
         left, right, top, bottom = self.MARGINS_IN
         fig_w, fig_h = width * ncols + left + right, height * nrows + top + bottom
@@ -215,8 +215,7 @@ class _Canvas:
             hspace=0.9 / height,
         )
         if reuse:
-            self._layouts[id(fig)] = layout
-            self._axes[id(fig)] = axes
+            self._reusable[id(fig)] = (layout, axes)
         return fig, axes
 
     def save(self, fig, name: str, title: str) -> Path:
@@ -230,9 +229,10 @@ class _Canvas:
         path = self.plot_dir / name
         fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": 1})  # zlib's fastest level
         self.written.append(path)
-        layout = self._layouts.pop(id(fig), None)
-        if layout is not None:
-            self._spare[layout] = (fig, self._axes.pop(id(fig)))
+        reusable = self._reusable.pop(id(fig), None)
+        if reusable is not None:
+            layout, axes = reusable
+            self._spare[layout] = (fig, axes)
         return path
 
 
