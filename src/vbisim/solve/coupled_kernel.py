@@ -52,7 +52,7 @@ def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
     """``A = I + E F`` and ``z = beta + E diag(g) sigma`` for rows padded to 8 (at most 8
     wheels): each row of ``A`` is accumulated in eight scalars, which the compiler keeps in
     two vector registers (a loop over a row held in memory re-reads and re-writes it for
-    every term, about 3 times slower here)."""
+    every term: the whole step was 8-10 % slower)."""
     nw = z.size
     for j in range(nw):
         a0 = a1 = a2 = a3 = a4 = a5 = a6 = a7 = 0.0
@@ -207,7 +207,8 @@ def _coupled_kernel(
             ca[i] = cai
             rbD[i] = c0 * cur[i] + c2 * ad[i] + c3 * add[i] + xi[i] * cai
             fs[i] = 0.0
-        # (the contact rows h_w = g_w phi_w + v c_w phi'_w are in H, from _contact_rows)
+        # (H holds the contact rows h_w = g_w phi_w + v c_w phi'_w divided by D, from
+        # _contact_rows)
         # per wheel: road input, the history part of the contact rate, modal load weights
         for w in range(nw):
             rw = k[w] * r[m, w] + c[w] * rd[m, w]

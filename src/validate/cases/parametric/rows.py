@@ -79,10 +79,9 @@ MEMO = FrameMemo(size=8192)
 
 
 def column_names(rows: pd.DataFrame) -> list[str]:
-    """The column labels of ``rows`` as a Python list, made once per columns index (row
-    selections share their frame's; iterating an Arrow-backed index costs a conversion per
-    label)."""
-    return MEMO.get(rows.columns, "names", rows.columns.tolist)
+    """The column labels of ``rows`` as a Python list, made once per frame (iterating an
+    Arrow-backed label index costs a conversion per label)."""
+    return MEMO.get(rows, "names", rows.columns.tolist)
 
 
 def origin(rows: pd.DataFrame) -> tuple[pd.DataFrame, np.ndarray]:
