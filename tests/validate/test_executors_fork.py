@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
+import sys
 import threading
 
 import pytest
@@ -125,3 +127,44 @@ def test_cached_kernels_loaded_without_compiling():
 
     executors.load_cached_kernels()
     assert executors.load_cached_kernels() == 0
+
+
+_SAME_BITS = """
+import hashlib, sys
+from hydra import compose, initialize_config_module
+from omegaconf import OmegaConf
+from validate import schema
+from validate.build import build_models
+from validate.cases import executors
+from vbisim.solve import simulate
+
+if sys.argv[1] == "warm":
+    executors.warm_up()
+schema.register()
+overrides = ["vehicle=dump_8dof", "bridge=umeda_steel_40m", "speed_kmh=60", "tracking=off"]
+with initialize_config_module("validate.conf", version_base="1.3"):
+    cfg = OmegaConf.to_container(compose("config", overrides=overrides), resolve=True)
+m = build_models(cfg)
+r = simulate(m.vehicle, m.road, m.scenario, bridge=m.bridge)
+print(hashlib.sha256(r.wheel_load_N.tobytes() + r.response_w_m.tobytes()).hexdigest())
+"""
+
+
+def test_warmed_up_worker_gives_a_fresh_process_bits():
+    """A simulation in a process warmed up for forking (kernels loaded from numba's cache,
+    :func:`executors.warm_up`) gives the same bits as in a fresh process. Loading the kernels'
+    helpers on their own had made the girder-bridge kernel call separately compiled copies,
+    whose wheel loads differed by about 1e-13 of their size."""
+
+    def digest(mode):
+        out = subprocess.run(
+            [sys.executable, "-c", _SAME_BITS, mode],
+            capture_output=True,
+            text=True,
+            timeout=300,
+            check=True,
+        )
+        return out.stdout.split()[-1]
+
+    fresh = digest("fresh")
+    assert digest("warm") == fresh

@@ -75,12 +75,19 @@ def warm_up(modules=SHARED) -> None:
     gc.freeze()
 
 
-def load_cached_kernels(prefix: str = "vbisim.") -> int:
+def load_cached_kernels(prefix: str = "vbisim.", suffix: str = "_kernel") -> int:
     """Load every compiled kernel that numba's on-disk cache holds for the current source of
     the imported modules under ``prefix`` (what a worker's first simulation would load, some
     20 MB of machine code and numba's own tables, then shared by every child forked from
     here). A kernel without a valid cache entry is left to compile where it is first called,
-    as before. Returns the number of signatures loaded."""
+    as before. Returns the number of signatures loaded.
+
+    Only the entry points are loaded: the compiled functions whose name ends in ``suffix``
+    (vbisim's convention for the kernels Python calls). Their helpers (``_contact_rows``,
+    ``_solve_in_place`` ...) come compiled inside each kernel's cache entry. Loading a
+    helper's own entry first would make the kernel loaded after it call that separately
+    compiled copy, whose floating-point sums are ordered differently: the worker's wheel loads
+    then differed from a fresh process's by about 1e-13 of their size."""
     import sys
 
     from numba.core.registry import CPUDispatcher
@@ -92,6 +99,8 @@ def load_cached_kernels(prefix: str = "vbisim.") -> int:
             continue
         for value in list(vars(module).values()):
             if not isinstance(value, CPUDispatcher) or id(value) in seen:
+                continue
+            if not value.__name__.endswith(suffix):
                 continue
             seen.add(id(value))
             cache = getattr(value, "_cache", None)
