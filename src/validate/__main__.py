@@ -37,5 +37,42 @@ def main() -> None:
         sys.exit(code)
 
 
+def exit_now(code=0) -> None:
+    """End the process with ``code`` as ``sys.exit`` would, without the interpreter's
+    teardown.
+
+    Everything a normal exit does for others still happens, in the same order: the
+    non-daemon threads are joined (and the hooks that thread and process pools register
+    there run), then the ``atexit`` functions (logging's flush and close, the ends of
+    MLflow's runs and of our worker processes, coverage ...), then the standard streams are
+    flushed. What is skipped is the teardown of some 2,000 imported modules and the objects
+    they hold, numba's compiled code among them: 0.35 s after the imports alone and up to
+    1 s after a simulation with plots (``docs/performance.md``), spent after the last line
+    is printed."""
+    import atexit
+    import threading
+
+    if code is None:
+        code = 0
+    elif not isinstance(code, int):  # sys.exit("message"): printed, status 1
+        print(code, file=sys.stderr)
+        code = 1
+    try:
+        threading._shutdown()  # what the interpreter's own exit calls first
+    except Exception:  # noqa: BLE001 - leave in any case
+        pass
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except Exception:  # noqa: BLE001 - a closed pipe must not stop the exit
+            pass
+    os._exit(code & 0xFF)
+
+
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except SystemExit as done:
+        exit_now(done.code)
+    exit_now(0)
