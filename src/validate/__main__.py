@@ -25,6 +25,10 @@ def main() -> None:
         from validate.schema import check_command_line
 
         check_command_line(sys.argv[1:])
+        if "--help" in sys.argv[1:] or "-h" in sys.argv[1:]:
+            from validate import hydra_help
+
+            hydra_help.install()  # only what the help template shows is computed
         app.main()
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
