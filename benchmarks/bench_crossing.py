@@ -95,6 +95,7 @@ def main():
     a = ap.parse_args()
     ov = overrides(a.speed_kmh, a.modes)
 
+    print(proc_measure.machine_line())
     print(f"whole process: python -m validate {' '.join(ov)}")
     with_plots = proc_measure.measure(ov, repeats=a.repeats, label="with plots")
     no_plots = proc_measure.measure(
@@ -129,6 +130,7 @@ def main():
             f"{plain / cpu:.0f} x (CPU)"
         )
     print("  targets: whole process <= 3 s and >= 100 x the plain loop; peak RSS <= 400 MB")
+    print(proc_measure.machine_line())
 
 
 if __name__ == "__main__":

@@ -136,9 +136,38 @@ def _tree_sample(
     return rss, anon, pss
 
 
+def machine_speed_s(n: int = 5_000_000) -> float:
+    """Seconds per million additions of a fixed pure-Python loop (``n`` of them), best of 3:
+    printed beside the measurements, so figures taken while the machine is slower (other
+    tenants of the host, its clock) can be told apart from a change in the code. About 0.05 s
+    per million on this 2-vCPU machine at its fastest; 0.08-0.1 on its slow days."""
+    times = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        total = 0
+        for i in range(n):
+            total += i
+        times.append(time.perf_counter() - t0)
+    return min(times) / (n / 1e6)
+
+
+def machine_line() -> str:
+    """One line naming the machine's speed now (:func:`machine_speed_s`) and its load."""
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    return (
+        f"machine: {machine_speed_s():.3f} s per million Python additions "
+        f"(0.05 at the fastest here), load average {load:.1f}"
+    )
+
+
 def run_measured(args, cwd=None, env=None, interval=0.01, python=sys.executable) -> dict:
-    """Run ``python -m validate *args`` once; returns wall, cpu, returncode and the peaks."""
+    """Run ``python -m validate *args`` once; returns wall, cpu, returncode and the peaks.
+
+    The source tree's modules are compiled to bytecode once and reused, as an installed
+    package's are (``PYTHONDONTWRITEBYTECODE`` is dropped for the measured process: set, every
+    run would compile some 200 modules of ``src`` again)."""
     env = {**os.environ, **(env or {})}
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     env["PYTHONPATH"] = str(SRC)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
@@ -244,7 +273,9 @@ def main():
         res = run_measured(a.args, cwd=a.root, interval=a.interval, python=a.python)
         print(json.dumps(res))
         return
+    print(machine_line())
     res = measure(a.args, repeats=a.repeats, interval=a.interval)
+    print(machine_line())
     print(
         f"best: {best(res, 'wall_s'):.2f} s wall, {best(res, 'cpu_s'):.2f} s CPU; peak RSS "
         f"{max(r['max_process_rss_mb'] for r in res):.0f} MB (largest process), "
