@@ -49,6 +49,7 @@ REDUCERS = {
 
 
 def _channels(spec: Mapping, result) -> list[str]:
+    """The channels ``spec`` names, of ``result`` (a result, or its ``ChannelIds``)."""
     which = spec.get("channels", "wheels")
     if isinstance(which, list | tuple):
         return [str(c) for c in which]
@@ -109,7 +110,7 @@ def _seed_value(group, spec: Mapping):
     reduce = spec.get("reduce", "mean")
     per_run = []
     for sim, out in group:
-        keys = [f"{metric}.{c}" for c in _channels(spec, out.result)]
+        keys = [f"{metric}.{c}" for c in _channels(spec, out.channel_ids)]
         missing = [k for k in keys if k not in out.summary]
         if missing:
             raise KeyError(f"metrics {missing} not in the run summary")

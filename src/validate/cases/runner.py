@@ -27,6 +27,7 @@ import pickle
 import shutil
 import sys
 import time
+import weakref
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -106,6 +107,15 @@ def default_cache_dir() -> Path:
 # --------------------------------------------------------------------------- records
 
 
+@dataclass(frozen=True)
+class ChannelIds:
+    """The channel names of a result, without its histories."""
+
+    wheel_ids: tuple[str, ...]
+    response_ids: tuple[str, ...]
+    dof_names: tuple[str, ...]
+
+
 @dataclass
 class RunRecord:
     """What one simulation produced, as a case uses it.
@@ -124,6 +134,7 @@ class RunRecord:
     tags: dict = field(default_factory=dict)
     sim: Any = field(default=None, repr=False)
     _result: Any = field(default=None, repr=False)
+    _ids: Any = field(default=None, repr=False)
 
     @property
     def models(self):
@@ -133,7 +144,12 @@ class RunRecord:
 
     @property
     def result(self):
-        if self._result is None:
+        """The full result, loaded from ``result.pkl``. Only a weak reference is kept here:
+        the result stays in memory while its user holds it (an item being scored, a figure)
+        and is read again by the next one, so a case's scoring holds one long history at a
+        time, not every one it has looked at (the crawl of ``+case=verify`` is 80 MB)."""
+        result = self._result() if self._result is not None else None
+        if result is None:
             path = self.run_dir / RESULT_FILE
             if not path.is_file():
                 raise RuntimeError(
@@ -141,8 +157,20 @@ class RunRecord:
                     "this case's items and plots must use summary metrics"
                 )
             with open(path, "rb") as handle:
-                self._result = pickle.load(handle)
-        return self._result
+                result = pickle.load(handle)
+            self._result = weakref.ref(result)
+            self._ids = ChannelIds(
+                tuple(result.wheel_ids), tuple(result.response_ids), tuple(result.dof_names)
+            )
+        return result
+
+    @property
+    def channel_ids(self) -> ChannelIds:
+        """The result's wheel, response-point and DOF names, kept once the result has been
+        read (the result itself is not: :attr:`result`)."""
+        if self._ids is None:
+            self.result  # noqa: B018 - reads them
+        return self._ids
 
 
 def _summary_from_json(path: Path) -> dict:
