@@ -140,7 +140,8 @@ def machine_speed_s(n: int = 5_000_000) -> float:
     """Seconds per million additions of a fixed pure-Python loop (``n`` of them), best of 3:
     printed beside the measurements, so figures taken while the machine is slower (other
     tenants of the host, its clock) can be told apart from a change in the code. About 0.05 s
-    per million on this 2-vCPU machine at its fastest; 0.08-0.1 on its slow days."""
+    per million on the 2-vCPU machine of ``docs/performance.md`` at its fastest, 0.07-0.08 on
+    its slow days. It takes about 1 s."""
     times = []
     for _ in range(3):
         t0 = time.perf_counter()
@@ -156,7 +157,8 @@ def machine_line() -> str:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     return (
         f"machine: {machine_speed_s():.3f} s per million Python additions "
-        f"(0.05 at the fastest here), load average {load:.1f}"
+        "(0.04-0.05 at the fastest on the 2-vCPU machine of docs/performance.md), "
+        f"load average {load:.1f}"
     )
 
 

@@ -45,32 +45,40 @@ def exit_now(code=0) -> None:
     """End the process with ``code`` as ``sys.exit`` would, without the interpreter's
     teardown.
 
-    Everything a normal exit does for others still happens, in the same order: the
-    non-daemon threads are joined (and the hooks that thread and process pools register
-    there run), then the ``atexit`` functions (logging's flush and close, the ends of
-    MLflow's runs and of our worker processes, coverage ...), then the standard streams are
-    flushed. What is skipped is the teardown of some 2,000 imported modules and the objects
-    they hold, numba's compiled code among them: 0.35 s after the imports alone and up to
-    1 s after a simulation with plots (``docs/performance.md``), spent after the last line
-    is printed."""
+    What a normal exit does for others still happens, in the same order: the non-daemon
+    threads are joined (and the hooks that thread and process pools register there run), then
+    the ``atexit`` functions (logging's flush and close, the ends of MLflow's runs and of our
+    worker processes, coverage ...), then the standard streams are flushed; an error there is
+    printed as the interpreter prints it ("Exception ignored ..."), and a failed flush of
+    standard output gives status 120, as it does. What is skipped is the teardown of some
+    2,000 imported modules and the objects they hold, numba's compiled code among them: 0.35 s
+    after the imports alone and up to 1 s after a simulation with plots, spent after the last
+    line is printed. With it go the ``__del__`` methods of objects still alive and the
+    closing of files still open: vbisim keeps neither at exit (its files are written
+    whole and closed, its temporary files removed), and every ``atexit`` function runs."""
     import atexit
     import threading
+    import traceback
 
     if code is None:
         code = 0
     elif not isinstance(code, int):  # sys.exit("message"): printed, status 1
         print(code, file=sys.stderr)
         code = 1
-    try:
-        threading._shutdown()  # what the interpreter's own exit calls first
-    except Exception:  # noqa: BLE001 - leave in any case
-        pass
+    shutdown = getattr(threading, "_shutdown", None)  # what the interpreter's own exit calls
+    if shutdown is not None:
+        try:
+            shutdown()
+        except BaseException:  # noqa: BLE001 - e.g. a second Ctrl-C while a thread is joined
+            print("Exception ignored in threading shutdown:", file=sys.stderr)
+            traceback.print_exc()
     atexit._run_exitfuncs()
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
-        except Exception:  # noqa: BLE001 - a closed pipe must not stop the exit
-            pass
+        except BaseException:  # noqa: BLE001 - a closed pipe must not stop the exit
+            if stream is sys.stdout and code == 0:
+                code = 120  # the interpreter's status for a failed flush at exit
     os._exit(code & 0xFF)
 
 

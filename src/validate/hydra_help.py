@@ -34,8 +34,21 @@ def lazy_get_help(self, help_cfg, cfg, args_parser, resolve: bool) -> str:
     return template.substitute({key: make() for key, make in values.items() if key in used})
 
 
-def install() -> None:
-    """Use :func:`lazy_get_help` for this process's ``--help``."""
+def install() -> bool:
+    """Use :func:`lazy_get_help` for this process's ``--help``, where Hydra's ``get_help``
+    is the one it reproduces (Hydra 1.3, the same parameters); True if it was installed."""
+    import inspect
+
+    import hydra
     from hydra._internal.hydra import Hydra
 
+    if not hydra.__version__.startswith("1.3."):
+        return False
+    try:
+        params = list(inspect.signature(Hydra.get_help).parameters)
+    except (TypeError, ValueError):
+        return False
+    if params != ["self", "help_cfg", "cfg", "args_parser", "resolve"]:
+        return False
     Hydra.get_help = lazy_get_help
+    return True

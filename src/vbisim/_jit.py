@@ -92,6 +92,17 @@ by zero gives inf/NaN instead of a Python exception, so the loops carry no zero 
 about 10 % faster)."""
 
 
+ENTRY_SUFFIX = "_kernel"
+"""Naming rule of the compiled functions: those Python calls in a simulation (the entry
+points: ``_coupled_kernel``, ``_lti_kernel``) end in ``_kernel``; their compiled helpers do
+not. ``validate.cases.executors.load_cached_kernels`` loads the entry points only, each with
+its helpers compiled inside it: a helper loaded on its own before a kernel is loaded would
+make that kernel call the separately compiled copy, whose sums are ordered differently (the
+results then depend on what the process loaded first, at 1e-13). Calling a helper from
+Python (``vbisim.solve.contact.contact_rows``, for tests) before a kernel's first call has
+the same effect, so no simulation does."""
+
+
 def njit(*args, **kwargs):
     """``numba.njit`` with the on-disk cache of this module (``cache=True`` when possible)."""
     kwargs.setdefault("cache", CACHE)

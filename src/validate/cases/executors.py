@@ -75,7 +75,7 @@ def warm_up(modules=SHARED) -> None:
     gc.freeze()
 
 
-def load_cached_kernels(prefix: str = "vbisim.", suffix: str = "_kernel") -> int:
+def load_cached_kernels(prefix: str = "vbisim.", suffix: str | None = None) -> int:
     """Load every compiled kernel that numba's on-disk cache holds for the current source of
     the imported modules under ``prefix`` (what a worker's first simulation would load, some
     20 MB of machine code and numba's own tables, then shared by every child forked from
@@ -83,14 +83,19 @@ def load_cached_kernels(prefix: str = "vbisim.", suffix: str = "_kernel") -> int
     as before. Returns the number of signatures loaded.
 
     Only the entry points are loaded: the compiled functions whose name ends in ``suffix``
-    (vbisim's convention for the kernels Python calls). Their helpers (``_contact_rows``,
-    ``_solve_in_place`` ...) come compiled inside each kernel's cache entry. Loading a
-    helper's own entry first would make the kernel loaded after it call that separately
-    compiled copy, whose floating-point sums are ordered differently: the worker's wheel loads
-    then differed from a fresh process's by about 1e-13 of their size."""
+    (default ``vbisim._jit.ENTRY_SUFFIX``, vbisim's convention for the kernels Python
+    calls). Their helpers (``_contact_rows``, ``_solve_in_place`` ...) come compiled inside
+    each kernel's cache entry. Loading a helper's own entry first would make the kernel
+    loaded after it call that separately compiled copy, whose floating-point sums are ordered
+    differently: the worker's wheel loads then differed from a fresh process's by about 1e-13
+    of their size."""
     import sys
 
     from numba.core.registry import CPUDispatcher
+
+    from vbisim._jit import ENTRY_SUFFIX
+
+    suffix = ENTRY_SUFFIX if suffix is None else suffix
 
     seen: set[int] = set()
     loaded = 0

@@ -171,7 +171,8 @@ def wheel_line_tables(bridge, vehicle: Vehicle, lateral_offset_m: float):
 
 def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
     """Contact modal vectors and slopes (n_w, n_m) with the first axle at ``x_front`` [m],
-    evaluated exactly as the kernel does."""
+    evaluated exactly as the kernel does. For tests: called before a kernel's first call, it
+    makes that kernel use this separately compiled helper (``vbisim._jit.ENTRY_SUFFIX``)."""
     nw = len(line_of_wheel)
     offset = np.asarray(offset_m, dtype=float)
     P = np.zeros((nw, lines.n_modes))
