@@ -108,3 +108,32 @@ def test_traceback_on_request(project):
         timeout=120,
     )
     assert proc.returncode != 0 and "Traceback" in proc.stderr
+
+
+def test_runs_started_together_get_a_directory_each(project):
+    """Two single runs started in the same second write into two run directories (the run
+    directory's name holds the time to the microsecond)."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "VBISIM_ROOT": str(project)}
+    args = ["vehicle=quarter_car", "bridge=rigid", "road=smooth", "tracking=off"]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-m", "validate", *args, f"speed_kmh={v}", "output.plots=false"],
+            cwd=project,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for v in (40, 50)
+    ]
+    for proc in procs:
+        _, err = proc.communicate(timeout=300)
+        assert proc.returncode == 0, err
+    run_dirs = sorted((project / "outputs" / "single").iterdir())
+    assert len(run_dirs) == 2
+    speeds = sorted(json.loads((d / "summary.json").read_text())["speed_kmh"] for d in run_dirs)
+    assert speeds == [40.0, 50.0]

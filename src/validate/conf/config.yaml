@@ -25,8 +25,10 @@ hydra:
     # parent run per multirun sweep, progress line per finished job (validate/callbacks.py)
     mlflow_sweep:
       _target_: validate.callbacks.MlflowSweepCallback
+  # the time to the microsecond: invocations started in the same second (a script, xargs -P)
+  # each get a directory of their own
   run:
-    dir: outputs/${oc.select:case.name,single}/${now:%Y-%m-%d_%H-%M-%S}
+    dir: outputs/${oc.select:case.name,single}/${now:%Y-%m-%d_%H-%M-%S-%f}
   sweep:
-    dir: multirun/${now:%Y-%m-%d_%H-%M-%S}
+    dir: multirun/${now:%Y-%m-%d_%H-%M-%S-%f}
     subdir: ${hydra.job.num}
