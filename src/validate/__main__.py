@@ -52,8 +52,8 @@ def exit_now(code=0) -> None:
     printed as the interpreter prints it ("Exception ignored ..."), and a failed flush of
     standard output gives status 120, as it does. What is skipped is the teardown of some
     2,000 imported modules and the objects they hold, numba's compiled code among them: 0.35 s
-    after the imports alone and up to 1 s after a simulation with plots, spent after the last
-    line is printed. With it go the ``__del__`` methods of objects still alive and the
+    after the imports alone and 0.8-1.2 s after a long simulation with plots, spent after the
+    last line is printed. With it go the ``__del__`` methods of objects still alive and the
     closing of files still open: vbisim keeps neither at exit (its files are written
     whole and closed, its temporary files removed), and every ``atexit`` function runs."""
     import atexit

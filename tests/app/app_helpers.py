@@ -6,16 +6,33 @@ import sys
 from pathlib import Path
 
 
-def run_validate(root: Path, *args: str, timeout: float = 300.0) -> subprocess.CompletedProcess:
+def _user_env(root: Path) -> dict:
     env = {**os.environ, "VBISIM_ROOT": str(root), "HYDRA_FULL_ERROR": ""}
     env.pop("HYDRA_FULL_ERROR")
+    return env
+
+
+def run_validate(root: Path, *args: str, timeout: float = 300.0) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "validate", *args],
         cwd=root,
-        env=env,
+        env=_user_env(root),
         capture_output=True,
         text=True,
         timeout=timeout,
+    )
+
+
+def start_validate(root: Path, *args: str) -> subprocess.Popen:
+    """``python -m validate *args`` started in ``root`` as :func:`run_validate` runs it, not
+    waited for (stdout discarded, stderr piped)."""
+    return subprocess.Popen(
+        [sys.executable, "-m", "validate", *args],
+        cwd=root,
+        env=_user_env(root),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
     )
 
 

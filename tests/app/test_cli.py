@@ -4,7 +4,7 @@ import json
 
 import pandas as pd
 import pytest
-from app_helpers import run_validate, store_runs
+from app_helpers import run_validate, start_validate, store_runs
 
 BAD_INPUT = [
     (["speed_kmh=-5"], "speed_kmh"),
@@ -113,22 +113,9 @@ def test_traceback_on_request(project):
 def test_runs_started_together_get_a_directory_each(project):
     """Two single runs started in the same second write into two run directories (the run
     directory's name holds the time to the microsecond)."""
-    import os
-    import subprocess
-    import sys
-
-    env = {**os.environ, "VBISIM_ROOT": str(project)}
     args = ["vehicle=quarter_car", "bridge=rigid", "road=smooth", "tracking=off"]
     procs = [
-        subprocess.Popen(
-            [sys.executable, "-m", "validate", *args, f"speed_kmh={v}", "output.plots=false"],
-            cwd=project,
-            env=env,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.PIPE,
-            text=True,
-        )
-        for v in (40, 50)
+        start_validate(project, *args, f"speed_kmh={v}", "output.plots=false") for v in (40, 50)
     ]
     for proc in procs:
         _, err = proc.communicate(timeout=300)
