@@ -147,7 +147,7 @@ def start_background(cfg: Mapping):
 
     uri = (cfg.get("tracking") or {}).get("uri")
     tracking.resolve_store(uri)  # a malformed tracking.uri is refused before any work
-    return BackgroundTracker(uri)
+    return BackgroundTracker(uri, experiment=tracking.experiment_name(cfg))
 
 
 def log_single(cfg: Mapping, out, draw_plots=None, background=None) -> str | None:

@@ -360,6 +360,52 @@ class Tracker(ChildRuns):
                 )
         return states
 
+    # -- what a case's logging session asks (validate.tracking_session; the same calls are
+    # made of validate.tracking_lite.LiteTracker)
+
+    def experiment_id_of(self, experiment: str) -> str:
+        """The experiment's id, the store and the experiment created if missing."""
+        return prepare(self.store, experiment)
+
+    def latest_parent(self, experiment_id: str, key: str, value: str):
+        """``(run_id, status, tags)`` of the latest active parent run (no
+        ``mlflow.parentRunId``) of the experiment tagged ``key = value``, or None."""
+        from mlflow.entities import ViewType
+
+        found = self.client.search_runs(
+            [experiment_id],
+            filter_string=f"tags.{key} = '{value}'",
+            run_view_type=ViewType.ACTIVE_ONLY,
+            order_by=["attributes.start_time DESC"],
+            max_results=20,
+        )
+        parents = [r for r in found if "mlflow.parentRunId" not in r.data.tags]
+        if not parents:
+            return None
+        return parents[0].info.run_id, parents[0].info.status, dict(parents[0].data.tags)
+
+    def set_status(self, run_id: str, status: str) -> None:
+        """The status alone (a reopened run's end time stays)."""
+        self.client.update_run(run_id, status=status)
+
+    def set_terminated(self, run_id: str, status: str) -> None:
+        self.client.set_terminated(run_id, status)
+
+    def delete_tag(self, run_id: str, key: str) -> None:
+        self.client.delete_tag(run_id, key)
+
+    def run_contents(self, run_id: str, run=None) -> tuple[dict, dict, dict]:
+        """``(params, metrics, tags)`` of a run (of ``run``, an ``mlflow.entities.Run``,
+        where it is loaded already)."""
+        run = run if run is not None else self.client.get_run(run_id)
+        return dict(run.data.params), dict(run.data.metrics), dict(run.data.tags)
+
+    def release(self) -> None:
+        """Close the store's connections (:func:`validate.tracking_store.release_store`)."""
+        from validate.tracking_store import release_store
+
+        release_store(self.store)
+
     def close_abandoned_runs(self, announce: bool = True) -> int:
         """Mark KILLED the RUNNING runs of this host whose process no longer exists
         (:func:`validate.tracking_abandoned.close_abandoned_runs`); return how many."""

@@ -36,11 +36,17 @@ KILLED_BY_TAG = "killed_by"
 class _Session:
     """The logging itself: one parent run and its children (runs in the worker)."""
 
-    def __init__(self, tracking_uri: str | None):
+    def __init__(self, tracking_uri: str | None, tracker=None):
         from validate import tracking
 
         self.tracking = tracking
-        self.tracker = tracking.Tracker(tracking.resolve_store(tracking_uri))
+        #: a :class:`validate.tracking.Tracker` (MLflow's client) or, given, a tracker with the
+        #: same calls (:class:`validate.tracking_lite.LiteTracker`)
+        self.tracker = (
+            tracker
+            if tracker is not None
+            else tracking.Tracker(tracking.resolve_store(tracking_uri))
+        )
         self.parent_id: str | None = None
         self.error: str | None = None
         #: run name -> the child a reopened parent holds (``tracking_runs.ChildState``)
@@ -92,26 +98,17 @@ class _Session:
     def _reopen(self, experiment: str, resume_key: str, tags: dict) -> str | None:
         """The latest parent tagged ``resume_key`` if it ended KILLED or FAILED, set RUNNING
         again with this process's tags; None when there is none (or it FINISHED)."""
-        from mlflow.entities import ViewType
-
-        experiment_id = self.tracking.prepare(self.tracker.store, experiment)
-        self.tracker.close_abandoned_runs()  # a SIGKILLed invocation's runs: RUNNING -> KILLED
-        client = self.tracker.client
-        found = client.search_runs(
-            [experiment_id],
-            filter_string=f"tags.{RESUME_TAG} = '{resume_key}'",
-            run_view_type=ViewType.ACTIVE_ONLY,
-            order_by=["attributes.start_time DESC"],
-            max_results=20,
-        )
-        parents = [r for r in found if "mlflow.parentRunId" not in r.data.tags]
-        if not parents or parents[0].info.status not in RESUMABLE:
+        tracker = self.tracker
+        experiment_id = tracker.experiment_id_of(experiment)
+        tracker.close_abandoned_runs()  # a SIGKILLed invocation's runs: RUNNING -> KILLED
+        found = tracker.latest_parent(experiment_id, RESUME_TAG, resume_key)
+        if found is None or found[1] not in RESUMABLE:
             return None
-        run_id = parents[0].info.run_id
-        client.update_run(run_id, status="RUNNING")
-        self.tracker.set_tags(run_id, {**tags, **self.tracking.process_tags()})
-        if KILLED_BY_TAG in parents[0].data.tags:  # it is running again
-            client.delete_tag(run_id, KILLED_BY_TAG)
+        run_id, _, held_tags = found
+        tracker.set_status(run_id, "RUNNING")
+        tracker.set_tags(run_id, {**tags, **self.tracking.process_tags()})
+        if KILLED_BY_TAG in held_tags:  # it is running again
+            tracker.delete_tag(run_id, KILLED_BY_TAG)
         self.children.update(self.tracker.child_states(run_id))
         self.resumed = True
         return run_id
@@ -162,8 +159,7 @@ class _Session:
         if held.status == "FINISHED":
             return
         run_id = held.run_id  # an interrupted child: complete it
-        run = held.run if held.run is not None else self.tracker.client.get_run(run_id)
-        have_params, have_metrics = run.data.params, run.data.metrics
+        have_params, have_metrics, have_tags = self.tracker.run_contents(run_id, held.run)
         new_params = {
             k: v for k, v in self.tracking.flatten(params or {}).items() if k not in have_params
         }
@@ -171,12 +167,12 @@ class _Session:
             k: v for k, v in (metrics or {}).items() if mlflow_key(k) not in have_metrics
         }
         self.tracker.set_tags(run_id, tags or {})
-        if KILLED_BY_TAG in run.data.tags:
-            self.tracker.client.delete_tag(run_id, KILLED_BY_TAG)
+        if KILLED_BY_TAG in have_tags:
+            self.tracker.delete_tag(run_id, KILLED_BY_TAG)
         self.tracker.log_params(run_id, new_params)
         self.tracker.log_metrics(run_id, new_metrics)
         self.tracker.log_artifacts(run_id, artifacts, base_dir=base_dir)
-        self.tracker.client.set_terminated(run_id, "FINISHED")
+        self.tracker.set_terminated(run_id, "FINISHED")
 
     def finish(self, status: str, metrics=None, artifacts=(), tags=None, base_dir=None) -> None:
         if self.parent_id is None:
@@ -197,7 +193,7 @@ class _Session:
         """Close the store's connections (best effort): the write-ahead log is folded into
         the database before the worker exits without MLflow's exit handlers."""
         try:
-            self.tracking.release_store(self.tracker.store)
+            self.tracker.release()
         except Exception as exc:  # noqa: BLE001 - every run is committed already
             print(f"warning: could not close the tracking store: {exc}", file=sys.stderr)
 
@@ -207,6 +203,6 @@ class _Session:
             return
         try:
             if self.tracker.status(self.parent_id) == "RUNNING":
-                self.tracker.client.set_terminated(self.parent_id, status)
+                self.tracker.set_terminated(self.parent_id, status)
         except Exception as exc:  # noqa: BLE001 - nothing better to do in a dying worker
             print(f"warning: could not end MLflow run {self.parent_id}: {exc}", file=sys.stderr)

@@ -146,13 +146,28 @@ class BackgroundTracker:
         False runs every call in this process, synchronously.
     """
 
-    def __init__(self, tracking_uri: str | None, background: bool = True):
+    def __init__(
+        self, tracking_uri: str | None, background: bool = True, experiment: str | None = None
+    ):
         self._uri = tracking_uri
         self._inline: _Session | None = None
         self._process = None
         self._started = False  # a parent run was queued
         self._finished = False
         self.parent_id: str | None = None
+        #: why the runs go through MLflow rather than :mod:`validate.tracking_lite` (None: lite)
+        self.lite_unavailable: str | None = "no experiment given"
+        if experiment is not None:
+            from validate import tracking_lite
+
+            try:
+                lite = tracking_lite.open_tracker(tracking_uri, experiment)
+            except tracking_lite.NotLite as exc:
+                self.lite_unavailable = str(exc)
+            else:
+                self.lite_unavailable = None
+                self._inline = _Session(tracking_uri, tracker=lite)
+                background = False
         if background:
             try:
                 from validate.cases import executors
@@ -178,7 +193,7 @@ class BackgroundTracker:
                 atexit.register(self._finish_at_exit)
             except (OSError, AssertionError, ValueError, RuntimeError):
                 self._process = None  # e.g. a daemonic parent may not have children
-        if self._process is None:
+        if self._process is None and self._inline is None:
             self._inline = _Session(tracking_uri)
 
     def _send(self, op: str, **kwargs: Any) -> None:
@@ -276,6 +291,8 @@ class BackgroundTracker:
         )
         if self._inline is not None:
             self.parent_id, error = self._inline.parent_id, self._inline.error
+            if self.lite_unavailable is None:
+                self._inline.release()
         else:
             self.parent_id, error = self._wait()
         if error:

@@ -55,7 +55,9 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
 
         uri = (cfg.get("tracking") or {}).get("uri")
         tracking.resolve_store(uri)  # a malformed tracking.uri is refused here, before any work
-        tracker = BackgroundTracker(uri)
+        # into an existing store and experiment the runs are written with sqlite3 alone, in
+        # this process (validate.tracking_lite); else MLflow's worker starts here
+        tracker = BackgroundTracker(uri, experiment=tracking.experiment_name(cfg))
     try:
         return _run_case(cfg, out_dir, tracker)
     except BaseException as exc:

@@ -1,0 +1,687 @@
+"""A case's runs written into an existing SQLite store with the standard library alone.
+
+MLflow's import and its ``SqlAlchemyStore`` cost about 120 MB of memory and 2-3 s of CPU in
+the process that logs (``import mlflow`` pulls in some 1,400 modules: its GenAI and tracing
+packages, FastAPI, OpenTelemetry; the store adds SQLAlchemy's ORM and alembic). A case into
+the embedded store needs none of it once the database and the case's experiment exist:
+:class:`LiteTracker` writes the same rows MLflow's client would (``runs``, ``tags``,
+``params``, ``metrics``, ``latest_metrics``) with :mod:`sqlite3`, and copies the artifacts
+where MLflow's local artifact repository puts them, in the app's own process, a child per
+transaction (about 1-3 ms). What MLflow reads back is the same as for runs logged through its
+client: ``tests/validate/test_tracking_lite.py`` logs one case both ways and compares every
+field MLflow's client returns.
+
+It is used only where it is known to fit (:func:`open_tracker`, which raises
+:class:`NotLite` with the reason otherwise, and the caller then logs through MLflow as
+before):
+
+* a SQLite store whose database exists (its first creation, and any migration after an
+  MLflow upgrade, are MLflow's: :func:`validate.tracking_store.ensure_store`);
+* a schema revision of :data:`SCHEMA_REVISIONS` (the ``alembic_version`` MLflow writes) and,
+  in each table written, exactly the columns of :data:`validate.tracking_sql.COLUMNS`;
+* the experiment exists, is active, carries the tag :func:`validate.tracking_store.prepare`
+  gives it, and keeps its artifacts in a local folder (else MLflow creates, restores or tags
+  it, and writes elsewhere);
+* ``VBISIM_TRACKING_LITE`` is not ``0`` (nor ``VBISIM_TRACKING_FAST``).
+
+Every check MLflow's client applies to what the app logs is applied here too, with MLflow's
+limits: key characters and length, value truncation (``MLFLOW_TRUNCATE_LONG_VALUES``), a
+param's value that may not change, an active run and experiment. Each write is one
+transaction: a child is in the store complete and FINISHED, or not at all.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import posixpath
+import re
+import shutil
+import sqlite3
+import sys
+import time
+import uuid
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from validate.tracking_abandoned import (
+    _REAPED,
+    HOST_TAG,
+    PID_START_TAG,
+    PID_TAG,
+    process_alive,
+    socket_hostname,
+)
+from validate.tracking_children import (
+    FAST_ENV,
+    SKIPPED_METRICS_TAG,
+    ChildRuns,
+    _artifact_targets,
+    _skipped_text,
+    _split_metrics,
+)
+from validate.tracking_flatten import flatten
+from validate.tracking_runs import RUN_STATUSES, ChildState, Tracker, status_for
+from validate.tracking_sql import COLUMNS
+from validate.tracking_store import (
+    EXPERIMENT_KIND,
+    EXPERIMENT_KIND_TAG,
+    Store,
+    project_root,
+    resolve_store,
+)
+
+#: Environment switch: "0" logs through MLflow even where this module could.
+LITE_ENV = "VBISIM_TRACKING_LITE"
+#: Schema revisions (``alembic_version.version_num``) the writer is used with: the head of
+#: the MLflow release it was checked against (3.18). A newer schema goes through MLflow.
+SCHEMA_REVISIONS = frozenset({"f4a9b2c7d1e6"})
+#: Seconds a write waits for another process's write lock on the database.
+BUSY_TIMEOUT_S = 30.0
+#: MLflow's limits (``mlflow.utils.validation``).
+MAX_KEY_LENGTH = 250
+MAX_PARAM_VALUE_LENGTH = 6000
+MAX_TAG_VALUE_LENGTH = 8000
+RUN_NAME_TAG, PARENT_TAG, USER_TAG = "mlflow.runName", "mlflow.parentRunId", "mlflow.user"
+_KEY = re.compile(r"^[/\w.\- :]*$")
+
+
+class NotLite(RuntimeError):
+    """The store or its experiment is not one this module writes into (the reason)."""
+
+
+class LiteError(ValueError):
+    """What MLflow's client would have refused (a key, a changed param, an ended run)."""
+
+
+def _off(name: str) -> bool:
+    return os.environ.get(name, "1").strip().lower() in ("0", "false", "no", "off")
+
+
+def open_tracker(tracking_uri: str | None, experiment: str, root: Path | None = None):
+    """A :class:`LiteTracker` for ``experiment`` in the store of ``tracking_uri``, or
+    :class:`NotLite` naming why MLflow has to do it (module doc)."""
+    if _off(LITE_ENV) or _off(FAST_ENV):
+        raise NotLite(f"switched off ({LITE_ENV} or {FAST_ENV})")
+    store = resolve_store(tracking_uri, root)
+    path = store.sqlite_path
+    if path is None:
+        raise NotLite("not a SQLite store")
+    if not path.is_file():
+        raise NotLite("the database does not exist yet")
+    conn = _connect(path)
+    try:
+        experiment_id, location = _check(conn, experiment)
+    except BaseException:
+        conn.close()
+        raise
+    return LiteTracker(store, conn, experiment, experiment_id, location, root)
+
+
+def _connect(path: Path) -> sqlite3.Connection:
+    conn = sqlite3.connect(
+        f"file:{path}?mode=rw", uri=True, timeout=BUSY_TIMEOUT_S, isolation_level=None
+    )
+    # as the app's MLflow engine (validate.tracking_store._tune_sqlite): the write-ahead log
+    # is persistent in the file; a commit need not wait for a disk flush
+    conn.execute("PRAGMA synchronous=NORMAL")
+    return conn
+
+
+def _check(conn: sqlite3.Connection, experiment: str) -> tuple[int, str]:
+    """The experiment's id and local artifact folder, after the schema checks."""
+    try:
+        revisions = {r[0] for r in conn.execute("SELECT version_num FROM alembic_version")}
+    except sqlite3.DatabaseError as exc:
+        raise NotLite(f"no schema revision to read ({exc})") from None
+    if not revisions or not revisions <= SCHEMA_REVISIONS:
+        raise NotLite(f"schema revision {sorted(revisions)} is not {sorted(SCHEMA_REVISIONS)}")
+    for table, columns in COLUMNS.items():
+        live = {row[1] for row in conn.execute(f"PRAGMA table_info({table})")}
+        if live != set(columns):
+            raise NotLite(f"table {table} has columns {sorted(live)}, not {sorted(columns)}")
+    rows = conn.execute(
+        "SELECT experiment_id, artifact_location, lifecycle_stage FROM experiments WHERE name = ?",
+        (experiment,),
+    ).fetchall()
+    if len(rows) != 1:
+        raise NotLite(f"experiment {experiment!r} is not in the store once ({len(rows)})")
+    experiment_id, location, stage = rows[0]
+    if stage != "active":
+        raise NotLite(f"experiment {experiment!r} is {stage}")
+    kind = conn.execute(
+        "SELECT value FROM experiment_tags WHERE experiment_id = ? AND key = ?",
+        (experiment_id, EXPERIMENT_KIND_TAG),
+    ).fetchone()
+    if kind is None or kind[0] != EXPERIMENT_KIND:
+        raise NotLite(f"experiment {experiment!r} lacks the tag {EXPERIMENT_KIND_TAG}")
+    local = _local_folder(location)
+    if local is None:
+        raise NotLite(f"the experiment's artifacts are not in a local folder ({location})")
+    return int(experiment_id), location
+
+
+def _local_folder(location: str | None) -> str | None:
+    """The folder of a local artifact location (an absolute path or a ``file://`` URI)."""
+    if not location:
+        return None
+    if location.startswith("file://"):
+        rest = location.removeprefix("file://")
+        if not rest.startswith("/"):  # file://host/...: not this machine's folder
+            return None
+        return rest
+    return location if location.startswith("/") and "://" not in location else None
+
+
+def _now_ms() -> int:
+    return int(time.time() * 1000)
+
+
+def _checked_key(key: str, what: str) -> str:
+    """MLflow's checks of a param, tag or metric key (characters, path, length)."""
+    if key is None:
+        raise LiteError(f"{what} key is missing")
+    if not _KEY.fullmatch(key):
+        raise LiteError(
+            f"Invalid value {key!r} for {what} key: Names may only contain alphanumerics, "
+            "underscores (_), dashes (-), periods (.), spaces ( ), colon(:) and slashes (/)."
+        )
+    norm = posixpath.normpath(key)
+    if norm != key or norm == "." or norm.startswith("..") or norm.startswith("/"):
+        raise LiteError(f"Invalid value {key!r} for {what} key: it would resolve to {norm!r}")
+    if len(key) > MAX_KEY_LENGTH:
+        raise LiteError(f"{what} key {key[:40]!r}... exceeds {MAX_KEY_LENGTH} characters")
+    return key
+
+
+def _checked_value(value: str, limit: int, what: str) -> str:
+    """A value within MLflow's length limit: truncated as MLflow truncates it (unless
+    ``MLFLOW_TRUNCATE_LONG_VALUES`` is false, where MLflow refuses it)."""
+    if value is None or len(value) <= limit:
+        return value
+    if _off("MLFLOW_TRUNCATE_LONG_VALUES"):
+        raise LiteError(f"{what} value exceeds the maximum length of {limit} characters")
+    return value[:limit]
+
+
+class LiteTracker(ChildRuns):
+    """The :class:`validate.tracking_runs.Tracker` calls a case makes, through :mod:`sqlite3`
+    (module doc). Made by :func:`open_tracker`."""
+
+    _tag_texts = Tracker._tag_texts
+    _creation_tags = Tracker._creation_tags
+
+    def __init__(
+        self,
+        store: Store,
+        conn: sqlite3.Connection,
+        experiment: str,
+        experiment_id: int,
+        location: str,
+        root: Path | None = None,
+    ):
+        self.store = store
+        self.root = Path(root) if root is not None else project_root()
+        self.conn = conn
+        self.experiment = experiment
+        self.experiment_id = experiment_id
+        self.location = location
+        self.local_dir = _local_folder(location)
+        self._skipped: dict[str, dict[str, str]] = {}
+        self._artifact_dirs: dict[str, str] = {}  # run id -> its local artifact folder
+        self._writer = False  # ChildRuns: this class writes the children itself
+        self.fast_unavailable = None
+
+    # -- what _Session asks of a tracker
+
+    def experiment_id_of(self, experiment: str) -> str:
+        if experiment != self.experiment:
+            raise LiteError(f"this store was opened for experiment {self.experiment!r}")
+        return str(self.experiment_id)
+
+    def start_parent(
+        self,
+        experiment: str,
+        run_name: str,
+        tags: Mapping[str, Any] | None = None,
+        params: Mapping | None = None,
+    ) -> str:
+        """A new RUNNING run with its creation tags and ``params``; returns its id."""
+        self.experiment_id_of(experiment)
+        self.close_abandoned_runs()
+        run_id = uuid.uuid4().hex
+        texts = self._creation_tags(tags)
+        texts[RUN_NAME_TAG] = run_name
+        rows = self._empty_rows()
+        self._run_row(rows, run_id, run_name, texts, "RUNNING", _now_ms(), None)
+        self._text_rows(rows, "params", run_id, flatten(params or {}), MAX_PARAM_VALUE_LENGTH)
+        with self._transaction() as cur:
+            self._check_experiment(cur)
+            self._insert(cur, rows)
+        return run_id
+
+    def log_params(self, run_id: str, params: Mapping) -> None:
+        """Params of an open run; a param logged before keeps its value (MLflow refuses a
+        change)."""
+        items = flatten(params or {})
+        if not items:
+            return
+        rows = self._empty_rows()
+        self._text_rows(rows, "params", run_id, items, MAX_PARAM_VALUE_LENGTH)
+        with self._transaction() as cur:
+            self._check_active(cur, run_id)
+            have = self._params_of(cur, run_id)
+            new = []
+            for row in rows["params"]:
+                old = have.get(row[0])
+                if old is None:
+                    new.append(row)
+                elif old != row[1]:
+                    raise LiteError(
+                        f"Changing param values is not allowed. Param with key={row[0]!r} was "
+                        f"already logged with value={old!r} for run ID={run_id!r}. "
+                        f"Attempted logging new value {row[1]!r}."
+                    )
+            cur.executemany("INSERT INTO params (key, value, run_uuid) VALUES (?, ?, ?)", new)
+
+    def log_metrics(self, run_id: str, metrics: Mapping, step: int = 0) -> None:
+        """Finite metrics at ``step``; the non-finite ones in ``skipped_nonfinite_metrics``."""
+        finite, skipped = _split_metrics(metrics or {})
+        if skipped:
+            seen = self._skipped.setdefault(run_id, {})
+            seen.update(skipped)
+            self.set_tags(run_id, {SKIPPED_METRICS_TAG: _skipped_text(seen)})
+        if not finite:
+            return
+        stamp = _now_ms()
+        rows = [(_checked_key(k, "metric"), v, stamp, step) for k, v in finite.items()]
+        with self._transaction() as cur:
+            self._check_active(cur, run_id)
+            self._metric_rows(cur, run_id, rows)
+
+    def set_tags(self, run_id: str, tags: Mapping[str, Any]) -> None:
+        """Tags as text (an existing tag is overwritten; ``mlflow.runName`` renames the run)."""
+        texts = self._tag_texts(tags)
+        if not texts:
+            return
+        rows = self._empty_rows()
+        self._text_rows(rows, "tags", run_id, texts, MAX_TAG_VALUE_LENGTH)
+        with self._transaction() as cur:
+            self._check_active(cur, run_id)
+            self._upsert_tags(cur, rows["tags"])
+
+    def delete_tag(self, run_id: str, key: str) -> None:
+        with self._transaction() as cur:
+            self._check_active(cur, run_id)
+            cur.execute("DELETE FROM tags WHERE run_uuid = ? AND key = ?", (run_id, key))
+
+    def log_artifacts(
+        self, run_id: str, paths: Sequence[Path], base_dir: Path | None = None
+    ) -> None:
+        """Copy files and folders where MLflow's local artifact repository puts them
+        (:meth:`validate.tracking_runs.Tracker.log_artifacts` for the layout)."""
+        targets = _artifact_targets(paths, base_dir)
+        if targets:
+            self._copy(self._artifact_dir(run_id), targets)
+
+    def finish(
+        self,
+        run_id: str,
+        status: str = "FINISHED",
+        metrics: Mapping | None = None,
+        artifacts: Sequence[Path] = (),
+        tags: Mapping[str, Any] | None = None,
+        base_dir: Path | None = None,
+    ) -> None:
+        """As :meth:`validate.tracking_runs.Tracker.finish`."""
+        status = status.upper()
+        if status not in RUN_STATUSES:
+            raise ValueError(f"status must be one of {RUN_STATUSES}, got {status!r}")
+        try:
+            self.log_metrics(run_id, metrics or {})
+            self.set_tags(run_id, tags or {})
+            self.log_artifacts(run_id, artifacts, base_dir=base_dir)
+        except BaseException as exc:
+            self._terminate_quietly(run_id, status_for(exc))
+            raise
+        self.set_terminated(run_id, status)
+
+    def status(self, run_id: str) -> str:
+        row = self.conn.execute("SELECT status FROM runs WHERE run_uuid = ?", (run_id,)).fetchone()
+        if row is None:
+            raise LiteError(f"Run with id={run_id} not found")
+        return row[0]
+
+    def set_status(self, run_id: str, status: str) -> None:
+        """The status alone (``update_run``: a reopened run's end time stays)."""
+        with self._transaction() as cur:
+            self._check_active(cur, run_id)
+            cur.execute("UPDATE runs SET status = ? WHERE run_uuid = ?", (status, run_id))
+
+    def set_terminated(self, run_id: str, status: str) -> None:
+        with self._transaction() as cur:
+            self._check_active(cur, run_id)
+            cur.execute(
+                "UPDATE runs SET status = ?, end_time = ? WHERE run_uuid = ?",
+                (status, _now_ms(), run_id),
+            )
+        self._artifact_dirs.pop(run_id, None)
+
+    def _terminate_quietly(self, run_id: str, status: str) -> None:
+        try:
+            self.set_terminated(run_id, status)
+        except Exception as exc:  # noqa: BLE001 - the original exception matters more
+            print(f"warning: could not mark run {run_id} {status}: {exc}", file=sys.stderr)
+
+    def latest_parent(self, experiment_id: str, key: str, value: str):
+        """``(run_id, status, tags)`` of the latest active parent run (no
+        ``mlflow.parentRunId``) of the experiment tagged ``key = value``, or None."""
+        row = self.conn.execute(
+            "SELECT r.run_uuid, r.status FROM runs r JOIN tags t ON t.run_uuid = r.run_uuid "
+            "WHERE r.experiment_id = ? AND r.lifecycle_stage = 'active' AND t.key = ? "
+            "AND t.value = ? AND NOT EXISTS (SELECT 1 FROM tags p WHERE p.run_uuid = "
+            "r.run_uuid AND p.key = ?) ORDER BY r.start_time DESC, r.run_uuid LIMIT 1",
+            (int(experiment_id), key, value, PARENT_TAG),
+        ).fetchone()
+        if row is None:
+            return None
+        return row[0], row[1], self._tags_of(self.conn, row[0])
+
+    def run_contents(self, run_id: str, run=None) -> tuple[dict, dict, dict]:
+        """``(params, metrics, tags)`` of a run, as MLflow's ``get_run`` gives them."""
+        cur = self.conn
+        metrics = dict(
+            cur.execute("SELECT key, value FROM latest_metrics WHERE run_uuid = ?", (run_id,))
+        )
+        return self._params_of(cur, run_id), metrics, self._tags_of(cur, run_id)
+
+    def child_states(self, parent_id: str) -> dict[str, ChildState]:
+        """The active children of ``parent_id`` by run name (the oldest of a name)."""
+        rows = self.conn.execute(
+            "SELECT r.run_uuid, r.name, r.status, r.lifecycle_stage FROM runs r JOIN tags t "
+            "ON t.run_uuid = r.run_uuid WHERE t.key = ? AND t.value = ? "
+            "ORDER BY r.start_time, r.run_uuid",
+            (PARENT_TAG, parent_id),
+        ).fetchall()
+        states: dict[str, ChildState] = {}
+        for run_id, name, status, stage in rows:
+            if stage == "active":
+                states.setdefault(name, ChildState(run_id, status))
+        return states
+
+    def close_abandoned_runs(self, announce: bool = True) -> int:
+        """As :func:`validate.tracking_abandoned.close_abandoned_runs`: RUNNING runs of this
+        host whose process is gone end KILLED. Once per process and store."""
+        key = (self.store.tracking_uri, os.getpid())
+        if key in _REAPED:
+            return 0
+        _REAPED.add(key)
+        host = socket_hostname()
+        running = self.conn.execute(
+            "SELECT r.run_uuid FROM runs r JOIN tags t ON t.run_uuid = r.run_uuid "
+            "WHERE r.status = 'RUNNING' AND t.key = ? AND t.value = ?",
+            (HOST_TAG, host),
+        ).fetchall()
+        closed: dict[str, int] = {}
+        for (run_id,) in running:
+            tags = self._tags_of(self.conn, run_id)
+            if process_alive(tags.get(PID_TAG), tags.get(PID_START_TAG)):
+                continue
+            with self._transaction() as cur:
+                # read again now that its process is known dead: it may have ended the run
+                status = cur.execute(
+                    "SELECT status, lifecycle_stage FROM runs WHERE run_uuid = ?", (run_id,)
+                ).fetchone()
+                if status is None or status[0] != "RUNNING" or status[1] != "active":
+                    continue
+                cur.execute(
+                    "UPDATE runs SET status = 'KILLED', end_time = ? WHERE run_uuid = ?",
+                    (_now_ms(), run_id),
+                )
+                self._upsert_tags(
+                    cur, [("killed_by", "abandoned: its process no longer exists", run_id)]
+                )
+            pid = tags.get(PID_TAG, "?")
+            closed[pid] = closed.get(pid, 0) + 1
+        if closed and announce:
+            n = sum(closed.values())
+            print(
+                f"note: marked {n} run(s) KILLED that were left RUNNING by process(es) "
+                f"{', '.join(sorted(closed))} on {host}, which no longer exist",
+                file=sys.stderr,
+                flush=True,
+            )
+        return sum(closed.values())
+
+    def release(self) -> None:
+        """Close the connection (the last one folds the write-ahead log into the file)."""
+        self.conn.close()
+
+    # -- complete children
+
+    def log_children(self, parent_id: str, children: Sequence[Mapping[str, Any]]) -> list[str]:
+        """Complete FINISHED child runs of ``parent_id``, each in one transaction after its
+        artifacts are copied (a failure removes the copies of the child it stopped)."""
+        if not parent_id:
+            raise ValueError("a child run needs the parent run id")
+        return [self._write_child(parent_id, child) for child in children]
+
+    def _write_child(self, parent_id: str, child: Mapping[str, Any]) -> str:
+        payload = self._payload(parent_id, **child)
+        run_id = uuid.uuid4().hex
+        start = _now_ms()
+        rows = self._empty_rows()
+        # checked before a file is copied
+        self._text_rows(rows, "params", run_id, payload.params, MAX_PARAM_VALUE_LENGTH)
+        metrics = [(_checked_key(k, "metric"), v, start, 0) for k, v in payload.metrics.items()]
+        if len({k for k, _, _ in rows["params"]}) != len(rows["params"]):
+            raise LiteError("Duplicate parameter keys have been submitted")
+        folder = os.path.join(self.local_dir, run_id)
+        try:
+            if payload.artifacts:
+                self._copy(os.path.join(folder, "artifacts"), payload.artifacts)
+            end = max(_now_ms(), start)
+            self._run_row(rows, run_id, payload.run_name, payload.tags, "FINISHED", start, end)
+            with self._transaction() as cur:
+                self._check_experiment(cur)
+                self._insert(cur, rows)
+                self._metric_rows(cur, run_id, metrics, fresh=True)
+        except BaseException:
+            if payload.artifacts and not self._exists(run_id):
+                shutil.rmtree(folder, ignore_errors=True)
+            raise
+        return run_id
+
+    def _exists(self, run_id: str) -> bool:
+        try:
+            return (
+                self.conn.execute("SELECT 1 FROM runs WHERE run_uuid = ?", (run_id,)).fetchone()
+                is not None
+            )
+        except sqlite3.Error:
+            return True  # unknown: keep the files
+
+    # -- rows
+
+    @staticmethod
+    def _empty_rows() -> dict[str, list[tuple]]:
+        return {"runs": [], "tags": [], "params": []}
+
+    def _run_row(self, rows, run_id, run_name, tags, status, start, end) -> None:
+        if not run_name:
+            raise ValueError("a run needs a name")
+        run_name = _checked_value(run_name, MAX_KEY_LENGTH, "run name")
+        self._text_rows(rows, "tags", run_id, tags, MAX_TAG_VALUE_LENGTH)
+        artifact_uri = posixpath.join(self.location, run_id, "artifacts")
+        self._artifact_dirs[run_id] = os.path.join(self.local_dir, run_id, "artifacts")
+        rows["runs"].append(
+            (
+                run_id,
+                run_name,
+                "UNKNOWN",
+                "",
+                "",
+                tags.get(USER_TAG, "unknown"),
+                status,
+                start,
+                end,
+                None,
+                "",
+                "active",
+                artifact_uri,
+                self.experiment_id,
+            )
+        )
+
+    @staticmethod
+    def _text_rows(rows, table: str, run_id: str, items: Mapping[str, str], limit: int) -> None:
+        what = "param" if table == "params" else "tag"
+        for key, value in items.items():
+            rows[table].append(
+                (_checked_key(key, what), _checked_value(str(value), limit, what), run_id)
+            )
+
+    @staticmethod
+    def _insert(cur, rows) -> None:
+        cur.executemany(
+            f"INSERT INTO runs ({', '.join(COLUMNS['runs'])}) VALUES ({', '.join('?' * 14)})",
+            rows["runs"],
+        )
+        cur.executemany("INSERT INTO tags (key, value, run_uuid) VALUES (?, ?, ?)", rows["tags"])
+        cur.executemany(
+            "INSERT INTO params (key, value, run_uuid) VALUES (?, ?, ?)", rows["params"]
+        )
+
+    @staticmethod
+    def _upsert_tags(cur, tags: list[tuple]) -> None:
+        for key, value, run_id in tags:
+            cur.execute(
+                "INSERT INTO tags (key, value, run_uuid) VALUES (?, ?, ?) "
+                "ON CONFLICT (key, run_uuid) DO UPDATE SET value = excluded.value",
+                (key, value, run_id),
+            )
+            if key == RUN_NAME_TAG:
+                cur.execute("UPDATE runs SET name = ? WHERE run_uuid = ?", (value, run_id))
+
+    @staticmethod
+    def _metric_rows(cur, run_id: str, rows: list[tuple], fresh: bool = False) -> None:
+        """History rows and latest values (MLflow's rule: the greatest (step, timestamp,
+        value) is the latest). A finite value is stored as it is, ``is_nan`` 0."""
+        for key, value, stamp, step in rows:
+            if not math.isfinite(value):
+                raise LiteError(f"metric {key!r} is not finite")
+            cur.execute(
+                "INSERT OR IGNORE INTO metrics (key, value, timestamp, step, is_nan, run_uuid) "
+                "VALUES (?, ?, ?, ?, 0, ?)",
+                (key, value, stamp, step, run_id),
+            )
+            if fresh:
+                cur.execute(
+                    "INSERT INTO latest_metrics (key, value, timestamp, step, is_nan, run_uuid) "
+                    "VALUES (?, ?, ?, ?, 0, ?)",
+                    (key, value, stamp, step, run_id),
+                )
+                continue
+            cur.execute(
+                "INSERT INTO latest_metrics (key, value, timestamp, step, is_nan, run_uuid) "
+                "VALUES (?, ?, ?, ?, 0, ?) ON CONFLICT (key, run_uuid) DO UPDATE SET "
+                "value = excluded.value, timestamp = excluded.timestamp, step = excluded.step, "
+                "is_nan = 0 WHERE (excluded.step, excluded.timestamp, excluded.value) > "
+                "(latest_metrics.step, latest_metrics.timestamp, latest_metrics.value)",
+                (key, value, stamp, step, run_id),
+            )
+
+    @staticmethod
+    def _params_of(cur, run_id: str) -> dict[str, str]:
+        return dict(cur.execute("SELECT key, value FROM params WHERE run_uuid = ?", (run_id,)))
+
+    @staticmethod
+    def _tags_of(cur, run_id: str) -> dict[str, str]:
+        return dict(cur.execute("SELECT key, value FROM tags WHERE run_uuid = ?", (run_id,)))
+
+    # -- checks MLflow's store makes
+
+    def _check_experiment(self, cur) -> None:
+        row = cur.execute(
+            "SELECT lifecycle_stage FROM experiments WHERE experiment_id = ?",
+            (self.experiment_id,),
+        ).fetchone()
+        if row is None or row[0] != "active":
+            raise LiteError(
+                f"The experiment {self.experiment_id} must be in the 'active' state. "
+                f"Current state is {row[0] if row else 'missing'}."
+            )
+
+    @staticmethod
+    def _check_active(cur, run_id: str) -> None:
+        row = cur.execute(
+            "SELECT lifecycle_stage FROM runs WHERE run_uuid = ?", (run_id,)
+        ).fetchone()
+        if row is None:
+            raise LiteError(f"Run with id={run_id} not found")
+        if row[0] != "active":
+            raise LiteError(f"The run {run_id} must be in the 'active' state.")
+
+    # -- transactions and files
+
+    def _transaction(self):
+        return _Transaction(self.conn)
+
+    def _artifact_dir(self, run_id: str) -> str:
+        folder = self._artifact_dirs.get(run_id)
+        if folder is None:
+            row = self.conn.execute(
+                "SELECT artifact_uri FROM runs WHERE run_uuid = ?", (run_id,)
+            ).fetchone()
+            if row is None:
+                raise LiteError(f"Run with id={run_id} not found")
+            folder = _local_folder(row[0])
+            if folder is None:
+                raise LiteError(f"run {run_id} keeps its artifacts at {row[0]}, not locally")
+            self._artifact_dirs[run_id] = folder
+        return folder
+
+    @staticmethod
+    def _copy(root: str, targets: list[tuple[Path, str | None, bool]]) -> None:
+        """Files and folders into ``root`` as ``log_artifact``/``log_artifacts`` put them."""
+        made: set[str] = set()
+        for path, target, is_dir in targets:
+            folder = os.path.join(root, os.path.normpath(target)) if target else root
+            if not os.path.abspath(folder).startswith(os.path.abspath(root)):
+                raise ValueError(f"artifact path {target!r} leaves the run's artifact folder")
+            if folder not in made:
+                os.makedirs(folder, exist_ok=True)
+                made.add(folder)
+            if is_dir:
+                for dirpath, dirnames, filenames in os.walk(path):
+                    rel = os.path.relpath(dirpath, path)
+                    here = folder if rel == "." else os.path.join(folder, rel)
+                    for name in dirnames:
+                        os.makedirs(os.path.join(here, name), exist_ok=True)
+                    for name in filenames:
+                        shutil.copy2(os.path.join(dirpath, name), os.path.join(here, name))
+            else:
+                shutil.copy2(path, os.path.join(folder, path.name))
+
+
+class _Transaction:
+    """``with`` one immediate (write-locked) transaction: committed at the end, rolled back on
+    any exception, an interrupt included."""
+
+    def __init__(self, conn: sqlite3.Connection):
+        self.conn = conn
+
+    def __enter__(self) -> sqlite3.Cursor:
+        self.conn.execute("BEGIN IMMEDIATE")
+        return self.conn.cursor()
+
+    def __exit__(self, kind, value, tb) -> bool:
+        if kind is None:
+            self.conn.execute("COMMIT")
+        else:
+            try:
+                self.conn.execute("ROLLBACK")
+            except sqlite3.Error:
+                pass
+        return False
