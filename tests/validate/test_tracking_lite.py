@@ -275,7 +275,7 @@ def test_what_mlflow_refuses_is_refused(store, tmp_path):
 )
 def test_a_key_is_refused_where_mlflow_refuses_it(key):
     from mlflow.exceptions import MlflowException
-    from mlflow.utils.validation import _validate_param_name, _validate_length_limit
+    from mlflow.utils.validation import _validate_length_limit, _validate_param_name
 
     try:
         _validate_param_name(key)
