@@ -1,6 +1,7 @@
 """Time and memory of a whole ``python -m validate`` process, its worker processes included.
 
-    python benchmarks/proc_measure.py [--repeats 3] [--] ARG ...      e.g.  -- +case=verify
+    python benchmarks/proc_measure.py [--repeats 3] [--shared-store] [--] ARG ...
+                                                                 e.g.  -- +case=verify
 
 Runs ``python -m validate ARG ...`` (the code of this checkout, or of ``VBISIM_BENCH_SRC``)
 ``--repeats`` times, each in a fresh scratch project root (``VBISIM_ROOT``: nothing reused from
@@ -25,6 +26,10 @@ warm-up run fills them), and prints for each run and the best:
 CPU: ``RUSAGE_CHILDREN`` only counts processes that were waited for up the chain; a worker
 its parent never reaps is missing there, so the sampled sum of every process's CPU time
 (``/proc/<pid>/stat``, last sample before it ended) is printed beside it.
+
+``--shared-store`` logs every run into one store that the warm-up run creates, so that the
+measured runs go into an existing store and experiment (no MLflow in the process:
+:mod:`validate.tracking_lite`), as every run after a project's first does.
 
 The app's own process is the one Python starts; the case runner's workers fork from a server
 process and MLflow's tracking worker is spawned: all are descendants and are counted.
@@ -269,6 +274,13 @@ def main():
     ap.add_argument("--one", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--root", help=argparse.SUPPRESS)
     ap.add_argument("--python", default=sys.executable, help=argparse.SUPPRESS)
+    ap.add_argument(
+        "--shared-store",
+        action="store_true",
+        help="log every run into one store (tracking.uri), which the warm-up run creates:\n"
+        "the measured runs go into an existing store and experiment, as every run after a\n"
+        "project's first does (validate.tracking_lite); default: a new store per run",
+    )
     ap.add_argument("args", nargs="*", help="arguments of python -m validate")
     a = ap.parse_args()
     if a.one:  # a helper: one run, its figures as JSON
@@ -276,7 +288,11 @@ def main():
         print(json.dumps(res))
         return
     print(machine_line())
-    res = measure(a.args, repeats=a.repeats, interval=a.interval)
+    with tempfile.TemporaryDirectory(prefix="vbisim-store-") as shared:
+        args = list(a.args)
+        if a.shared_store:
+            args.append(f"tracking.uri=sqlite:///{Path(shared).resolve() / 'mlflow.db'}")
+        res = measure(args, repeats=a.repeats, interval=a.interval, label=" ".join(a.args))
     print(machine_line())
     print(
         f"best: {best(res, 'wall_s'):.2f} s wall, {best(res, 'cpu_s'):.2f} s CPU; peak RSS "

@@ -88,7 +88,13 @@ _KEY = re.compile(r"^[/\w.\- :]*$")
 
 
 class NotLite(RuntimeError):
-    """The store or its experiment is not one this module writes into (the reason)."""
+    """The store or its experiment is not one this module writes into (the reason).
+    ``preparable``: MLflow's :func:`validate.tracking_store.prepare` may make it one (create
+    the database or the experiment, migrate the schema, restore or tag the experiment)."""
+
+    def __init__(self, reason: str, preparable: bool = True):
+        super().__init__(reason)
+        self.preparable = preparable
 
 
 class LiteError(ValueError):
@@ -103,11 +109,11 @@ def open_tracker(tracking_uri: str | None, experiment: str, root: Path | None = 
     """A :class:`LiteTracker` for ``experiment`` in the store of ``tracking_uri``, or
     :class:`NotLite` naming why MLflow has to do it (module doc)."""
     if _off(LITE_ENV) or _off(FAST_ENV):
-        raise NotLite(f"switched off ({LITE_ENV} or {FAST_ENV})")
+        raise NotLite(f"switched off ({LITE_ENV} or {FAST_ENV})", preparable=False)
     store = resolve_store(tracking_uri, root)
     path = store.sqlite_path
     if path is None:
-        raise NotLite("not a SQLite store")
+        raise NotLite("not a SQLite store", preparable=False)
     if not path.is_file():
         raise NotLite("the database does not exist yet")
     conn = _connect(path)
@@ -117,6 +123,61 @@ def open_tracker(tracking_uri: str | None, experiment: str, root: Path | None = 
         conn.close()
         raise
     return LiteTracker(store, conn, experiment, experiment_id, location, root)
+
+
+#: Seconds the app waits for :func:`prepare_in_background` at most.
+PREPARE_TIMEOUT_S = 120.0
+_PREPARE = (
+    "import sys\n"
+    "from validate.tracking_store import prepare, resolve_store\n"
+    "prepare(resolve_store(sys.argv[1]), sys.argv[2])\n"
+)
+
+
+def prepare_in_background(tracking_uri: str | None, experiment: str):
+    """Start a short-lived process that creates (or migrates) the store and the experiment
+    with MLflow (:func:`validate.tracking_store.prepare`, under the store's lock) and exits:
+    its import of MLflow runs beside the app's own imports, and its memory is returned before
+    the simulations start. Its own session: a Ctrl-C of the app does not interrupt it mid-way.
+    Returns the process; :func:`finish_preparing` waits for it."""
+    import subprocess
+    import tempfile
+
+    import validate
+
+    store = resolve_store(tracking_uri)
+    package_root = str(Path(validate.__file__).resolve().parents[1])
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
+    log = tempfile.TemporaryFile()
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _PREPARE, store.tracking_uri, experiment],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=log,
+        env=env,
+        start_new_session=True,
+    )
+    proc.log = log
+    return proc
+
+
+def finish_preparing(proc, timeout_s: float = PREPARE_TIMEOUT_S) -> str | None:
+    """Wait for :func:`prepare_in_background`'s process; None if it succeeded, else its
+    error (the last line it printed)."""
+    import subprocess
+
+    try:
+        code = proc.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        return f"no answer in {timeout_s:.0f} s"
+    proc.log.seek(0)
+    text = proc.log.read().decode(errors="replace").strip()
+    proc.log.close()
+    if code == 0:
+        return None
+    lines = [line for line in text.splitlines() if line.strip()]
+    return lines[-1] if lines else f"exit code {code}"
 
 
 def _connect(path: Path) -> sqlite3.Connection:
@@ -158,7 +219,10 @@ def _check(conn: sqlite3.Connection, experiment: str) -> tuple[int, str]:
         raise NotLite(f"experiment {experiment!r} lacks the tag {EXPERIMENT_KIND_TAG}")
     local = _local_folder(location)
     if local is None:
-        raise NotLite(f"the experiment's artifacts are not in a local folder ({location})")
+        raise NotLite(
+            f"the experiment's artifacts are not in a local folder ({location})",
+            preparable=False,
+        )
     return int(experiment_id), location
 
 

@@ -157,17 +157,60 @@ class BackgroundTracker:
         self.parent_id: str | None = None
         #: why the runs go through MLflow rather than :mod:`validate.tracking_lite` (None: lite)
         self.lite_unavailable: str | None = "no experiment given"
+        self._experiment = experiment
+        self._preparing = None  # the process preparing the store for tracking_lite
         if experiment is not None:
             from validate import tracking_lite
 
             try:
-                lite = tracking_lite.open_tracker(tracking_uri, experiment)
+                self._use_lite(tracking_lite.open_tracker(tracking_uri, experiment))
             except tracking_lite.NotLite as exc:
                 self.lite_unavailable = str(exc)
+                if background and exc.preparable:
+                    try:
+                        self._preparing = tracking_lite.prepare_in_background(
+                            tracking_uri, experiment
+                        )
+                    except OSError as start_exc:
+                        self.lite_unavailable = f"{exc}; could not prepare it: {start_exc}"
             else:
-                self.lite_unavailable = None
-                self._inline = _Session(tracking_uri, tracker=lite)
-                background = False
+                return
+        if self._preparing is None:
+            self._start(background)
+
+    @property
+    def preparing(self) -> bool:
+        """Whether a process is preparing the store (:meth:`wait_prepared` waits for it)."""
+        return self._preparing is not None
+
+    def _use_lite(self, tracker) -> None:
+        self.lite_unavailable = None
+        self._inline = _Session(self._uri, tracker=tracker)
+
+    def wait_prepared(self) -> None:
+        """Wait for the store's preparation, if one was started, then log with sqlite3 alone
+        (:mod:`validate.tracking_lite`) or, where that still does not fit, start MLflow's
+        worker. Called before the case forks its workers (the preparing process's memory is
+        gone by then), and by the first message otherwise."""
+        proc, self._preparing = self._preparing, None
+        if proc is None:
+            return
+        from validate import tracking_lite
+
+        error = tracking_lite.finish_preparing(proc)
+        if error is None:
+            try:
+                self._use_lite(tracking_lite.open_tracker(self._uri, self._experiment))
+                return
+            except tracking_lite.NotLite as exc:
+                self.lite_unavailable = str(exc)
+        else:
+            self.lite_unavailable = f"preparing the store failed: {error}"
+        self._start(True)
+
+    def _start(self, background: bool) -> None:
+        """MLflow's worker process (``background``), else a session in this process."""
+        tracking_uri = self._uri
         if background:
             try:
                 from validate.cases import executors
@@ -197,6 +240,8 @@ class BackgroundTracker:
             self._inline = _Session(tracking_uri)
 
     def _send(self, op: str, **kwargs: Any) -> None:
+        if self._preparing is not None:
+            self.wait_prepared()
         if self._inline is not None:
             self._inline.handle(op, kwargs)
             return
@@ -278,6 +323,11 @@ class BackgroundTracker:
         self._finished = True
         atexit.unregister(self._finish_at_exit)
         if not self._started:
+            if self._preparing is not None:  # let it end: it may be creating the database
+                proc, self._preparing = self._preparing, None
+                from validate import tracking_lite
+
+                tracking_lite.finish_preparing(proc)
             if self._process is not None:
                 _stop(self._process)
             return None

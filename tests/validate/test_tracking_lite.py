@@ -355,14 +355,52 @@ def test_stores_it_does_not_know_go_through_mlflow(tmp_path, monkeypatch):
 
 
 def test_a_case_into_an_existing_store_needs_no_tracking_worker(store, tmp_path):
-    first = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="new")
-    assert first.lite_unavailable is not None and first._inline is None  # MLflow's worker
-    first.finish()
     tracker = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="lite")
     assert tracker.lite_unavailable is None and tracker._process is None
+    assert not tracker.preparing
     tracker.start_parent("lite", "p", tags={"case": "c"}, params={"x": 1})
     tracker.log_child("sim", params={"x": 1}, metrics={"m": 2.0})
     parent = tracker.finish("FINISHED", metrics={"total": 1.0})
     client = tracking.Tracker(store).client
     assert client.get_run(parent).info.status == "FINISHED"
     assert [client.get_run(k).data.metrics for k in _children(client, parent)] == [{"m": 2.0}]
+
+
+def test_a_new_store_is_prepared_by_a_short_lived_process_then_written_with_sqlite3(tmp_path):
+    fresh = tracking.resolve_store(None, tmp_path / "new")
+    tracker = tracking_worker.BackgroundTracker(fresh.tracking_uri, experiment="first")
+    assert tracker.preparing and tracker._process is None
+    assert "does not exist" in tracker.lite_unavailable
+    tracker.start_parent("first", "p")  # waits for the preparation
+    assert not tracker.preparing and tracker.lite_unavailable is None
+    assert tracker._process is None  # no MLflow worker
+    tracker.log_child("sim", metrics={"m": 2.0})
+    parent = tracker.finish("FINISHED")
+    client = tracking.Tracker(fresh).client
+    experiment = client.get_experiment_by_name("first")
+    assert experiment.tags[tracking.EXPERIMENT_KIND_TAG] == tracking.EXPERIMENT_KIND
+    assert client.get_run(parent).info.status == "FINISHED"
+    assert len(_children(client, parent)) == 1
+
+
+def test_a_failed_preparation_falls_back_to_mlflows_worker(tmp_path, monkeypatch):
+    monkeypatch.setattr(tracking_lite, "_PREPARE", "raise SystemExit('no room on the disk')")
+    store = tracking.resolve_store(None, tmp_path / "new")
+    tracker = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="first")
+    assert tracker.preparing
+    tracker.start_parent("first", "p")
+    assert tracker.lite_unavailable == "preparing the store failed: no room on the disk"
+    assert tracker._process is not None  # MLflow's worker logs instead, as before
+    tracker.log_child("sim", metrics={"m": 2.0})
+    parent = tracker.finish("FINISHED")
+    client = tracking.Tracker(store).client
+    assert client.get_run(parent).info.status == "FINISHED"
+    assert len(_children(client, parent)) == 1
+
+
+def test_a_tracker_ended_before_its_parent_waits_for_the_preparation(tmp_path):
+    store = tracking.resolve_store(None, tmp_path / "new")
+    tracker = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="first")
+    proc = tracker._preparing
+    assert tracker.finish() is None  # bad input stopped the case: no parent
+    assert proc.poll() == 0 and not tracker.preparing  # ended, not left running

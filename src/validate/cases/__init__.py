@@ -19,6 +19,7 @@ Exit code: 0 when every gate passes, 1 when one fails (the scorecard names it).
 
 from __future__ import annotations
 
+import contextlib
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -74,6 +75,15 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
     from validate.cases.runner import start_fork_server
 
     case = cfg["case"]
+    if tracker is not None and tracker.preparing:
+        # MLflow prepares a new store or experiment in a short-lived process (the first case
+        # into it): this process imports the simulation stack meanwhile, and forks its
+        # workers once that process is gone (its memory is not held beside theirs)
+        from validate.cases import executors
+
+        with contextlib.suppress(ImportError):
+            executors.warm_up()
+        tracker.wait_prepared()
     start_fork_server(case)  # the workers' imports beside this process's and its planning
     figures: list = []  # the parametric study's figure processes, once started
     try:
