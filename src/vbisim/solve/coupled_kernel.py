@@ -123,7 +123,7 @@ def _coupled_kernel(
     P = np.zeros((nw, nm))
     dP = np.zeros((nw, nm))
     pz = np.empty(nm)
-    H = np.empty((nw, nm))
+    H = np.zeros((nw, nm))  # padding modes: never written by the sine rows, must read 0
     ptr = np.zeros(nw, dtype=np.int64)
     cur = np.zeros(nm)
     ca = np.empty(nm)
