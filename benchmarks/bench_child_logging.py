@@ -11,7 +11,7 @@ and CPU ms per child (best of ``--repeat``), the SQL statements and commits per 
 with ``--profile`` the calls the time goes to (cProfile).
 
     PYTHONPATH=$PWD/src python benchmarks/bench_child_logging.py [--n 100] [--repeat 3]
-        [--batch 1] [--api] [--profile]
+        [--batch 1] [--api | --lite] [--profile]
 """
 
 from __future__ import annotations
@@ -88,7 +88,22 @@ def _instrument(store) -> Counter:
     return counts
 
 
-def run(n: int, profile: bool, batch: int = 1) -> tuple[float, Counter, str]:
+def _instrument_lite(tracker) -> Counter:
+    """The same counts for :class:`validate.tracking_lite.LiteTracker`'s connection."""
+    counts: Counter = Counter()
+
+    def _statement(statement: str) -> None:
+        word = statement.split(None, 1)[0].upper()
+        counts["statements"] += 1
+        counts[word] += 1
+        if word == "COMMIT":
+            counts["commits"] += 1
+
+    tracker.conn.set_trace_callback(_statement)
+    return counts
+
+
+def run(n: int, profile: bool, batch: int = 1, lite: bool = False) -> tuple[float, Counter, str]:
     from validate import tracking
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -96,6 +111,11 @@ def run(n: int, profile: bool, batch: int = 1) -> tuple[float, Counter, str]:
         store = tracking.resolve_store(f"sqlite:///{root / 'mlruns' / 'mlflow.db'}")
         tracking.ensure_store(store)
         tracker = tracking.Tracker(store, root=root)
+        if lite:
+            from validate import tracking_lite
+
+            tracking.prepare(store, "bench")
+            tracker = tracking_lite.open_tracker(store.tracking_uri, "bench", root=root)
         parent = tracker.start_parent("bench", "bench (N simulations)", tags={"case": "bench"})
         payloads = []
         for i in range(n):
@@ -103,7 +123,7 @@ def run(n: int, profile: bool, batch: int = 1) -> tuple[float, Counter, str]:
             payloads.append((f"sim{i:04d}", child_params(i), child_metrics(i), run_dir))
             child_files(run_dir)
         tracker.log_child(parent, "warm", *payloads[0][1:3], [], {"case": "bench"})
-        counts = _instrument(store)
+        counts = _instrument_lite(tracker) if lite else _instrument(store)
         profiler = cProfile.Profile() if profile else None
         t0, cpu = time.perf_counter(), time.process_time()
         if profiler:
@@ -134,7 +154,7 @@ def run(n: int, profile: bool, batch: int = 1) -> tuple[float, Counter, str]:
             out = io.StringIO()
             stats = pstats.Stats(profiler, stream=out).sort_stats("cumulative")
             stats.print_stats(
-                r"(tracking_runs|tracking_children|tracking_sql|client\.py|sqlalchemy_store|local_artifact|"
+                r"(tracking_runs|tracking_children|tracking_sql|tracking_lite|client\.py|sqlalchemy_store|local_artifact|"
                 r"fsync|execute|commit)",
                 40,
             )
@@ -148,6 +168,9 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--batch", type=int, default=1, help="children per log_children call")
     parser.add_argument("--api", action="store_true", help="through the MLflow client API")
+    parser.add_argument(
+        "--lite", action="store_true", help="with sqlite3 alone (validate.tracking_lite)"
+    )
     parser.add_argument("--profile", action="store_true")
     args = parser.parse_args()
     if args.api:
@@ -155,14 +178,14 @@ def main() -> None:
 
         os.environ["VBISIM_TRACKING_FAST"] = "0"
     flat = len(__import__("validate.tracking", fromlist=["flatten"]).flatten(child_params(0)))
-    path = "client API" if args.api else "SQL writer"
+    path = "client API" if args.api else "sqlite3 alone" if args.lite else "SQL writer"
     print(
         f"{args.n} children, {flat} params each, ~151 metrics, 3 artifact files; {path}, "
         f"{args.batch} per call"
     )
     times, cpus = [], []
     for _ in range(args.repeat):
-        seconds, counts, _ = run(args.n, profile=False, batch=args.batch)
+        seconds, counts, _ = run(args.n, profile=False, batch=args.batch, lite=args.lite)
         times.append(seconds)
         cpu = counts.pop("cpu_s")
         cpus.append(cpu)
@@ -177,7 +200,7 @@ def main() -> None:
     per = {k: round(v / args.n, 1) for k, v in counts.most_common()}
     print(f"per child: {per}")
     if args.profile:
-        print(run(args.n, profile=True, batch=args.batch)[2])
+        print(run(args.n, profile=True, batch=args.batch, lite=args.lite)[2])
 
 
 if __name__ == "__main__":

@@ -63,10 +63,11 @@ from validate.tracking_children import (
 )
 from validate.tracking_flatten import flatten
 from validate.tracking_runs import RUN_STATUSES, ChildState, Tracker, status_for
-from validate.tracking_sql import COLUMNS
+from validate.tracking_sql import COLUMNS, MAX_BATCH
 from validate.tracking_store import (
     EXPERIMENT_KIND,
     EXPERIMENT_KIND_TAG,
+    SQLITE_BUSY_TIMEOUT_MS,
     Store,
     project_root,
     resolve_store,
@@ -77,8 +78,6 @@ LITE_ENV = "VBISIM_TRACKING_LITE"
 #: Schema revisions (``alembic_version.version_num``) the writer is used with: the head of
 #: the MLflow release it was checked against (3.18). A newer schema goes through MLflow.
 SCHEMA_REVISIONS = frozenset({"f4a9b2c7d1e6"})
-#: Seconds a write waits for another process's write lock on the database.
-BUSY_TIMEOUT_S = 30.0
 #: MLflow's limits (``mlflow.utils.validation``).
 MAX_KEY_LENGTH = 250
 MAX_PARAM_VALUE_LENGTH = 6000
@@ -181,12 +180,21 @@ def finish_preparing(proc, timeout_s: float = PREPARE_TIMEOUT_S) -> str | None:
 
 
 def _connect(path: Path) -> sqlite3.Connection:
+    """The database opened as the app's MLflow engine opens it
+    (:func:`validate.tracking_store._tune_sqlite`): MLflow's busy timeout, the write-ahead
+    log, and then commits that need not wait for a disk flush."""
     conn = sqlite3.connect(
-        f"file:{path}?mode=rw", uri=True, timeout=BUSY_TIMEOUT_S, isolation_level=None
+        f"file:{path}?mode=rw",
+        uri=True,
+        timeout=SQLITE_BUSY_TIMEOUT_MS / 1000,
+        isolation_level=None,
     )
-    # as the app's MLflow engine (validate.tracking_store._tune_sqlite): the write-ahead log
-    # is persistent in the file; a commit need not wait for a disk flush
-    conn.execute("PRAGMA synchronous=NORMAL")
+    try:
+        mode = conn.execute("PRAGMA journal_mode=WAL").fetchone()[0]
+    except sqlite3.OperationalError:  # locked by a process that does not use WAL
+        mode = None
+    if str(mode).lower() == "wal":  # NORMAL is safe only with WAL
+        conn.execute("PRAGMA synchronous=NORMAL")
     return conn
 
 
@@ -525,37 +533,78 @@ class LiteTracker(ChildRuns):
     # -- complete children
 
     def log_children(self, parent_id: str, children: Sequence[Mapping[str, Any]]) -> list[str]:
-        """Complete FINISHED child runs of ``parent_id``, each in one transaction after its
-        artifacts are copied (a failure removes the copies of the child it stopped)."""
+        """Complete FINISHED child runs of ``parent_id``; returns their ids, in order.
+
+        Up to :data:`validate.tracking_sql.MAX_BATCH` children share a transaction, written
+        after their artifacts are copied: all of them or none (a failure removes the copies
+        of the children it stopped). A child MLflow would refuse (a missing artifact, a bad
+        key) raises after the children before it are written."""
         if not parent_id:
             raise ValueError("a child run needs the parent run id")
-        return [self._write_child(parent_id, child) for child in children]
+        ids: list[str] = []
+        batch: list[tuple] = []
+        try:
+            for child in children:
+                batch.append(self._child_rows(parent_id, child))
+                if len(batch) >= MAX_BATCH:
+                    ids.extend(self._write_batch(batch))
+                    batch = []
+        finally:
+            if batch:  # also those before a child that raised
+                ids.extend(self._write_batch(batch))
+        return ids
 
-    def _write_child(self, parent_id: str, child: Mapping[str, Any]) -> str:
+    def _child_rows(self, parent_id: str, child: Mapping[str, Any]) -> tuple:
+        """``(run_id, rows, metric rows, artifacts)`` of one child, every check made."""
         payload = self._payload(parent_id, **child)
         run_id = uuid.uuid4().hex
         start = _now_ms()
         rows = self._empty_rows()
-        # checked before a file is copied
         self._text_rows(rows, "params", run_id, payload.params, MAX_PARAM_VALUE_LENGTH)
-        metrics = [(_checked_key(k, "metric"), v, start, 0) for k, v in payload.metrics.items()]
         if len({k for k, _, _ in rows["params"]}) != len(rows["params"]):
             raise LiteError("Duplicate parameter keys have been submitted")
-        folder = os.path.join(self.local_dir, run_id)
+        metrics = [
+            (_checked_key(k, "metric"), v, start, 0, run_id) for k, v in payload.metrics.items()
+        ]
+        self._run_row(rows, run_id, payload.run_name, payload.tags, "FINISHED", start, start)
+        return run_id, rows, metrics, payload.artifacts
+
+    def _write_batch(self, batch: list[tuple]) -> list[str]:
+        folders = []
         try:
-            if payload.artifacts:
-                self._copy(os.path.join(folder, "artifacts"), payload.artifacts)
-            end = max(_now_ms(), start)
-            self._run_row(rows, run_id, payload.run_name, payload.tags, "FINISHED", start, end)
+            for run_id, _rows, _, artifacts in batch:
+                if artifacts:
+                    folder = os.path.join(self.local_dir, run_id)
+                    folders.append((run_id, folder))
+                    self._copy(os.path.join(folder, "artifacts"), artifacts)
+            end = _now_ms()
+            merged = self._empty_rows()
+            metrics: list[tuple] = []
+            for _, rows, child_metrics, _ in batch:
+                row = list(rows["runs"][0])
+                row[8] = max(end, row[7])  # end_time: once the files are in place
+                merged["runs"].append(tuple(row))
+                merged["tags"].extend(rows["tags"])
+                merged["params"].extend(rows["params"])
+                metrics.extend(child_metrics)
+            for _, value, *_ in metrics:
+                if not math.isfinite(value):
+                    raise LiteError("a metric is not finite")
             with self._transaction() as cur:
                 self._check_experiment(cur)
-                self._insert(cur, rows)
-                self._metric_rows(cur, run_id, metrics, fresh=True)
+                self._insert(cur, merged)
+                for table in ("metrics", "latest_metrics"):
+                    cur.executemany(
+                        f"INSERT INTO {table} (key, value, timestamp, step, is_nan, run_uuid) "
+                        "VALUES (?, ?, ?, ?, 0, ?)",
+                        metrics,
+                    )
         except BaseException:
-            if payload.artifacts and not self._exists(run_id):
-                shutil.rmtree(folder, ignore_errors=True)
+            for run_id, folder in folders:
+                if not self._exists(run_id):
+                    shutil.rmtree(folder, ignore_errors=True)
             raise
-        return run_id
+        return [run_id for run_id, *_ in batch]
 
     def _exists(self, run_id: str) -> bool:
         try:
@@ -629,7 +678,7 @@ class LiteTracker(ChildRuns):
                 cur.execute("UPDATE runs SET name = ? WHERE run_uuid = ?", (value, run_id))
 
     @staticmethod
-    def _metric_rows(cur, run_id: str, rows: list[tuple], fresh: bool = False) -> None:
+    def _metric_rows(cur, run_id: str, rows: list[tuple]) -> None:
         """History rows and latest values (MLflow's rule: the greatest (step, timestamp,
         value) is the latest). A finite value is stored as it is, ``is_nan`` 0."""
         for key, value, stamp, step in rows:
@@ -640,13 +689,6 @@ class LiteTracker(ChildRuns):
                 "VALUES (?, ?, ?, ?, 0, ?)",
                 (key, value, stamp, step, run_id),
             )
-            if fresh:
-                cur.execute(
-                    "INSERT INTO latest_metrics (key, value, timestamp, step, is_nan, run_uuid) "
-                    "VALUES (?, ?, ?, ?, 0, ?)",
-                    (key, value, stamp, step, run_id),
-                )
-                continue
             cur.execute(
                 "INSERT INTO latest_metrics (key, value, timestamp, step, is_nan, run_uuid) "
                 "VALUES (?, ?, ?, ?, 0, ?) ON CONFLICT (key, run_uuid) DO UPDATE SET "

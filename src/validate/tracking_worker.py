@@ -178,6 +178,32 @@ class BackgroundTracker:
         if self._preparing is None:
             self._start(background)
 
+    def _queue_child(self, child: dict) -> None:
+        """Children written with sqlite3 in this process go in batches, as the worker's do:
+        a child's rows share index pages with the next one's, so 32 children in one
+        transaction cost a third of the CPU of 32 transactions. A child that comes
+        :data:`BATCH_WINDOW_S` or more after the last write is written at once (slow
+        simulations gain nothing from waiting); else it waits for the window or
+        :data:`validate.tracking_sql.MAX_BATCH` children, or for the next other call."""
+        from validate.tracking_sql import MAX_BATCH
+
+        now = time.monotonic()
+        if not self._pending and now - self._last_write >= BATCH_WINDOW_S:
+            self._inline.handle("log_children", {"children": [child]})
+            self._last_write = time.monotonic()
+            return
+        if not self._pending:
+            self._first_pending = now
+        self._pending.append(child)
+        if len(self._pending) >= MAX_BATCH or now - self._first_pending >= BATCH_WINDOW_S:
+            self._flush()
+
+    def _flush(self) -> None:
+        if self._pending:
+            children, self._pending = self._pending, []
+            self._inline.handle("log_children", {"children": children})
+            self._last_write = time.monotonic()
+
     @property
     def preparing(self) -> bool:
         """Whether a process is preparing the store (:meth:`wait_prepared` waits for it)."""
@@ -186,6 +212,8 @@ class BackgroundTracker:
     def _use_lite(self, tracker) -> None:
         self.lite_unavailable = None
         self._inline = _Session(self._uri, tracker=tracker)
+        self._pending: list[dict] = []  # children not written yet (_queue_child)
+        self._first_pending = self._last_write = 0.0
 
     def wait_prepared(self) -> None:
         """Wait for the store's preparation, if one was started, then log with sqlite3 alone
@@ -243,6 +271,11 @@ class BackgroundTracker:
         if self._preparing is not None:
             self.wait_prepared()
         if self._inline is not None:
+            if self.lite_unavailable is None:
+                if op == "log_child":
+                    self._queue_child(kwargs)
+                    return
+                self._flush()
             self._inline.handle(op, kwargs)
             return
         try:

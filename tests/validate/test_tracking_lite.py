@@ -404,3 +404,37 @@ def test_a_tracker_ended_before_its_parent_waits_for_the_preparation(tmp_path):
     proc = tracker._preparing
     assert tracker.finish() is None  # bad input stopped the case: no parent
     assert proc.poll() == 0 and not tracker.preparing  # ended, not left running
+
+
+def test_children_that_come_together_share_a_write_and_a_slow_one_is_written_at_once(
+    store, monkeypatch
+):
+    tracker = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="lite")
+    tracker.start_parent("lite", "p")
+    writes = []
+    real = tracker._inline.handle
+
+    def recording(op, kwargs):
+        if op == "log_children":
+            writes.append([c["run_name"] for c in kwargs["children"]])
+        real(op, kwargs)
+
+    monkeypatch.setattr(tracker._inline, "handle", recording)
+    now = [1000.0]
+    monkeypatch.setattr(tracking_worker.time, "monotonic", lambda: now[0])
+    tracker.log_child("a", metrics={"m": 1.0})  # long after the last write: at once
+    for name in ("b", "c", "d"):  # close behind it: gathered
+        now[0] += 0.1
+        tracker.log_child(name, metrics={"m": 1.0})
+    assert writes == [["a"]]
+    now[0] += 1.0  # the window has passed: written with the child that arrives
+    tracker.log_child("e", metrics={"m": 1.0})
+    assert writes == [["a"], ["b", "c", "d", "e"]]
+    now[0] += 0.1
+    tracker.log_child("f", metrics={"m": 1.0})
+    parent = tracker.finish("FINISHED")  # the end writes what is queued, before the parent
+    assert writes == [["a"], ["b", "c", "d", "e"], ["f"]]
+    client = tracking.Tracker(store).client
+    names = [client.get_run(k).info.run_name for k in _children(client, parent)]
+    assert sorted(names) == ["a", "b", "c", "d", "e", "f"]
+    assert client.get_run(parent).info.status == "FINISHED"

@@ -19,7 +19,6 @@ Exit code: 0 when every gate passes, 1 when one fails (the scorecard names it).
 
 from __future__ import annotations
 
-import contextlib
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -77,14 +76,13 @@ def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
     case = cfg["case"]
     if tracker is not None and tracker.preparing:
         # MLflow prepares a new store or experiment in a short-lived process (the first case
-        # into it): this process imports the simulation stack meanwhile, and forks its
-        # workers once that process is gone (its memory is not held beside theirs)
+        # into it): this process imports and plans meanwhile, and forks its workers once that
+        # process is gone (_run_case_with), so its memory is not held beside theirs
         from validate.cases import executors
 
-        with contextlib.suppress(ImportError):
-            executors.warm_up()
-        tracker.wait_prepared()
-    start_fork_server(case)  # the workers' imports beside this process's and its planning
+        executors.warm_up()
+    else:
+        start_fork_server(case)  # the workers' imports beside this process's and its planning
     figures: list = []  # the parametric study's figure processes, once started
     try:
         return _run_case_with(cfg, out_dir, tracker, figures)
@@ -118,7 +116,11 @@ def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures: list) -> int:
 
     if tracker is not None:
         from validate import tracking
+        from validate.cases.runner import start_fork_server
 
+        if tracker.preparing:
+            tracker.wait_prepared()
+            start_fork_server(case)
         tracker.start_parent(
             tracking.experiment_name(cfg),
             f"{case['name']} ({len(sims)} simulations)",

@@ -153,37 +153,11 @@ def forked_child_init(sigint=signal.SIG_IGN, sigterm=signal.SIG_DFL) -> None:
     root.setLevel(logging.WARNING)
 
 
-#: Bytes from which glibc's ``malloc`` maps a block of its own (returned to the system when
-#: freed) in a worker: :func:`fix_mmap_threshold`.
-MMAP_THRESHOLD_B = 256 * 1024
-_M_MMAP_THRESHOLD = -3  # glibc's mallopt parameter
-
-
-def fix_mmap_threshold(nbytes: int = MMAP_THRESHOLD_B) -> bool:
-    """Fix glibc's mmap threshold at ``nbytes``; True where it was set.
-
-    glibc raises the threshold (up to 32 MiB) each time a mapped block is freed, so after a
-    worker's first simulation its arrays of a few MB come from the heap, and stay with the
-    process when freed: a worker that ran small simulations then holds tens of MB it does
-    not use while another runs a large one (``+case=verify``: about 15 MB at the tree's
-    peak). Fixed, every freed array goes back to the system; the cost is the page faults of
-    mapping it again, about 1 ms per 10 MB. Elsewhere (no glibc) nothing changes."""
-    import ctypes
-
-    try:
-        mallopt = ctypes.CDLL(None).mallopt
-    except (OSError, AttributeError):
-        return False
-    mallopt.argtypes, mallopt.restype = (ctypes.c_int, ctypes.c_int), ctypes.c_int
-    return bool(mallopt(_M_MMAP_THRESHOLD, int(nbytes)))
-
-
 def _worker_init(parent_pid: int | None = None) -> None:
     """Workers leave Ctrl-C to the parent (which ends them), use one BLAS thread, and exit
     when the parent is gone (a SIGKILLed parent cannot end them: without this they would
     wait on the task queue for ever, holding its terminal and pipes)."""
     forked_child_init()
-    fix_mmap_threshold()
     with contextlib.suppress(Exception):
         from threadpoolctl import threadpool_limits
 
