@@ -209,6 +209,10 @@ CASES = [
     (["+case=tno", "case.speeds_kmh=[64.96,-3]"], "case.speeds_kmh"),
     (["+case=tno", "case.seeds=[1,-2]"], "case.seeds"),
     (["+case=tno", "case.seeds=[1.5]"], "case.seeds"),
+    (["+case=tno", "case.n_jobs=abc"], "case.n_jobs"),
+    (["+case=tno", "case.n_jobs=1.5"], "case.n_jobs"),
+    (["+case=tno", "case.executor=foo"], "case.executor"),
+    (["+case=tno", "case.resume=maybe"], "case.resume"),
     (["+case=tno", "case.speeds_kmh=[nan]"], "case.speeds_kmh"),
     (["+case=tno", "+case.foo=1"], "case.foo"),
     (["+case=tno", "+case.catalogue_dir=/nonexistent/items"], "case.catalogue_dir"),
@@ -329,3 +333,14 @@ def test_latin1_config_file_is_named(tmp_path):
     assert "latin.yaml" in proc.stderr and "UTF-8" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
     assert store_runs(project) == []
+
+
+def test_a_cache_folder_that_cannot_be_made_is_refused_naming_the_key(tmp_path):
+    from validate.cases.runner import plan_case
+    from validate.errors import ConfigError
+
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(ConfigError, match=r"case\.cache_dir=.*a folder this process can"):
+        plan_case([], {"cache_dir": str(blocker / "sims")})
+    assert plan_case([], {"cache_dir": str(tmp_path / "new" / "sims")}).entries == []

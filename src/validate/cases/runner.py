@@ -288,6 +288,19 @@ def plan_case(sims: Sequence, case: Mapping | None = None) -> Plan:
     case = case or {}
     cache_dir = case.get("cache_dir")
     cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    try:
+        cache.mkdir(parents=True, exist_ok=True)
+        writable = os.access(cache, os.W_OK | os.X_OK)
+    except OSError as exc:
+        writable, why = False, exc.strerror or str(exc)
+    else:
+        why = "not writable"
+    if not writable:
+        from validate.errors import ConfigError
+
+        raise ConfigError(
+            "case.cache_dir", str(cache), "a folder this process can create and write", why
+        )
     return plan_entries(sims, cache, bool(case.get("resume", True)))
 
 

@@ -150,7 +150,9 @@ def check_ranges(cfg: Mapping) -> None:
 
 
 def _check_case_lists(case: Mapping) -> None:
-    """``case.speeds_kmh`` within the range of ``speed_kmh``; ``case.seeds`` integers >= 0."""
+    """``case.speeds_kmh`` within the range of ``speed_kmh``; ``case.seeds`` integers >= 0;
+    ``case.n_jobs`` null, ``all`` or an integer; ``case.executor`` and ``case.resume`` one of
+    their values."""
     speeds = case.get("speeds_kmh")
     for value in speeds if isinstance(speeds, list | tuple) else []:
         if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value <= 300:
@@ -159,6 +161,17 @@ def _check_case_lists(case: Mapping) -> None:
     for value in seeds if isinstance(seeds, list | tuple) else []:
         if isinstance(value, bool) or not isinstance(value, int) or value < 0:
             raise ConfigError("case.seeds", seeds, "integers >= 0")
+    if case.get("executor", "local") not in (None, "local", "dask"):
+        raise ConfigError("case.executor", case.get("executor"), "local | dask")
+    if not isinstance(case.get("resume", True), bool):
+        raise ConfigError("case.resume", case.get("resume"), "true | false")
+    n_jobs = case.get("n_jobs")
+    if n_jobs not in (None, "all") and (isinstance(n_jobs, bool) or not isinstance(n_jobs, int)):
+        raise ConfigError(
+            "case.n_jobs",
+            n_jobs,
+            "null, 0 or all (every core), n >= 1 workers, or -n (every core but n-1)",
+        )
 
 
 def check_road_keys(road: Mapping) -> None:
