@@ -24,6 +24,11 @@ before):
   it, and writes elsewhere);
 * ``VBISIM_TRACKING_LITE`` is not ``0`` (nor ``VBISIM_TRACKING_FAST``).
 
+The connection is opened in the app before it forks the case's workers: they inherit its
+file descriptor, never use the connection, and end with ``os._exit`` (multiprocessing's
+forked processes do), so none of them closes it (SQLite's rule for a connection across a
+fork: only the process that opened it uses it).
+
 Every check MLflow's client applies to what the app logs is applied here too, with MLflow's
 limits: key characters and length, value truncation (``MLFLOW_TRUNCATE_LONG_VALUES``), a
 param's value that may not change, an active run and experiment. Each write is one
