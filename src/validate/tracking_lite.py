@@ -629,7 +629,6 @@ class LiteTracker(ChildRuns):
     def _run_row(self, rows, run_id, run_name, tags, status, start, end) -> None:
         if not run_name:
             raise ValueError("a run needs a name")
-        run_name = _checked_value(run_name, MAX_KEY_LENGTH, "run name")
         self._text_rows(rows, "tags", run_id, tags, MAX_TAG_VALUE_LENGTH)
         artifact_uri = posixpath.join(self.location, run_id, "artifacts")
         self._artifact_dirs[run_id] = os.path.join(self.local_dir, run_id, "artifacts")
