@@ -438,3 +438,57 @@ def test_children_that_come_together_share_a_write_and_a_slow_one_is_written_at_
     names = [client.get_run(k).info.run_name for k in _children(client, parent)]
     assert sorted(names) == ["a", "b", "c", "d", "e", "f"]
     assert client.get_run(parent).info.status == "FINISHED"
+
+
+KILLED_LITE_WRITER = """
+import sys, time
+from pathlib import Path
+from validate import tracking_lite
+lite = tracking_lite.open_tracker(sys.argv[1], "lite", root=Path(sys.argv[2]))
+parent = lite.start_parent("lite", "killed")
+print("PARENT", parent, flush=True)
+real = lite._insert
+def insert(cur, rows):
+    real(cur, rows)
+    print("INSIDE", flush=True)  # the runs, tags and params rows of the batch are in
+    time.sleep(600)
+lite._insert = insert
+run_dir = Path(sys.argv[2]) / "files"
+run_dir.mkdir()
+(run_dir / "a.txt").write_text("a")
+lite.log_children(parent, [
+    dict(run_name=f"sim{k}", params={"a": k}, metrics={"x": float(k)},
+         artifacts=[run_dir / "a.txt"]) for k in range(3)
+])
+"""
+
+
+def test_a_sigkill_inside_a_batch_leaves_no_child(store, tmp_path):
+    script = tmp_path / "killed.py"
+    script.write_text(KILLED_LITE_WRITER)
+    proc = subprocess.Popen(
+        [sys.executable, str(script), store.tracking_uri, str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        parent = proc.stdout.readline().split()[-1]
+        assert proc.stdout.readline().strip() == "INSIDE", proc.stderr.read()[-2000:]
+        proc.kill()
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    lite = tracking_lite.open_tracker(store.tracking_uri, "lite")
+    assert lite.child_states(parent) == {}  # none of the three, not even in part
+    with sqlite3.connect(store.sqlite_path) as con:
+        assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        for table in ("tags", "params", "metrics", "latest_metrics"):
+            orphans = con.execute(
+                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
+            ).fetchone()[0]
+            assert orphans == 0, table
+    lite.log_children(parent, [dict(run_name="after", metrics={"x": 1.0})])  # still usable
+    assert list(lite.child_states(parent)) == ["after"]
+    lite.finish(parent)
