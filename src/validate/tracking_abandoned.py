@@ -14,6 +14,9 @@ from pathlib import Path
 #: RUNNING by a process that died (SIGKILL, power loss) from one still in progress.
 HOST_TAG, PID_TAG, PID_START_TAG = "host", "pid", "pid_start"
 
+#: The tag, and its value, of a run ended KILLED here.
+KILLED_BY_TAG, ABANDONED = "killed_by", "abandoned: its process no longer exists"
+
 _REAPED: set[tuple[str, int]] = set()
 
 
@@ -51,13 +54,17 @@ def close_abandoned_runs(client, tracking_uri: str, announce: bool = True) -> in
                 if client.get_run(run.info.run_id).info.status != "RUNNING":
                     continue
                 client.set_terminated(run.info.run_id, "KILLED")
-                client.set_tag(
-                    run.info.run_id, "killed_by", "abandoned: its process no longer exists"
-                )
+                client.set_tag(run.info.run_id, KILLED_BY_TAG, ABANDONED)
                 closed[tags.get(PID_TAG, "?")] = closed.get(tags.get(PID_TAG, "?"), 0) + 1
             token = page.token
             if not token:
                 break
+    return report_closed(closed, host, announce)
+
+
+def report_closed(closed: dict[str, int], host: str, announce: bool = True) -> int:
+    """Print the one line about runs ended KILLED (``closed``: count by pid), if any and
+    ``announce``; return how many."""
     if closed and announce:
         import sys
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+import shutil
 import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -68,6 +69,31 @@ def _artifact_targets(
             target = path.name if is_dir else None
         out.append((path, target, is_dir))
     return out
+
+
+def copy_artifacts(root: str, targets: Sequence[tuple[Path, str | None, bool]]) -> None:
+    """Copy artifacts into a run's local artifact folder ``root`` as MLflow's local artifact
+    repository places them (``log_artifact`` a file into ``root/<artifact_path>``,
+    ``log_artifacts`` a folder's contents, its sub-folders made as needed); ``targets`` as
+    :func:`_artifact_targets` gives them. A target outside ``root`` raises ValueError."""
+    made: set[str] = set()
+    for path, target, is_dir in targets:
+        folder = os.path.join(root, os.path.normpath(target)) if target else root
+        if not os.path.abspath(folder).startswith(os.path.abspath(root)):
+            raise ValueError(f"artifact path {target!r} leaves the run's artifact folder")
+        if folder not in made:
+            os.makedirs(folder, exist_ok=True)
+            made.add(folder)
+        if is_dir:
+            for dirpath, dirnames, filenames in os.walk(path):
+                rel = os.path.relpath(dirpath, path)
+                here = folder if rel == "." else os.path.join(folder, rel)
+                for name in dirnames:
+                    os.makedirs(os.path.join(here, name), exist_ok=True)
+                for name in filenames:
+                    shutil.copy2(os.path.join(dirpath, name), os.path.join(here, name))
+        else:
+            shutil.copy2(path, os.path.join(folder, path.name))
 
 
 class ChildRuns:

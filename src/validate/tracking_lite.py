@@ -37,6 +37,7 @@ transaction: a child is in the store complete and FINISHED, or not at all.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import posixpath
@@ -52,30 +53,31 @@ from typing import Any
 
 from validate.tracking_abandoned import (
     _REAPED,
+    ABANDONED,
     HOST_TAG,
+    KILLED_BY_TAG,
     PID_START_TAG,
     PID_TAG,
     process_alive,
+    report_closed,
     socket_hostname,
 )
 from validate.tracking_children import (
     FAST_ENV,
-    SKIPPED_METRICS_TAG,
     ChildRuns,
     _artifact_targets,
-    _skipped_text,
-    _split_metrics,
+    copy_artifacts,
 )
 from validate.tracking_flatten import flatten
-from validate.tracking_runs import RUN_STATUSES, ChildState, Tracker, status_for
+from validate.tracking_runs import ChildState, Tracker
 from validate.tracking_sql import COLUMNS, MAX_BATCH
 from validate.tracking_store import (
     EXPERIMENT_KIND,
     EXPERIMENT_KIND_TAG,
-    SQLITE_BUSY_TIMEOUT_MS,
     Store,
     project_root,
     resolve_store,
+    sqlite_pragmas,
 )
 
 #: Environment switch: "0" logs through MLflow even where this module could.
@@ -186,20 +188,9 @@ def finish_preparing(proc, timeout_s: float = PREPARE_TIMEOUT_S) -> str | None:
 
 def _connect(path: Path) -> sqlite3.Connection:
     """The database opened as the app's MLflow engine opens it
-    (:func:`validate.tracking_store._tune_sqlite`): MLflow's busy timeout, the write-ahead
-    log, and then commits that need not wait for a disk flush."""
-    conn = sqlite3.connect(
-        f"file:{path}?mode=rw",
-        uri=True,
-        timeout=SQLITE_BUSY_TIMEOUT_MS / 1000,
-        isolation_level=None,
-    )
-    try:
-        mode = conn.execute("PRAGMA journal_mode=WAL").fetchone()[0]
-    except sqlite3.OperationalError:  # locked by a process that does not use WAL
-        mode = None
-    if str(mode).lower() == "wal":  # NORMAL is safe only with WAL
-        conn.execute("PRAGMA synchronous=NORMAL")
+    (:func:`validate.tracking_store.sqlite_pragmas`)."""
+    conn = sqlite3.connect(f"file:{path}?mode=rw", uri=True, isolation_level=None)
+    sqlite_pragmas(conn)
     return conn
 
 
@@ -286,8 +277,12 @@ class LiteTracker(ChildRuns):
     """The :class:`validate.tracking_runs.Tracker` calls a case makes, through :mod:`sqlite3`
     (module doc). Made by :func:`open_tracker`."""
 
+    # the Tracker's own logic where it does not touch the store
     _tag_texts = Tracker._tag_texts
     _creation_tags = Tracker._creation_tags
+    _finite_metrics = Tracker._finite_metrics
+    finish = Tracker.finish
+    _terminate_quietly = Tracker._terminate_quietly
 
     def __init__(
         self,
@@ -346,8 +341,7 @@ class LiteTracker(ChildRuns):
             return
         rows = self._empty_rows()
         self._text_rows(rows, "params", run_id, items, MAX_PARAM_VALUE_LENGTH)
-        with self._transaction() as cur:
-            self._check_active(cur, run_id)
+        with self._transaction(run_id) as cur:
             have = self._params_of(cur, run_id)
             new = []
             for row in rows["params"]:
@@ -364,17 +358,12 @@ class LiteTracker(ChildRuns):
 
     def log_metrics(self, run_id: str, metrics: Mapping, step: int = 0) -> None:
         """Finite metrics at ``step``; the non-finite ones in ``skipped_nonfinite_metrics``."""
-        finite, skipped = _split_metrics(metrics or {})
-        if skipped:
-            seen = self._skipped.setdefault(run_id, {})
-            seen.update(skipped)
-            self.set_tags(run_id, {SKIPPED_METRICS_TAG: _skipped_text(seen)})
+        finite = self._finite_metrics(run_id, metrics or {})
         if not finite:
             return
         stamp = _now_ms()
         rows = [(_checked_key(k, "metric"), v, stamp, step) for k, v in finite.items()]
-        with self._transaction() as cur:
-            self._check_active(cur, run_id)
+        with self._transaction(run_id) as cur:
             self._metric_rows(cur, run_id, rows)
 
     def set_tags(self, run_id: str, tags: Mapping[str, Any]) -> None:
@@ -384,13 +373,11 @@ class LiteTracker(ChildRuns):
             return
         rows = self._empty_rows()
         self._text_rows(rows, "tags", run_id, texts, MAX_TAG_VALUE_LENGTH)
-        with self._transaction() as cur:
-            self._check_active(cur, run_id)
+        with self._transaction(run_id) as cur:
             self._upsert_tags(cur, rows["tags"])
 
     def delete_tag(self, run_id: str, key: str) -> None:
-        with self._transaction() as cur:
-            self._check_active(cur, run_id)
+        with self._transaction(run_id) as cur:
             cur.execute("DELETE FROM tags WHERE run_uuid = ? AND key = ?", (run_id, key))
 
     def log_artifacts(
@@ -400,29 +387,7 @@ class LiteTracker(ChildRuns):
         (:meth:`validate.tracking_runs.Tracker.log_artifacts` for the layout)."""
         targets = _artifact_targets(paths, base_dir)
         if targets:
-            self._copy(self._artifact_dir(run_id), targets)
-
-    def finish(
-        self,
-        run_id: str,
-        status: str = "FINISHED",
-        metrics: Mapping | None = None,
-        artifacts: Sequence[Path] = (),
-        tags: Mapping[str, Any] | None = None,
-        base_dir: Path | None = None,
-    ) -> None:
-        """As :meth:`validate.tracking_runs.Tracker.finish`."""
-        status = status.upper()
-        if status not in RUN_STATUSES:
-            raise ValueError(f"status must be one of {RUN_STATUSES}, got {status!r}")
-        try:
-            self.log_metrics(run_id, metrics or {})
-            self.set_tags(run_id, tags or {})
-            self.log_artifacts(run_id, artifacts, base_dir=base_dir)
-        except BaseException as exc:
-            self._terminate_quietly(run_id, status_for(exc))
-            raise
-        self.set_terminated(run_id, status)
+            copy_artifacts(self._artifact_dir(run_id), targets)
 
     def status(self, run_id: str) -> str:
         row = self.conn.execute("SELECT status FROM runs WHERE run_uuid = ?", (run_id,)).fetchone()
@@ -432,24 +397,22 @@ class LiteTracker(ChildRuns):
 
     def set_status(self, run_id: str, status: str) -> None:
         """The status alone (``update_run``: a reopened run's end time stays)."""
-        with self._transaction() as cur:
-            self._check_active(cur, run_id)
+        with self._transaction(run_id) as cur:
             cur.execute("UPDATE runs SET status = ? WHERE run_uuid = ?", (status, run_id))
 
     def set_terminated(self, run_id: str, status: str) -> None:
-        with self._transaction() as cur:
-            self._check_active(cur, run_id)
+        with self._transaction(run_id) as cur:
             cur.execute(
                 "UPDATE runs SET status = ?, end_time = ? WHERE run_uuid = ?",
                 (status, _now_ms(), run_id),
             )
         self._artifact_dirs.pop(run_id, None)
 
-    def _terminate_quietly(self, run_id: str, status: str) -> None:
-        try:
-            self.set_terminated(run_id, status)
-        except Exception as exc:  # noqa: BLE001 - the original exception matters more
-            print(f"warning: could not mark run {run_id} {status}: {exc}", file=sys.stderr)
+    def _terminate(self, run_id: str, status: str, only_if_running: bool = False) -> None:
+        """:meth:`set_terminated` (``Tracker.finish`` ends a run through this)."""
+        if only_if_running and self.status(run_id) != "RUNNING":
+            return
+        self.set_terminated(run_id, status)
 
     def latest_parent(self, experiment_id: str, key: str, value: str):
         """``(run_id, status, tags)`` of the latest active parent run (no
@@ -516,20 +479,10 @@ class LiteTracker(ChildRuns):
                     "UPDATE runs SET status = 'KILLED', end_time = ? WHERE run_uuid = ?",
                     (_now_ms(), run_id),
                 )
-                self._upsert_tags(
-                    cur, [("killed_by", "abandoned: its process no longer exists", run_id)]
-                )
+                self._upsert_tags(cur, [(KILLED_BY_TAG, ABANDONED, run_id)])
             pid = tags.get(PID_TAG, "?")
             closed[pid] = closed.get(pid, 0) + 1
-        if closed and announce:
-            n = sum(closed.values())
-            print(
-                f"note: marked {n} run(s) KILLED that were left RUNNING by process(es) "
-                f"{', '.join(sorted(closed))} on {host}, which no longer exist",
-                file=sys.stderr,
-                flush=True,
-            )
-        return sum(closed.values())
+        return report_closed(closed, host, announce)
 
     def release(self) -> None:
         """Close the connection (the last one folds the write-ahead log into the file)."""
@@ -581,7 +534,7 @@ class LiteTracker(ChildRuns):
                 if artifacts:
                     folder = os.path.join(self.local_dir, run_id)
                     folders.append((run_id, folder))
-                    self._copy(os.path.join(folder, "artifacts"), artifacts)
+                    copy_artifacts(os.path.join(folder, "artifacts"), artifacts)
             end = _now_ms()
             merged = self._empty_rows()
             metrics: list[tuple] = []
@@ -735,8 +688,14 @@ class LiteTracker(ChildRuns):
 
     # -- transactions and files
 
-    def _transaction(self):
-        return _Transaction(self.conn)
+    @contextlib.contextmanager
+    def _transaction(self, active_run: str | None = None):
+        """One write transaction (:class:`_Transaction`); with ``active_run``, that run must
+        exist and be active first, as MLflow's store checks before every change to a run."""
+        with _Transaction(self.conn) as cur:
+            if active_run is not None:
+                self._check_active(cur, active_run)
+            yield cur
 
     def _artifact_dir(self, run_id: str) -> str:
         folder = self._artifact_dirs.get(run_id)
@@ -751,28 +710,6 @@ class LiteTracker(ChildRuns):
                 raise LiteError(f"run {run_id} keeps its artifacts at {row[0]}, not locally")
             self._artifact_dirs[run_id] = folder
         return folder
-
-    @staticmethod
-    def _copy(root: str, targets: list[tuple[Path, str | None, bool]]) -> None:
-        """Files and folders into ``root`` as ``log_artifact``/``log_artifacts`` put them."""
-        made: set[str] = set()
-        for path, target, is_dir in targets:
-            folder = os.path.join(root, os.path.normpath(target)) if target else root
-            if not os.path.abspath(folder).startswith(os.path.abspath(root)):
-                raise ValueError(f"artifact path {target!r} leaves the run's artifact folder")
-            if folder not in made:
-                os.makedirs(folder, exist_ok=True)
-                made.add(folder)
-            if is_dir:
-                for dirpath, dirnames, filenames in os.walk(path):
-                    rel = os.path.relpath(dirpath, path)
-                    here = folder if rel == "." else os.path.join(folder, rel)
-                    for name in dirnames:
-                        os.makedirs(os.path.join(here, name), exist_ok=True)
-                    for name in filenames:
-                        shutil.copy2(os.path.join(dirpath, name), os.path.join(here, name))
-            else:
-                shutil.copy2(path, os.path.join(folder, path.name))
 
 
 class _Transaction:

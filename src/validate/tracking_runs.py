@@ -233,12 +233,18 @@ class Tracker(ChildRuns):
         from mlflow.entities import Metric
 
         stamp = int(time.time() * 1000)
+        finite = self._finite_metrics(run_id, metrics)
+        return [Metric(key, number, stamp, step) for key, number in finite.items()]
+
+    def _finite_metrics(self, run_id: str, metrics: Mapping) -> dict[str, float]:
+        """The finite metrics by flat key; the non-finite ones are added to the run's
+        ``skipped_nonfinite_metrics`` tag (sent here, accumulated over calls)."""
         finite, skipped = _split_metrics(metrics)
         if skipped:
             seen = self._skipped.setdefault(run_id, {})
             seen.update(skipped)
             self.set_tags(run_id, {SKIPPED_METRICS_TAG: _skipped_text(seen)})
-        return [Metric(key, number, stamp, step) for key, number in finite.items()]
+        return finite
 
     def _log_params_and_metrics(self, run_id: str, params: Mapping, metrics: Mapping) -> None:
         """Params and metrics in the fewest ``log_batch`` requests MLflow accepts (each holds

@@ -24,13 +24,12 @@ from pathlib import Path
 from typing import Any
 
 from validate.keys import mlflow_key
+from validate.tracking_abandoned import KILLED_BY_TAG  # the tag an abandoned run is ended with
 
 #: Tag of a case's parent run: the hash its interrupted invocation is found again by.
 RESUME_TAG = "case_key"
 #: Parent statuses a later invocation with the same key reopens (an interrupted run).
 RESUMABLE = ("KILLED", "FAILED")
-#: Tag :meth:`validate.tracking.Tracker.close_abandoned_runs` gives a run it ends KILLED.
-KILLED_BY_TAG = "killed_by"
 
 
 class _Session:

@@ -38,6 +38,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from validate.tracking_children import copy_artifacts
+
 #: MLflow releases the writer is used with: [first, last) as (major, minor); 3.x is the
 #: schema it was written against (checked with 3.18), and the columns are checked as well.
 SUPPORTED_MLFLOW = ((3, 0), (4, 0))
@@ -171,13 +173,11 @@ class SqlChildWriter:
     def __init__(self, store):
         from mlflow.store.artifact.local_artifact_repo import LocalArtifactRepository
         from mlflow.utils import validation
-        from mlflow.utils.file_utils import shutil_copytree_without_file_permissions
         from mlflow.utils.uri import append_to_uri_path
 
         self.store = store
         self.tables = _check_tables(store)
         self._local_repo = LocalArtifactRepository
-        self._copytree = shutil_copytree_without_file_permissions
         self._append = append_to_uri_path
         self._validation = validation
         self._max_param = validation.MAX_PARAM_VAL_LENGTH
@@ -392,17 +392,4 @@ class SqlChildWriter:
                 else:
                     repo.log_artifact(str(path), target)
             return
-        run_folder = os.path.join(experiment.local_dir, run_id)
-        root = os.path.join(run_folder, "artifacts")
-        made: set[str] = set()
-        for path, target, is_dir in child.artifacts:
-            folder = os.path.join(root, os.path.normpath(target)) if target else root
-            if not os.path.abspath(folder).startswith(os.path.abspath(root)):
-                raise ValueError(f"artifact path {target!r} leaves the run's artifact folder")
-            if folder not in made:
-                os.makedirs(folder, exist_ok=True)
-                made.add(folder)
-            if is_dir:
-                self._copytree(str(path), folder)
-            else:
-                shutil.copy2(path, os.path.join(folder, path.name))
+        copy_artifacts(os.path.join(experiment.local_dir, run_id, "artifacts"), child.artifacts)

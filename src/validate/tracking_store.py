@@ -423,6 +423,21 @@ def _initialise_sqlite(store: Store) -> None:
     created.engine.dispose()  # later connections are opened with the pragmas
 
 
+def sqlite_pragmas(cursor) -> None:
+    """MLflow's busy timeout, the write-ahead log and, with it, ``synchronous=NORMAL`` on a
+    new SQLite connection (a DB-API cursor, or a ``sqlite3`` connection): every connection
+    the app opens to a store (:func:`_tune_sqlite`, :mod:`validate.tracking_lite`)."""
+    import sqlite3
+
+    cursor.execute(f"PRAGMA busy_timeout={SQLITE_BUSY_TIMEOUT_MS}")
+    try:
+        mode = cursor.execute("PRAGMA journal_mode=WAL").fetchone()[0]
+    except sqlite3.OperationalError:  # locked by a process that does not use WAL
+        mode = None
+    if str(mode).lower() == "wal":  # NORMAL is safe only with WAL
+        cursor.execute("PRAGMA synchronous=NORMAL")
+
+
 #: Files SQLite may keep beside a database (its journals).
 SUFFIXES = ("-journal", "-wal", "-shm")
 
@@ -465,17 +480,9 @@ def _tune_sqlite(engine) -> None:
 
     @event.listens_for(engine, "connect")
     def _pragmas(dbapi_conn, connection_record):
-        import sqlite3
-
         cursor = dbapi_conn.cursor()
         try:
-            cursor.execute(f"PRAGMA busy_timeout={SQLITE_BUSY_TIMEOUT_MS}")
-            try:
-                mode = cursor.execute("PRAGMA journal_mode=WAL").fetchone()[0]
-            except sqlite3.OperationalError:  # locked by a process that does not use WAL
-                mode = None
-            if str(mode).lower() == "wal":  # NORMAL is safe only with WAL
-                cursor.execute("PRAGMA synchronous=NORMAL")
+            sqlite_pragmas(cursor)
         finally:
             cursor.close()
 
