@@ -367,7 +367,7 @@ class Tracker(ChildRuns):
         return states
 
     # -- what a case's logging session asks (validate.tracking_session; the same calls are
-    # made of validate.tracking_lite.LiteTracker)
+    # made of validate.tracking_lite_runs.LiteTracker)
 
     def experiment_id_of(self, experiment: str) -> str:
         """The experiment's id, the store and the experiment created if missing."""

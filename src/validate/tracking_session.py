@@ -40,7 +40,7 @@ class _Session:
 
         self.tracking = tracking
         #: a :class:`validate.tracking.Tracker` (MLflow's client) or, given, a tracker with the
-        #: same calls (:class:`validate.tracking_lite.LiteTracker`)
+        #: same calls (:class:`validate.tracking_lite_runs.LiteTracker`)
         self.tracker = (
             tracker
             if tracker is not None
