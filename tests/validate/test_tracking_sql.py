@@ -17,6 +17,9 @@ import time
 from pathlib import Path
 
 import pytest
+from tracking_helpers import artifacts as _artifacts
+from tracking_helpers import child as _child
+from tracking_helpers import run_dir as _run_dir
 
 from validate import tracking, tracking_sql, tracking_worker
 
@@ -35,51 +38,6 @@ def store(tmp_path_factory) -> tracking.Store:
 @pytest.fixture
 def tracker(store) -> tracking.Tracker:
     return tracking.Tracker(store, root=store.artifact_root.parent)
-
-
-def _run_dir(tmp_path: Path) -> Path:
-    run_dir = tmp_path / "run"
-    (run_dir / "plots" / "deep").mkdir(parents=True)
-    (run_dir / "summary.json").write_text('{"rms_kN.FL": 1.25}')
-    (run_dir / "psd.npz").write_bytes(bytes(range(256)) * 40)
-    (run_dir / "plots" / "a.png").write_bytes(b"\x89PNG\r\n")
-    (run_dir / "plots" / "deep" / "b.csv").write_text("x,y\n1,2\n")
-    (run_dir / "extra").mkdir()
-    (run_dir / "extra" / "note.txt").write_text("n")
-    return run_dir
-
-
-def _child(run_dir: Path, name: str) -> dict:
-    return dict(
-        run_name=name,
-        params={
-            "speed_kmh": 75.68,
-            "road": {"seed": 2, "class": "B"},
-            "speeds": [64.96, 75.68],
-            "long": "v" * 7000,  # cut by flatten, as for the API
-            "none": None,
-            "flag": True,
-            "girder": {f"p{i:03d}": 0.5 * i for i in range(120)},  # more than one log_batch
-        },
-        metrics={"rms_kN": {"FL": 1.25, "FR": 2}, "dif.G1": 1.1, "bad": float("nan")},
-        artifacts=[
-            run_dir / "summary.json",
-            run_dir / "psd.npz",
-            run_dir / "plots",  # a directory inside the base: kept at its relative place
-            run_dir / "extra" / "note.txt",  # a file in a sub-folder: artifact path "extra"
-        ],
-        tags={"case": "parametric", "suite": "parametric", "gate": True, "dt_s": 0.002},
-        base_dir=run_dir,
-    )
-
-
-def _artifacts(client, run_id: str, path: str | None = None) -> list:
-    out = []
-    for f in client.list_artifacts(run_id, path):
-        out.append((f.path, f.is_dir, f.file_size))
-        if f.is_dir:
-            out.extend(_artifacts(client, run_id, f.path))
-    return out
 
 
 def _row(uri: str, run_id: str) -> dict:
