@@ -156,6 +156,22 @@ CREATOR = textwrap.dedent(
 )
 
 
+def _scratch_databases_with_content(folder):
+    """The scratch databases (not their journals, which SQLite creates and deletes around each
+    transaction) that hold pages already. A file may vanish between listing and stat: the
+    journal at a commit, the database at its rename."""
+    found = []
+    for path in folder.glob("mlflow.db.creating-*"):
+        if path.name.endswith(("-journal", "-wal", "-shm")):
+            continue
+        try:
+            if path.stat().st_size:
+                found.append(path)
+        except FileNotFoundError:
+            pass
+    return found
+
+
 def test_a_store_killed_during_its_first_migration_is_not_left_half_made(tmp_path):
     """SIGKILL while MLflow's first migrations run (several seconds): the database is made
     beside its place and renamed in whole, so the next process finds no half-migrated
@@ -168,9 +184,7 @@ def test_a_store_killed_during_its_first_migration_is_not_left_half_made(tmp_pat
     deadline = time.monotonic() + 120
     scratch = []
     while time.monotonic() < deadline and proc.poll() is None:
-        scratch = [
-            p for p in (tmp_path / "mlruns").glob("mlflow.db.creating-*") if p.stat().st_size
-        ]
+        scratch = _scratch_databases_with_content(tmp_path / "mlruns")
         if scratch:
             break
         time.sleep(0.005)
