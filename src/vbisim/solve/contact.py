@@ -23,7 +23,7 @@ RESYNC_STEPS = 256
 exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
 
 
-@njit(**KERNEL)
+@njit(inline="always", **KERNEL)
 def _contact_rows(
     kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, ga, gb, ds
 ):  # fmt: skip

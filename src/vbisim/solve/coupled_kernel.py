@@ -14,7 +14,7 @@ from vbisim._jit import KERNEL, njit
 from vbisim.solve.contact import RESYNC_STEPS, _angles, _contact_rows
 
 
-@njit(**KERNEL)
+@njit(inline="always", **KERNEL)
 def _solve_in_place(A, b):  # pragma: no cover
     """Solve ``A x = b`` (n x n in the first n columns of ``A``, rows padded with zeros to a
     whole vector) by Gaussian elimination with partial pivoting and back substitution; ``b``
@@ -47,7 +47,7 @@ def _solve_in_place(A, b):  # pragma: no cover
         b[col] = s / A[col, col]
 
 
-@njit(**KERNEL)
+@njit(inline="always", **KERNEL)
 def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
     """``A = I + E F`` and ``z = beta + E diag(g) sigma`` for rows padded to 8 (at most 8
     wheels): each row of ``A`` is accumulated in eight scalars, which the compiler keeps in
