@@ -166,6 +166,10 @@ class BackgroundTracker:
                 self._use_lite(tracking_lite.open_tracker(tracking_uri, experiment))
             except tracking_lite.NotLite as exc:
                 self.lite_unavailable = str(exc)
+                made = self._created_lite(tracking_uri, experiment) if exc.preparable else None
+                if made is not None:
+                    self._use_lite(made)
+                    return
                 if background and exc.preparable:
                     try:
                         self._preparing = tracking_lite.prepare_in_background(
@@ -177,6 +181,23 @@ class BackgroundTracker:
                 return
         if self._preparing is None:
             self._start(background)
+
+    def _created_lite(self, tracking_uri: str | None, experiment: str):
+        """The store or the experiment created with sqlite3 where it can be
+        (:mod:`validate.tracking_create`), then opened for :mod:`validate.tracking_lite`; None
+        (the reason in :attr:`lite_unavailable`) where MLflow has to prepare it."""
+        import sqlite3
+
+        from validate import tracking_create, tracking_lite
+
+        try:
+            reason = tracking_create.create(tracking_uri, experiment)
+            if reason is None:
+                return tracking_lite.open_tracker(tracking_uri, experiment)
+        except (tracking_lite.NotLite, sqlite3.Error, OSError) as exc:
+            reason = str(exc)
+        self.lite_unavailable = f"{self.lite_unavailable}; not created here: {reason}"
+        return None
 
     def _queue_child(self, child: dict) -> None:
         """Children written with sqlite3 in this process go in batches, as the worker's do:

@@ -17,7 +17,7 @@ from tracking_helpers import artifacts as _artifacts
 from tracking_helpers import child as _child
 from tracking_helpers import run_dir as _run_dir
 
-from validate import tracking, tracking_lite, tracking_worker
+from validate import tracking, tracking_create, tracking_lite, tracking_worker
 from validate.tracking_session import KILLED_BY_TAG, RESUME_TAG, _Session
 
 
@@ -324,7 +324,16 @@ def test_a_case_into_an_existing_store_needs_no_tracking_worker(store, tmp_path)
     assert [client.get_run(k).data.metrics for k in _children(client, parent)] == [{"m": 2.0}]
 
 
-def test_a_new_store_is_prepared_by_a_short_lived_process_then_written_with_sqlite3(tmp_path):
+@pytest.fixture
+def created_by_mlflow(monkeypatch):
+    """The store is not created with sqlite3 here (:mod:`validate.tracking_create` acts only
+    for the MLflow release its template records): MLflow prepares it in the background."""
+    monkeypatch.setattr(tracking_create, "installed_mlflow", lambda: "0.0")
+
+
+def test_a_new_store_is_prepared_by_a_short_lived_process_then_written_with_sqlite3(
+    tmp_path, created_by_mlflow
+):
     fresh = tracking.resolve_store(None, tmp_path / "new")
     tracker = tracking_worker.BackgroundTracker(fresh.tracking_uri, experiment="first")
     assert tracker.preparing and tracker._process is None
@@ -341,7 +350,9 @@ def test_a_new_store_is_prepared_by_a_short_lived_process_then_written_with_sqli
     assert len(_children(client, parent)) == 1
 
 
-def test_a_failed_preparation_falls_back_to_mlflows_worker(tmp_path, monkeypatch):
+def test_a_failed_preparation_falls_back_to_mlflows_worker(
+    tmp_path, monkeypatch, created_by_mlflow
+):
     monkeypatch.setattr(tracking_lite, "_PREPARE", "raise SystemExit('no room on the disk')")
     store = tracking.resolve_store(None, tmp_path / "new")
     tracker = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="first")
@@ -356,7 +367,7 @@ def test_a_failed_preparation_falls_back_to_mlflows_worker(tmp_path, monkeypatch
     assert len(_children(client, parent)) == 1
 
 
-def test_a_tracker_ended_before_its_parent_waits_for_the_preparation(tmp_path):
+def test_a_tracker_ended_before_its_parent_waits_for_the_preparation(tmp_path, created_by_mlflow):
     store = tracking.resolve_store(None, tmp_path / "new")
     tracker = tracking_worker.BackgroundTracker(store.tracking_uri, experiment="first")
     proc = tracker._preparing
