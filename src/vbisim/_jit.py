@@ -76,6 +76,7 @@ if CACHE_HOW in ("user", "temp"):
     os.environ["NUMBA_CACHE_DIR"] = str(CACHE_DIR)
 
 import numba  # noqa: E402  (after NUMBA_CACHE_DIR is set)
+from numba.core.registry import CPUDispatcher as Dispatcher  # noqa: E402
 
 if CACHE_HOW in ("user", "temp"):
     numba.config.CACHE_DIR = str(CACHE_DIR)
@@ -103,7 +104,43 @@ Python (``vbisim.solve.contact.contact_rows``, for tests) before a kernel's firs
 the same effect, so no simulation does."""
 
 
-def njit(*args, **kwargs):
-    """``numba.njit`` with the on-disk cache of this module (``cache=True`` when possible)."""
+def njit(*args, depends=(), **kwargs):
+    """``numba.njit`` with the on-disk cache of this module (``cache=True`` when possible).
+
+    Numba's cache checks only the source file of the function it compiles (a hash of its
+    contents): a compiled helper it calls from another file, inlined or linked into its cache
+    entry, and the compile options set here (:data:`KERNEL`) could change without it noticing,
+    and a process would then load machine code of the old helper. So each cached function's
+    stamp also covers this file and the files of ``depends`` (the helpers it calls from other
+    modules, as functions or paths): a change to any of them recompiles it, once
+    (``tests/solve/test_jit_cache.py``)."""
     kwargs.setdefault("cache", CACHE)
-    return numba.njit(*args, **kwargs)
+    made = numba.njit(*args, **kwargs)
+    if not kwargs["cache"]:
+        return made
+    if isinstance(made, Dispatcher):
+        return _stamped(made, depends)
+    return lambda func: _stamped(made(func), depends)
+
+
+def _source_file(thing) -> Path:
+    if isinstance(thing, (str, os.PathLike)):
+        return Path(thing)
+    import inspect
+
+    return Path(inspect.getfile(getattr(thing, "py_func", thing)))
+
+
+def _stamped(dispatcher, depends):
+    """``dispatcher`` with its cache's source stamp extended by the contents of this file and
+    of ``depends`` (:func:`njit`)."""
+    import hashlib
+
+    cache_file = getattr(getattr(dispatcher, "_cache", None), "_cache_file", None)
+    if cache_file is None or not hasattr(cache_file, "_source_stamp"):
+        return dispatcher  # numba's internals moved: the test of this module says so
+    digest = hashlib.sha256()
+    for path in (Path(__file__), *(_source_file(d) for d in depends)):
+        digest.update(path.read_bytes())
+    cache_file._source_stamp = (cache_file._source_stamp, digest.hexdigest())
+    return dispatcher

@@ -97,3 +97,53 @@ def test_second_process_never_recompiles(tmp_path):
         f"\nfirst process: first simulate() {first['first_simulate_s']:.2f} s (compiles); "
         f"second: {second['first_simulate_s']:.2f} s (loads)"
     )
+
+
+STAMP_PROBE = r"""
+import json, sys
+sys.path.insert(0, sys.argv[1])
+import probe_module
+probe_module.f(1)
+print(json.dumps([sum(probe_module.f.stats.cache_hits.values()),
+                  sum(probe_module.f.stats.cache_misses.values())]))
+"""
+
+
+def test_a_changed_helper_file_recompiles_the_kernel_that_depends_on_it(tmp_path):
+    """Numba's cache checks only the compiled function's own file; ``depends`` (and this
+    package's ``_jit.py``, the compile options) enter its stamp too, so a changed helper file
+    recompiles the function once, and the next process loads it again."""
+    helper = tmp_path / "helper.py"
+    helper.write_text("A = 1\n")
+    (tmp_path / "probe_module.py").write_text(
+        "from vbisim._jit import njit\n"
+        f"@njit(depends=({str(helper)!r},))\n"
+        "def f(x):\n    return x + 1\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env["PYTHONPATH"] = os.pathsep.join([str(SRC), env.get("PYTHONPATH", "")])
+
+    def hits_misses():
+        out = subprocess.run(
+            [sys.executable, "-c", STAMP_PROBE, str(tmp_path)],
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        return json.loads(out.stdout.strip().splitlines()[-1])
+
+    assert hits_misses() == [0, 1]  # compiled
+    assert hits_misses() == [1, 0]  # loaded
+    helper.write_text("A = 2\n")
+    assert hits_misses() == [0, 1]  # the helper changed: compiled again
+    assert hits_misses() == [1, 0]
+
+
+def test_the_coupled_kernel_is_stamped_with_its_helpers():
+    """numba's internals the stamp relies on are where :func:`vbisim._jit.njit` expects them
+    (else it leaves the stamp alone, and this fails)."""
+    from vbisim.solve import coupled_kernel
+
+    stamp = coupled_kernel._coupled_kernel._cache._cache_file._source_stamp
+    assert isinstance(stamp, tuple) and len(stamp) == 2 and len(stamp[1]) == 64

@@ -80,7 +80,7 @@ def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
         z[j] = s
 
 
-@njit(**KERNEL)
+@njit(depends=(_contact_rows,), **KERNEL)  # contact.py's helpers are compiled into it
 def _coupled_kernel(
     TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
