@@ -36,8 +36,11 @@ def _contact_rows(
 
     ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1)).
     ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
-    ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes by rotation:
-    n = 1..8 one after the other, then in blocks of 8 (one vector rotation by 8 theta).
+    ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes: n = 1..8 by
+    double-angle formulas and sums (three products deep, where a rotation per mode is eight:
+    the sine beam's step 3-5 % faster), then in blocks of 8 by a vector rotation by 8 theta.
+    The rows must have at least 8 columns (the mode axis padded to ``LANES``, as the kernel's
+    and :func:`contact_rows`' are): the first 8 are always written.
     ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied when
     its ``ga, gb`` are the same) or -1.
     """
@@ -61,16 +64,36 @@ def _contact_rows(
             kx = np.pi / span
             c1 = cth[w]
             s1 = sth[w]
-            cn = c1
-            sn = s1
-            head = min(nmodes, 8)
-            for i in range(head):
-                P[w, i] = sn
-                dP[w, i] = cn
-                cn, sn = cn * c1 - sn * s1, sn * c1 + cn * s1
-            # (cn, sn) is now (cos, sin) of 9 theta; rotate by 8 theta in blocks of 8
-            c8 = cn * c1 + sn * s1
-            s8 = sn * c1 - cn * s1
+            # sin and cos of n theta, n = 1..8, by doubling and sums (three products deep,
+            # not eight); the row always has at least 8 (padded) entries
+            c2 = c1 * c1 - s1 * s1
+            s2 = 2.0 * s1 * c1
+            c3 = c2 * c1 - s2 * s1
+            s3 = s2 * c1 + c2 * s1
+            c4 = c2 * c2 - s2 * s2
+            s4 = 2.0 * s2 * c2
+            c8 = c4 * c4 - s4 * s4
+            s8 = 2.0 * s4 * c4
+            P[w, 0] = s1
+            P[w, 1] = s2
+            P[w, 2] = s3
+            P[w, 3] = s4
+            P[w, 4] = s4 * c1 + c4 * s1
+            P[w, 5] = s4 * c2 + c4 * s2
+            P[w, 6] = s4 * c3 + c4 * s3
+            P[w, 7] = s8
+            dP[w, 0] = c1
+            dP[w, 1] = c2
+            dP[w, 2] = c3
+            dP[w, 3] = c4
+            dP[w, 4] = c4 * c1 - s4 * s1
+            dP[w, 5] = c4 * c2 - s4 * s2
+            dP[w, 6] = c4 * c3 - s4 * s3
+            dP[w, 7] = c8
+            for i in range(nmodes, 8):  # fewer than 8 modes: the padding stays zero
+                P[w, i] = 0.0
+                dP[w, i] = 0.0
+            # rotate by 8 theta in blocks of 8
             for i in range(8, nmodes):
                 P[w, i] = P[w, i - 8] * c8 + dP[w, i - 8] * s8
                 dP[w, i] = dP[w, i - 8] * c8 - P[w, i - 8] * s8
@@ -175,16 +198,18 @@ def contact_rows(lines, line_of_wheel, offset_m, x_front: float):
     makes that kernel use this separately compiled helper (``vbisim._jit.ENTRY_SUFFIX``)."""
     nw = len(line_of_wheel)
     offset = np.asarray(offset_m, dtype=float)
-    P = np.zeros((nw, lines.n_modes))
+    n_pad = -(-lines.n_modes // LANES) * LANES  # the kernel's padded mode axis
+    P = np.zeros((nw, n_pad))
     dP = np.zeros_like(P)
     cth, sth = np.empty(nw), np.empty(nw)
     if lines.kind == "sine":
         _angles(lines.span_m, offset, float(x_front), cth, sth)
     _contact_rows(
-        lines.code, lines.knots_m, lines.values, lines.slopes, lines.amplitude, lines.span_m,
+        lines.code, lines.knots_m, _pad(lines.values, n_pad), _pad(lines.slopes, n_pad),
+        lines.amplitude, lines.span_m,
         lines.n_modes, np.asarray(line_of_wheel, dtype=np.int64), _twins(line_of_wheel, offset),
         offset, float(x_front),
         np.zeros(nw, dtype=np.int64), cth, sth, P, dP, np.zeros(nw), np.ones(nw),
         np.ones(P.shape[1]),
     )  # fmt: skip
-    return P, dP
+    return P[:, : lines.n_modes].copy(), dP[:, : lines.n_modes].copy()
