@@ -14,8 +14,10 @@ the first kernel is decorated, in this order:
 
 For 3 and 4 it sets ``NUMBA_CACHE_DIR`` (and ``numba.config.CACHE_DIR``, in case numba was
 imported first), which applies to this process and its children. Numba keys each cache entry
-on the source file's path, size and modification time and the CPU, so a second process loads
-the compiled kernels instead of compiling them again; a changed source file is recompiled.
+on a hash of the source file's contents, the function's bytecode and the CPU, so a second
+process loads the compiled kernels instead of compiling them again; :func:`njit` adds the
+files of the helpers compiled into a kernel and this file's options to that stamp, so a
+change to any of them recompiles it.
 If no location is writable, kernels are compiled in memory in every process (slower start,
 same results).
 """
