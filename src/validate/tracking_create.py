@@ -27,21 +27,20 @@ compares the two row by row, and fails when a new MLflow release writes another 
 from __future__ import annotations
 
 import contextlib
-import os
 import re
 import sqlite3
 import sys
 import tempfile
-import time
 from pathlib import Path
 
+from validate.tracking_lite import SCHEMA_REVISIONS, _now_ms, experiment_kind, schema_revisions
 from validate.tracking_store import (
     EXPERIMENT_KIND,
     EXPERIMENT_KIND_TAG,
-    SUFFIXES,
     _experiment_artifact_location,
     exclusive_lock,
     resolve_store,
+    scratch_database,
     sqlite_pragmas,
 )
 
@@ -88,8 +87,6 @@ def create(tracking_uri: str | None, experiment: str, root: Path | None = None) 
     recorded = facts.get("mlflow-version")
     if installed is None or installed != recorded:
         return f"MLflow {installed} is installed, the template is MLflow {recorded}'s"
-    from validate.tracking_lite import SCHEMA_REVISIONS
-
     if facts.get("schema-revision") not in SCHEMA_REVISIONS:
         return f"the template's schema revision {facts.get('schema-revision')} is not known"
     db.parent.mkdir(parents=True, exist_ok=True)
@@ -106,13 +103,9 @@ def create(tracking_uri: str | None, experiment: str, root: Path | None = None) 
 
 
 def _create_database(db: Path, text: str, artifact_root: Path) -> None:
-    """The template executed into ``<db>.creating-<pid>``, renamed to ``db`` once whole (the
-    caller holds the store's lock; a killed creator's scratch file is removed first)."""
-    for stale in db.parent.glob(f"{db.name}.creating-*"):
-        with contextlib.suppress(FileNotFoundError):
-            stale.unlink()
-    scratch = db.with_name(f"{db.name}.creating-{os.getpid()}")
-    try:
+    """The template executed into a scratch file renamed to ``db`` once whole
+    (:func:`validate.tracking_store.scratch_database`; the caller holds the store's lock)."""
+    with scratch_database(db) as scratch:
         conn = sqlite3.connect(scratch, isolation_level=None)
         try:
             conn.executescript(text)
@@ -124,20 +117,13 @@ def _create_database(db: Path, text: str, artifact_root: Path) -> None:
             )
         finally:
             conn.close()
-        os.replace(scratch, db)
-    finally:
-        for leftover in (scratch, *(scratch.with_name(scratch.name + x) for x in SUFFIXES)):
-            with contextlib.suppress(FileNotFoundError):
-                leftover.unlink()
 
 
 def _ensure_experiment(conn: sqlite3.Connection, experiment: str, store) -> str | None:
     try:
-        revisions = {r[0] for r in conn.execute("SELECT version_num FROM alembic_version")}
+        revisions = schema_revisions(conn)
     except sqlite3.DatabaseError as exc:
         return f"no schema revision to read ({exc})"
-    from validate.tracking_lite import SCHEMA_REVISIONS
-
     if not revisions or not revisions <= SCHEMA_REVISIONS:
         return f"schema revision {sorted(revisions)} is to be migrated by MLflow"
     conn.execute("BEGIN IMMEDIATE")
@@ -167,17 +153,9 @@ def _ensure_experiment(conn: sqlite3.Connection, experiment: str, store) -> str 
     (experiment_id, stage), *_ = rows
     if stage != "active":
         return f"experiment {experiment!r} is {stage}: MLflow restores it"
-    tagged = conn.execute(
-        "SELECT value FROM experiment_tags WHERE experiment_id = ? AND key = ?",
-        (experiment_id, EXPERIMENT_KIND_TAG),
-    ).fetchone()
-    if tagged is None or tagged[0] != EXPERIMENT_KIND:
+    if experiment_kind(conn, experiment_id) != EXPERIMENT_KIND:
         return f"experiment {experiment!r} lacks the tag {EXPERIMENT_KIND_TAG}: MLflow tags it"
     return None
-
-
-def _now_ms() -> int:
-    return int(time.time() * 1000)
 
 
 def record_template(path: Path = TEMPLATE) -> str:
@@ -201,7 +179,7 @@ def record_template(path: Path = TEMPLATE) -> str:
                 "UPDATE experiments SET creation_time = 0, last_update_time = 0 "
                 "WHERE experiment_id = 0"
             )
-            (revision,) = conn.execute("SELECT version_num FROM alembic_version").fetchone()
+            (revision,) = schema_revisions(conn)
             body = "\n".join(conn.iterdump())
         finally:
             conn.close()

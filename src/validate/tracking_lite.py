@@ -154,10 +154,24 @@ def _connect(path: Path) -> sqlite3.Connection:
     return conn
 
 
+def schema_revisions(conn: sqlite3.Connection) -> set[str]:
+    """The store's schema revisions (``alembic_version``, as MLflow writes it)."""
+    return {r[0] for r in conn.execute("SELECT version_num FROM alembic_version")}
+
+
+def experiment_kind(conn: sqlite3.Connection, experiment_id) -> str | None:
+    """The experiment's ``mlflow.experimentKind`` tag (None: untagged)."""
+    row = conn.execute(
+        "SELECT value FROM experiment_tags WHERE experiment_id = ? AND key = ?",
+        (experiment_id, EXPERIMENT_KIND_TAG),
+    ).fetchone()
+    return None if row is None else row[0]
+
+
 def _check(conn: sqlite3.Connection, experiment: str) -> tuple[int, str]:
     """The experiment's id and local artifact folder, after the schema checks."""
     try:
-        revisions = {r[0] for r in conn.execute("SELECT version_num FROM alembic_version")}
+        revisions = schema_revisions(conn)
     except sqlite3.DatabaseError as exc:
         raise NotLite(f"no schema revision to read ({exc})") from None
     if not revisions or not revisions <= SCHEMA_REVISIONS:
@@ -175,11 +189,7 @@ def _check(conn: sqlite3.Connection, experiment: str) -> tuple[int, str]:
     experiment_id, location, stage = rows[0]
     if stage != "active":
         raise NotLite(f"experiment {experiment!r} is {stage}")
-    kind = conn.execute(
-        "SELECT value FROM experiment_tags WHERE experiment_id = ? AND key = ?",
-        (experiment_id, EXPERIMENT_KIND_TAG),
-    ).fetchone()
-    if kind is None or kind[0] != EXPERIMENT_KIND:
+    if experiment_kind(conn, experiment_id) != EXPERIMENT_KIND:
         raise NotLite(f"experiment {experiment!r} lacks the tag {EXPERIMENT_KIND_TAG}")
     local = _local_folder(location)
     if local is None:

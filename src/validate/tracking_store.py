@@ -404,23 +404,33 @@ def _initialise_sqlite(store: Store) -> None:
 
     db = store.sqlite_path
     assert db is not None
-    for stale in db.parent.glob(f"{db.name}.creating-*"):  # a killed creator's (we hold the lock)
-        with contextlib.suppress(FileNotFoundError):
-            stale.unlink()
     if not db.exists() or db.stat().st_size == 0:
-        scratch = db.with_name(f"{db.name}.creating-{os.getpid()}")
-        try:
+        with scratch_database(db) as scratch:
             made = SqlAlchemyStore(f"sqlite:///{scratch.as_posix()}", str(store.artifact_root))
             made.engine.dispose()  # every connection closed: no journal left beside it
             SqlAlchemyStore._engine_map.pop(f"sqlite:///{scratch.as_posix()}", None)
-            os.replace(scratch, db)
-        finally:
-            for leftover in (scratch, *(scratch.with_name(scratch.name + x) for x in SUFFIXES)):
-                with contextlib.suppress(FileNotFoundError):
-                    leftover.unlink()
     created = SqlAlchemyStore(store.tracking_uri, str(store.artifact_root))
     _tune_sqlite(created.engine)
     created.engine.dispose()  # later connections are opened with the pragmas
+
+
+@contextlib.contextmanager
+def scratch_database(db: Path) -> Iterator[Path]:
+    """``with`` a scratch path beside ``db`` (``<db>.creating-<pid>``) for a new database to
+    be made in whole; renamed to ``db`` when the block ends normally, removed (with its
+    journal) in any case. A killed creator's scratch files are removed first: the caller holds
+    the store's lock, so no other creator is at work."""
+    for stale in db.parent.glob(f"{db.name}.creating-*"):
+        with contextlib.suppress(FileNotFoundError):
+            stale.unlink()
+    scratch = db.with_name(f"{db.name}.creating-{os.getpid()}")
+    try:
+        yield scratch
+        os.replace(scratch, db)
+    finally:
+        for leftover in (scratch, *(scratch.with_name(scratch.name + x) for x in SUFFIXES)):
+            with contextlib.suppress(FileNotFoundError):
+                leftover.unlink()
 
 
 def sqlite_pragmas(cursor) -> None:
