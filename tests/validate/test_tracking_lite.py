@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 from tracking_helpers import artifacts as _artifacts
+from tracking_helpers import assert_intact, killed_inside
 from tracking_helpers import child as _child
 from tracking_helpers import run_dir as _run_dir
 
@@ -434,30 +435,10 @@ lite.log_children(parent, [
 
 def test_a_sigkill_inside_a_batch_leaves_no_child(store, tmp_path):
     script = tmp_path / "killed.py"
-    script.write_text(KILLED_LITE_WRITER)
-    proc = subprocess.Popen(
-        [sys.executable, str(script), store.tracking_uri, str(tmp_path)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        parent = proc.stdout.readline().split()[-1]
-        assert proc.stdout.readline().strip() == "INSIDE", proc.stderr.read()[-2000:]
-        proc.kill()
-        proc.wait(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+    parent = killed_inside(script, KILLED_LITE_WRITER, store.tracking_uri, tmp_path)
     lite = tracking_lite.open_tracker(store.tracking_uri, "lite")
     assert lite.child_states(parent) == {}  # none of the three, not even in part
-    with sqlite3.connect(store.sqlite_path) as con:
-        assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
-        for table in ("tags", "params", "metrics", "latest_metrics"):
-            orphans = con.execute(
-                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
-            ).fetchone()[0]
-            assert orphans == 0, table
+    assert_intact(store.sqlite_path, ("tags", "params", "metrics", "latest_metrics"))
     lite.log_children(parent, [dict(run_name="after", metrics={"x": 1.0})])  # still usable
     assert list(lite.child_states(parent)) == ["after"]
     lite.finish(parent)

@@ -8,16 +8,14 @@ from __future__ import annotations
 
 import os
 import queue
-import signal
 import sqlite3
-import subprocess
-import sys
 import textwrap
 import time
 from pathlib import Path
 
 import pytest
 from tracking_helpers import artifacts as _artifacts
+from tracking_helpers import assert_intact, killed_inside
 from tracking_helpers import child as _child
 from tracking_helpers import run_dir as _run_dir
 
@@ -274,31 +272,10 @@ KILLED_WRITER = textwrap.dedent(
 
 def test_a_sigkill_inside_the_transaction_leaves_no_child(tmp_path):
     store = _store(tmp_path / "project")
-    script = tmp_path / "killed.py"
-    script.write_text(KILLED_WRITER)
-    proc = subprocess.Popen(
-        [sys.executable, str(script), store.tracking_uri, str(tmp_path)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        parent = proc.stdout.readline().split()[-1]
-        assert proc.stdout.readline().strip() == "INSIDE", proc.stderr.read()[-2000:]
-        proc.send_signal(signal.SIGKILL)
-        proc.wait(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+    parent = killed_inside(tmp_path / "killed.py", KILLED_WRITER, store.tracking_uri, tmp_path)
     tracker = tracking.Tracker(store, root=tmp_path)
     assert tracker.children(parent) == []  # not one of the three, not even RUNNING
-    with sqlite3.connect(store.sqlite_path) as con:
-        assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
-        for table in ("tags", "params", "metrics"):
-            orphans = con.execute(
-                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
-            ).fetchone()[0]
-            assert orphans == 0, table
+    assert_intact(store.sqlite_path, ("tags", "params", "metrics"))
     child = tracker.log_child(parent, "after", metrics={"x": 1.0})  # the store is usable
     assert tracker.client.get_run(child).info.status == "FINISHED"
 

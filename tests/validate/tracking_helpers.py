@@ -53,3 +53,40 @@ def artifacts(client, run_id: str, path: str | None = None) -> list:
         if f.is_dir:
             out.extend(artifacts(client, run_id, f.path))
     return out
+
+
+def killed_inside(script: Path, text: str, tracking_uri: str, tmp_path: Path) -> str:
+    """Run the writer ``text`` (saved as ``script``; it prints a line ending in its parent's
+    id, then ``INSIDE`` once inside its transaction) and SIGKILL it there; the parent's id."""
+    import subprocess
+    import sys
+
+    script.write_text(text)
+    proc = subprocess.Popen(
+        [sys.executable, str(script), tracking_uri, str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        parent = proc.stdout.readline().split()[-1]
+        assert proc.stdout.readline().strip() == "INSIDE", proc.stderr.read()[-2000:]
+        proc.kill()  # SIGKILL
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    return parent
+
+
+def assert_intact(db: Path, tables) -> None:
+    """SQLite's integrity check passes and no row of ``tables`` belongs to a missing run."""
+    import sqlite3
+
+    with sqlite3.connect(db) as con:
+        assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        for table in tables:
+            orphans = con.execute(
+                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
+            ).fetchone()[0]
+            assert orphans == 0, table
