@@ -15,6 +15,11 @@ def main() -> None:
     user_wants_traceback = os.environ.get("HYDRA_FULL_ERROR", "") == "1"
     # Let Hydra re-raise instead of printing a multi-line report; we print one line below.
     os.environ["HYDRA_FULL_ERROR"] = "1"
+    # pyarrow's own allocator (mimalloc) keeps the pages it has used, some 10-20 MB in every
+    # process that wrote a long run's Parquet file; the system allocator gives them back, at
+    # no measured cost in speed (docs/performance.md, Memory). Read when pyarrow loads, in
+    # this process and every worker it starts; a value the user set is kept.
+    os.environ.setdefault("ARROW_DEFAULT_MEMORY_POOL", "system")
     from validate import interrupts
 
     interrupts.install()  # SIGINT/SIGTERM: runs end KILLED, exit 130 (validate/interrupts.py)

@@ -66,3 +66,34 @@ def test_writing_imports_no_pandas(tmp_path):
         """
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+_POOL_SCRIPT = """
+import sys
+import validate.app
+
+def report():
+    import os
+    import pyarrow as pa
+
+    print(os.environ.get("ARROW_DEFAULT_MEMORY_POOL"), pa.default_memory_pool().backend_name)
+
+validate.app.main = report
+sys.argv = ["validate"]
+from validate.__main__ import main
+main()
+"""
+
+
+@pytest.mark.parametrize(("user", "pool"), [(None, "system"), ("mimalloc", "mimalloc")])
+def test_the_app_gives_pyarrow_the_system_allocator_unless_the_user_chose(user, pool):
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k != "ARROW_DEFAULT_MEMORY_POOL"}
+    if user:
+        env["ARROW_DEFAULT_MEMORY_POOL"] = user
+    out = subprocess.run(
+        [sys.executable, "-c", _POOL_SCRIPT], capture_output=True, text=True, timeout=120, env=env
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == [pool, pool]
