@@ -23,8 +23,10 @@ def main() -> None:
     from validate import interrupts
 
     interrupts.install()  # SIGINT/SIGTERM: runs end KILLED, exit 130 (validate/interrupts.py)
-    from validate import app
+    from validate import app, hydra_mode
     from validate.errors import Refused, one_line
+
+    hydra_mode.install()  # the config composed once, not twice (validate/hydra_mode.py)
 
     try:
         from validate.schema import check_command_line
