@@ -145,4 +145,36 @@ def _stamped(dispatcher, depends):
     for path in (Path(__file__), *(_source_file(d) for d in depends)):
         digest.update(path.read_bytes())
     cache_file._source_stamp = (cache_file._source_stamp, digest.hexdigest())
+    _load_without_refresh(dispatcher._cache)
     return dispatcher
+
+
+def _load_without_refresh(cache) -> None:
+    """Make ``cache`` (a vbisim kernel's) load its machine code without numba's full context
+    refresh.
+
+    Before loading a cached entry, numba's ``Cache.load_overload`` refreshes the CPU target
+    context: it imports and installs the lowering of every feature numba has (typed lists
+    and dicts, random generators, string hashing, polynomials, ...), 0.25-0.4 s of every
+    process that only loads cached kernels. Loading needs only numba's runtime (NRT, which
+    the refresh starts first, as here): the machine code comes whole from the cache, and
+    vbisim's kernels call no other feature's C symbols. A compilation still refreshes the
+    context itself (numba's ``CompilerBase``), so a cache miss, or another function of the
+    process, compiles as before. Where numba's internals differ from the ones this relies
+    on, nothing changes (``tests/solve/test_jit_cache.py`` checks that this is installed)."""
+    load = getattr(cache, "_load_overload", None)
+    guard = getattr(cache, "_guard_against_spurious_io_errors", None)
+    try:
+        from numba.core.runtime import rtsys
+    except ImportError:
+        return
+    if load is None or guard is None or not hasattr(rtsys, "initialize"):
+        return
+
+    def load_overload(sig, target_context):
+        rtsys.initialize(target_context)
+        with guard():
+            return load(sig, target_context)
+        return None  # the guard swallowed an I/O error: compiled instead, as numba does
+
+    cache.load_overload = load_overload

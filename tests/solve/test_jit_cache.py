@@ -147,3 +147,69 @@ def test_the_coupled_kernel_is_stamped_with_its_helpers():
 
     stamp = coupled_kernel._coupled_kernel._cache._cache_file._source_stamp
     assert isinstance(stamp, tuple) and len(stamp) == 2 and len(stamp[1]) == 64
+
+
+REFRESH_PROBE = r"""
+import json, sys
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+import probe_module
+out = {"value": float(probe_module.f(np.arange(4.0)))}
+out["stats"] = [sum(probe_module.f.stats.cache_hits.values()),
+                sum(probe_module.f.stats.cache_misses.values())]
+# numba imports these while it refreshes its context, and not before
+out["refreshed"] = "numba.cpython.listobj" in sys.modules
+import numba
+from numba.typed import List
+@numba.njit(cache=False)
+def other(n):  # another function of the process, using a feature of the refresh
+    xs = List()
+    for i in range(n):
+        xs.append(i * 0.5)
+    return xs[n - 1]
+out["other"] = other(5)
+out["refreshed_after"] = "numba.cpython.listobj" in sys.modules
+print(json.dumps(out))
+"""
+
+
+def test_a_cached_kernel_loads_without_numbas_context_refresh(tmp_path):
+    """A process that only loads cached kernels skips numba's context refresh (0.25-0.4 s:
+    ``vbisim._jit._load_without_refresh``); the loaded code gives the compiled result, and a
+    function compiled later in the same process gets the full context as before."""
+    (tmp_path / "probe_module.py").write_text(
+        "from vbisim._jit import njit\n"
+        "@njit\n"
+        "def f(x):\n    s = 0.0\n    for v in x:\n        s += v * v\n    return s\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env["PYTHONPATH"] = os.pathsep.join([str(SRC), env.get("PYTHONPATH", "")])
+
+    def probe():
+        out = subprocess.run(
+            [sys.executable, "-c", REFRESH_PROBE, str(tmp_path)],
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        return json.loads(out.stdout.strip().splitlines()[-1])
+
+    compiled, loaded = probe(), probe()
+    assert compiled["stats"] == [0, 1] and compiled["refreshed"]  # a compilation refreshes
+    assert loaded["stats"] == [1, 0]
+    assert not loaded["refreshed"]
+    assert loaded["value"] == compiled["value"] == 14.0
+    assert loaded["other"] == compiled["other"] == 2.0
+    assert loaded["refreshed_after"]
+
+
+def test_vbisim_kernels_load_without_the_refresh():
+    """numba's internals are where ``_load_without_refresh`` expects them (else it leaves the
+    cache alone, and this fails)."""
+    import importlib
+
+    coupled_kernel = importlib.import_module("vbisim.solve.coupled_kernel")
+    newmark = importlib.import_module("vbisim.solve.newmark")
+    for kernel in (coupled_kernel._coupled_kernel, newmark._lti_kernel):
+        assert "load_overload" in vars(kernel._cache), kernel
