@@ -56,3 +56,25 @@ def test_tno_body_damping_is_light(tno_params):
     modes = vehicle_modes(build_vehicle(tno_params)).by_label()
     for lab in ("bounce", "roll", "pitch"):
         assert 0.002 < modes[lab]["damping_ratio"] < 0.004, lab
+
+
+def test_the_generalised_eigenproblem_matches_scipys():
+    """``K phi = lambda M phi`` by Cholesky reduction with numpy (vbisim.vehicle.modal._eigh,
+    which spares a run the scipy.linalg import) against ``scipy.linalg.eigh(K, M)``, with a
+    full (not diagonal) mass matrix: the same eigenvalues, M-orthonormal vectors spanning
+    the same lines."""
+    sla = pytest.importorskip("scipy.linalg")
+    from vbisim.vehicle.modal import _eigh
+
+    rng = np.random.default_rng(3)
+    n = 8
+    a = rng.standard_normal((n, n))
+    M = a @ a.T + n * np.eye(n)
+    b = rng.standard_normal((n, n))
+    K = 1e5 * (b @ b.T + np.eye(n))
+    lam, phi = _eigh(K, M)
+    ref_lam, ref_phi = sla.eigh(K, M)
+    np.testing.assert_allclose(lam, ref_lam, rtol=1e-12)
+    np.testing.assert_allclose(phi.T @ M @ phi, np.eye(n), atol=1e-12)
+    np.testing.assert_allclose(K @ phi, M @ phi * lam, rtol=0, atol=1e-9 * np.abs(K).max())
+    np.testing.assert_allclose(np.abs(np.sum(phi * (M @ ref_phi), axis=0)), 1.0, rtol=1e-10)

@@ -8,22 +8,21 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from vbisim.bridge import cache
-from vbisim.bridge.fields import DeckGridField
-from vbisim.bridge.girder import GirderBridgeFE, build_girder_fe
-from vbisim.bridge.girder_modes import classify_modes
-from vbisim.bridge.girder_params import read_girder_params
-from vbisim.bridge.modal import (
-    ModalSolution,
-    rayleigh_coefficients,
-    rayleigh_damping_ratios,
-    solve_modes,
-)
 from vbisim.bridge.modal_bridge import ModalBridge
 from vbisim.bridge.simple_beam import build_simple_beam
+
+if TYPE_CHECKING:
+    from vbisim.bridge.girder import GirderBridgeFE
+    from vbisim.bridge.modal import ModalSolution
+
+# The finite-element code (and with it scipy.sparse and scipy.linalg, 0.15 s of imports) is
+# imported where a girder bridge's FE model is built, not here: a bridge from the mode cache,
+# or a simple beam with sine modes, needs none of it.
 
 MODELS = ("rigid", "simple_beam", "girder")
 
@@ -33,6 +32,10 @@ def solve_girder_bridge(params: Mapping, n_modes: int | None = None):
 
     ``n_modes`` overrides ``params["n_modes"]`` (calibration asks for a few only).
     """
+    from vbisim.bridge.girder import build_girder_fe
+    from vbisim.bridge.girder_params import read_girder_params
+    from vbisim.bridge.modal import solve_modes
+
     spec = read_girder_params(params)
     model = build_girder_fe(spec)
     modes = solve_modes(model.fe, n_modes or spec.n_modes)
@@ -45,6 +48,10 @@ def girder_modal_bridge(model: GirderBridgeFE, modes: ModalSolution, params_hash
     Rayleigh damping: ``alpha, beta`` from the two modes and ratios of ``damping``
     (``modes`` numbered from 1), then ``zeta_i = alpha/(2 omega_i) + beta omega_i / 2``.
     """
+    from vbisim.bridge.fields import DeckGridField
+    from vbisim.bridge.girder_modes import classify_modes
+    from vbisim.bridge.modal import rayleigh_coefficients, rayleigh_damping_ratios
+
     spec = model.spec
     i, j = (k - 1 for k in spec.damping_modes)
     if max(i, j) >= modes.n_modes or min(i, j) < 0:

@@ -17,10 +17,10 @@ output; ``name`` labels the bridge.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from vbisim.bridge.assembly import Assembler, FEModel, element_dofs
 from vbisim.bridge.beam import (
     DOF_PER_NODE,
     RY,
@@ -30,9 +30,14 @@ from vbisim.bridge.beam import (
     hermite_shape,
 )
 from vbisim.bridge.fields import HermiteBeamField, SineBeamField
-from vbisim.bridge.modal import half_wave_count, solve_modes
 from vbisim.bridge.modal_bridge import ModalBridge
 from vbisim.bridge.params import ParamReader
+
+if TYPE_CHECKING:
+    from vbisim.bridge.assembly import FEModel
+
+# The FE path's modules (vbisim.bridge.assembly, .modal: scipy.sparse and scipy.linalg, 0.15 s
+# of imports) are imported where the FE modes are computed: the sine modes need none of them.
 
 
 def read_simple_beam_params(params: Mapping) -> dict:
@@ -65,6 +70,8 @@ def read_simple_beam_params(params: Mapping) -> dict:
 
 
 def simple_beam_fe_model(span_m, EI_Nm2, mass_per_m_kg, n_elements) -> FEModel:
+    from vbisim.bridge.assembly import Assembler, FEModel, element_dofs
+
     """Planar FE model of the simple beam: nodes on x, only ``uz`` and ``ry`` free."""
     x = np.linspace(0.0, span_m, n_elements + 1)
     nodes = np.column_stack([x, np.zeros_like(x), np.zeros_like(x)])
@@ -100,6 +107,8 @@ def build_simple_beam(params: Mapping, params_hash: str = "") -> ModalBridge:
         participation = m * amp * L * (1 - np.cos(order * np.pi)) / (order * np.pi)
         half_waves = order
     else:
+        from vbisim.bridge.modal import half_wave_count, solve_modes
+
         fe = simple_beam_fe_model(L, EI, m, p["n_elements"])
         modes = solve_modes(fe, n)
         omega, phi = modes.omega_rad_s, modes.phi

@@ -28,7 +28,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 
 from vbisim._jit import KERNEL, njit
 
@@ -128,9 +127,9 @@ def newmark(
     v0 = np.zeros(n) if v0 is None else np.asarray(v0, dtype=float)
     c0, c1, c2, c3, c4, c5 = newmark_coefficients(dt, beta, gamma)
     S = K + c0 * M + c1 * C
-    lu = sla.lu_factor(S) if n else None
+    # numpy's LU solve (LAPACK gesv), not scipy.linalg's: that import is 0.15 s of a run
     ops = [
-        np.ascontiguousarray(sla.lu_solve(lu, rhs).T) if n else np.zeros((0, 0))
+        np.ascontiguousarray(np.linalg.solve(S, rhs).T) if n else np.zeros((0, 0))
         for rhs in (np.eye(n), c0 * M + c1 * C, c2 * M + c4 * C, c3 * M + c5 * C)
     ]  # S^-1, Pu, Pv, Pa, transposed
     u, v, a = (np.empty((n_t, n)) for _ in range(3))

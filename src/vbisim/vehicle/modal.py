@@ -15,7 +15,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import eig, eigh
 
 from vbisim.vehicle.assignment import linear_sum_assignment  # SciPy's, without scipy.optimize
 from vbisim.vehicle.model import Vehicle
@@ -90,6 +89,17 @@ def _assign_labels(share: np.ndarray, dof_names) -> tuple[str, ...]:
     return tuple(labels)
 
 
+def _eigh(K: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The symmetric-definite problem ``K phi = lambda M phi``: eigenvalues ascending and
+    mass-normalised vectors, by Cholesky reduction with numpy (LAPACK ``potrf``/``syevd``,
+    what ``scipy.linalg.eigh(K, M)`` does; that import is 0.15 s of every run)."""
+    L = np.linalg.cholesky(M)
+    Linv = np.linalg.solve(L, np.eye(L.shape[0]))
+    A = Linv @ K @ Linv.T
+    lam, v = np.linalg.eigh(0.5 * (A + A.T))
+    return lam, Linv.T @ v
+
+
 def vehicle_modes(vehicle: Vehicle) -> VehicleModes:
     """Undamped and damped modes of ``vehicle`` (see module docstring)."""
     M, K, C = vehicle.M, vehicle.K, vehicle.C
@@ -97,7 +107,7 @@ def vehicle_modes(vehicle: Vehicle) -> VehicleModes:
     if n == 0:
         empty = np.zeros(0)
         return VehicleModes((), empty, empty, empty, np.zeros((0, 0)), np.zeros((0, 0)), ())
-    lam, phi = eigh(K, M)  # mass-normalised: phi.T M phi = I
+    lam, phi = _eigh(K, M)  # mass-normalised: phi.T M phi = I
     omega = np.sqrt(np.clip(lam, 0.0, None))
     m = np.diag(M)
     share = m[:, None] * phi**2
@@ -106,7 +116,7 @@ def vehicle_modes(vehicle: Vehicle) -> VehicleModes:
     # Damped poles, matched to undamped modes through the kinetic-energy distribution.
     Minv = np.linalg.inv(M)
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
-    s, vec = eig(A)
+    s, vec = np.linalg.eig(A)
     upper = s.imag > 1e-12
     real = np.abs(s.imag) <= 1e-12
     poles = list(s[upper]) + list(s[real])
