@@ -60,6 +60,16 @@ from vbisim.solve.scenario import Scenario
 from vbisim.vehicle.model import Vehicle
 
 
+def _copies(same, g, vc):
+    """The kernel's ``copies``: per wheel the earlier wheel whose contact rows its rows copy
+    (``same`` and the same ``g``, ``v c``: ``_contact_rows``' rule), or -1; None if none do."""
+    copies = np.array(
+        [t if t >= 0 and g[t] == g[w] and vc[t] == vc[w] else -1 for w, t in enumerate(same)],
+        dtype=np.int64,
+    )
+    return copies if (copies >= 0).any() else None
+
+
 def kernel_setup(
     vehicle: Vehicle, road: RoadProfile, scenario: Scenario, bridge, modal_history: bool = False
 ):
@@ -111,6 +121,7 @@ def kernel_setup(
         for ca_, cc_ in ((c0, c1), (c2, c4), (c3, c5))
     )
     Y = Sv_inv @ B
+    same = _twins(line_of_wheel, offset)
     n_wpad = -(-k.size // LANES) * LANES
     F = _pad(np.eye(k.size) - g[:, None] * (B.T @ Y), n_wpad)
     Dinv = _pad(1.0 / (omega**2 + c0 + c1 * xi), n_pad)
@@ -131,7 +142,7 @@ def kernel_setup(
         k, c, g, np.ascontiguousarray(vehicle.static_load_N, dtype=float),
         _pad(xi, n_pad), Dinv, v,
         lines.code, lines.knots_m, _pad(lines.values, n_pad), _pad(lines.slopes, n_pad),
-        lines.amplitude, lines.span_m, line_of_wheel, _twins(line_of_wheel, offset), offset,
+        lines.amplitude, lines.span_m, line_of_wheel, same, _copies(same, g, v * c), offset,
         x, r, rd, _pad(girders, n_pad), _pad(girders / omega**2, n_pad), _pad(girders, n_pad),
         _pad(np.zeros_like(girders) if strain is None else strain, n_pad),
         c0, c1, c2, c3, c4, c5, float(scenario.dt_s), float(scenario.gamma),

@@ -84,7 +84,7 @@ def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
 def _coupled_kernel(
     TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
-    kind, X, V, S, amp, span, line, same, offset,
+    kind, X, V, S, amp, span, line, same, copies, offset,
     x, r, rd, Gm, Gs, Gw, Ge,
     c0, c1, c2, c3, c4, c5, dt, gamma,
     q, qd, qdd, a0, ad, add, a,
@@ -111,6 +111,13 @@ def _coupled_kernel(
     load ``load_out`` (n_t, n_w), girder acceleration ``racc_out``, static deflection
     ``rstat_out``, deflection ``w_out`` and strain ``e_out`` (n_t, n_g; ``e_out`` may be
     (0, n_g): no strain).
+    ``copies`` (n_w,) names for each wheel the earlier wheel whose contact rows its rows copy
+    in every step (``_contact_rows``: the same line and offset, the same ``g`` and ``v c``;
+    the two wheels of an axle on a beam), or -1; ``None`` if no wheel's do. Its products
+    with the others are then copied too: a quarter of the contact products for a truck on a
+    beam. ``None`` is a type of its own to numba, which compiles that kernel without the
+    copying (``if copies is None`` is decided when it compiles): the girder bridge's step
+    loses 3-5 % to the copying code that it never runs (docs/performance.md).
     """
     n_t = x.size
     nv = q.shape[1]
@@ -226,16 +233,38 @@ def _coupled_kernel(
                 rbD[i] += pwi * f
                 fs[i] += pwi * ps
         # contact elimination: z_w = h_w . a,  (I + E F) z = beta + E G sigma, with H = h / D
-        for j in range(nw):
-            s = 0.0
-            for i in range(nm):
-                s += H[j, i] * rbD[i]
-            beta_[j] = s
-            for w in range(nw):
-                t = 0.0
+        if copies is None:
+            for j in range(nw):
+                s = 0.0
                 for i in range(nm):
-                    t += H[j, i] * P[w, i]
-                E[j, w] = t
+                    s += H[j, i] * rbD[i]
+                beta_[j] = s
+                for w in range(nw):
+                    t = 0.0
+                    for i in range(nm):
+                        t += H[j, i] * P[w, i]
+                    E[j, w] = t
+        else:  # a copied row's products are copies: the same numbers
+            for j in range(nw):
+                tj = copies[j]
+                if tj >= 0:
+                    beta_[j] = beta_[tj]
+                    for w in range(nw):
+                        E[j, w] = E[tj, w]
+                    continue
+                s = 0.0
+                for i in range(nm):
+                    s += H[j, i] * rbD[i]
+                beta_[j] = s
+                for w in range(nw):
+                    tw = copies[w]
+                    if tw >= 0:
+                        E[j, w] = E[j, tw]
+                        continue
+                    t = 0.0
+                    for i in range(nm):
+                        t += H[j, i] * P[w, i]
+                    E[j, w] = t
         for i in range(nm):
             rbD[i] *= Dinv[i]
         # vehicle predictor qv = Tq q + Tqd q' + Tqdd q'' - Y u (axpy form)
