@@ -132,21 +132,34 @@ def kernel_time(veh, road, sc, bridge, repeats, touch=True):
     return t, out["x"].size
 
 
-def flops_per_step(nv, nw, nm, ng, kind):
-    """Floating-point operations of one kernel step, counted from its loops (FMA = 2)."""
+def flops_per_step(nv, nw, nm, ng, kind, nu=None):
+    """Floating-point operations of one kernel step, counted from its loops (FMA = 2).
+    ``nu`` wheels of the ``nw`` have contact rows of their own (the others' are copies, and
+    so are their products in ``beta`` and ``E``: the axles of a truck on a beam); default
+    all."""
+    nu = nw if nu is None else nu
     rows = {"linear": 3, "hermite": 16, "sine": 8}[kind] * nm * nw
     f = rows
     f += 5 * nv + 11 * nm  # history terms
     f += nw * (2 * nm + 2 * nv + 8)  # road input, phi . ca, b . cq
     f += 4 * nm * nw + nm  # modal loads and static modal force
     f += 4 * nm * nw  # P / D and h_w
-    f += 2 * nm * nw + 2 * nm * nw * nw  # beta and E
+    f += 2 * nm * nu + 2 * nm * nu * nu  # beta and E
     f += 6 * nv * nv + 2 * nv * nw + 2 * nv * nw  # vehicle predictor, sigma
     f += 2 * nw**3 + 2 * nw * nw + (2 * nw**3) // 3 + nw * nw  # A, rhs, solve
     f += 4 * nv * nw + 2 * nm * nw  # q, sn, a
     f += 8 * (nv + nm)  # Newmark updates
     f += nw * (2 * nm + 2 * nv + 8) + 8 * ng * nm  # outputs (acc, static, deflection, strain)
     return f
+
+
+def distinct_rows(veh, road, sc, bridge) -> int:
+    """How many wheels have contact rows of their own in the kernel (``copies``)."""
+    import inspect
+
+    args, _ = cpl.kernel_setup(veh, road, sc, bridge)
+    copies = args[list(inspect.signature(cpl._coupled_kernel.py_func).parameters).index("copies")]
+    return veh.n_wheels if copies is None else int((copies < 0).sum())
 
 
 def dense_rate(veh, bridge, sc, road, m=300):
@@ -221,7 +234,8 @@ def main():
             ref = dense_rate(veh, bridge, sc, road)
             plain = plain_rate(veh, bridge, sc, road)
             kind = cpl.wheel_line_tables(bridge, veh, 0.0)[0].kind
-            fl = flops_per_step(veh.n_dof, veh.n_wheels, 30, len(bridge.girder_ids), kind)
+            nu = distinct_rows(veh, road, sc, bridge)
+            fl = flops_per_step(veh.n_dof, veh.n_wheels, 30, len(bridge.girder_ids), kind, nu)
             print(f"  {label} ({kind} wheel-line tables)")
             print(f"    kernel          : {n / t_k:>12,.0f} steps/s ({t_k:.3f} s)")
             print(f"    kernel, 1st touch: {n / t_kf:>11,.0f} steps/s (output pages faulted in)")
@@ -244,8 +258,11 @@ def scaling(veh, repeats):
     span = sc.run_m + 2 * veh.length_m
     print("\nmodes (8-DOF truck, simple beam, 1e5 steps): n_modes, kernel steps/s, GFlop/s")
     for nm in (5, 10, 20, 30, 50, 100):
-        t, k = kernel_time(veh, road, sc, simple_beam(span, nm), repeats)
-        fl = flops_per_step(veh.n_dof, veh.n_wheels, nm, 1, "sine")
+        bridge = simple_beam(span, nm)
+        t, k = kernel_time(veh, road, sc, bridge, repeats)
+        fl = flops_per_step(
+            veh.n_dof, veh.n_wheels, nm, 1, "sine", distinct_rows(veh, road, sc, bridge)
+        )
         print(f"  {nm:>4d} {k / t:>12,.0f} {fl * k / t / 1e9:>8.2f}")
     print("\nwheels (30-mode simple beam, 1e5 steps): vehicle, wheels, kernel steps/s")
     vehicles = [
