@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import atexit
 import contextlib
-import functools
 import os
 import signal
 import time
@@ -172,29 +171,6 @@ def _worker_init(parent_pid: int | None = None) -> None:
             os._exit(1)
 
         threading.Thread(target=watch, name="vbisim-parent-watch", daemon=True).start()
-
-
-def release_free_memory() -> None:
-    """Give the C heap's free pages back to the system (glibc's ``malloc_trim``), after a
-    simulation: a long run's temporaries of a few MB come from the heap, not from their own
-    mappings, once glibc has raised its mapping threshold, and without this a worker would
-    hold the heap its longest run grew to until it ends. A millisecond; nothing elsewhere."""
-    trim = _malloc_trim()
-    if trim is not None:
-        trim(0)
-
-
-@functools.cache
-def _malloc_trim():
-    import ctypes
-    import sys
-
-    if not sys.platform.startswith("linux"):
-        return None
-    try:
-        return ctypes.CDLL(None).malloc_trim
-    except (OSError, AttributeError):  # a C library without it (musl)
-        return None
 
 
 def _alive(pid: int) -> bool:

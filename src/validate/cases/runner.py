@@ -220,8 +220,6 @@ def simulate_entry(cfg: Mapping, entry: str, keep_result: bool) -> dict:
         "tags": case_tags({}, models=out.models),  # the tags that come from the models
     }
     (tmp / RECORD_FILE).write_text(json.dumps(meta))
-    del out
-    executors.release_free_memory()
     if target.exists():  # an older entry (resume off) or a twin finished first
         shutil.rmtree(target, ignore_errors=True)
     try:
