@@ -64,3 +64,39 @@ def test_one_blas_thread_inside_a_simulation_and_restored_after():
             with _one_blas_thread():
                 assert blas_threads() == {1}
             assert blas_threads() == outside
+
+
+_LATE_BLAS = r"""
+import json
+from threadpoolctl import threadpool_info, threadpool_limits
+from vbisim.solve import _one_blas_thread
+
+def blas():
+    return sorted((i["internal_api"], i["filepath"], i["num_threads"])
+                  for i in threadpool_info() if i["user_api"] == "blas")
+
+with threadpool_limits(limits=2, user_api="blas"):
+    with _one_blas_thread():  # the first simulation: only numpy's BLAS is loaded
+        first = blas()
+    import scipy.linalg  # noqa: F401 - loads scipy's own OpenBLAS
+    with _one_blas_thread():
+        later = blas()
+    after = blas()
+print(json.dumps({"first": first, "later": later, "after": after}))
+"""
+
+
+def test_a_blas_loaded_after_the_first_simulation_is_limited_too():
+    """A simulation imports no scipy, so scipy's OpenBLAS may be loaded after the pools were
+    first discovered: it is found then, and limited to one thread as well."""
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run(
+        [sys.executable, "-c", _LATE_BLAS], capture_output=True, text=True, check=True
+    )
+    seen = json.loads(out.stdout.strip().splitlines()[-1])
+    assert len(seen["later"]) > len(seen["first"]), seen  # a second BLAS was loaded
+    assert {n for *_, n in seen["later"]} == {1}, seen
+    assert {n for *_, n in seen["after"]} == {2}, seen

@@ -51,18 +51,25 @@ def simulate(vehicle, road, scenario, bridge=None, modal_history=False):
 
 
 _BLAS = None
+_BLAS_MODULES = -1
 
 
 def _one_blas_thread():
-    """A context limiting BLAS to one thread. The thread pools are discovered once per process
-    (``threadpoolctl.ThreadpoolController``, at the first simulation: numpy's and scipy's
-    OpenBLAS are loaded by then); ``threadpool_limits`` would search the loaded libraries
-    again at every call, about 1 ms, as long as a short simulation."""
-    global _BLAS
-    if _BLAS is None:
+    """A context limiting BLAS to one thread. The thread pools are discovered once
+    (``threadpoolctl.ThreadpoolController``) and again only when modules were imported since,
+    which is how a new BLAS gets loaded (scipy's OpenBLAS, with ``scipy.linalg``, may come
+    after the first simulation: a simulation itself imports no scipy); ``threadpool_limits``
+    would search the loaded libraries again at every call, about 1 ms, as long as a short
+    simulation."""
+    import sys
+
+    global _BLAS, _BLAS_MODULES
+    loaded = len(sys.modules)
+    if _BLAS is None or loaded != _BLAS_MODULES:
         from threadpoolctl import ThreadpoolController
 
         _BLAS = ThreadpoolController()
+        _BLAS_MODULES = len(sys.modules)  # threadpoolctl's own imports included
     return _BLAS.limit(limits=1, user_api="blas")
 
 
