@@ -34,21 +34,30 @@ def lazy_get_help(self, help_cfg, cfg, args_parser, resolve: bool) -> str:
     return template.substitute({key: make() for key, make in values.items() if key in used})
 
 
-def install() -> bool:
-    """Use :func:`lazy_get_help` for this process's ``--help``, where Hydra's ``get_help``
-    is the one it reproduces (Hydra 1.3, the same parameters); True if it was installed."""
+def replace_hydra_method(name: str, params: list[str], replacement):
+    """Put ``replacement`` in place of ``Hydra.<name>`` (hydra/_internal/hydra.py) where that
+    is the method it was written against: Hydra 1.3, parameters ``params``. Returns the method
+    it replaced, or None (nothing changed)."""
     import inspect
 
     import hydra
     from hydra._internal.hydra import Hydra
 
     if not hydra.__version__.startswith("1.3."):
-        return False
+        return None
+    original = getattr(Hydra, name, None)
     try:
-        params = list(inspect.signature(Hydra.get_help).parameters)
+        found = list(inspect.signature(original).parameters)
     except (TypeError, ValueError):
-        return False
-    if params != ["self", "help_cfg", "cfg", "args_parser", "resolve"]:
-        return False
-    Hydra.get_help = lazy_get_help
-    return True
+        return None
+    if found != params:
+        return None
+    setattr(Hydra, name, replacement)
+    return original
+
+
+def install() -> bool:
+    """Use :func:`lazy_get_help` for this process's ``--help``, where Hydra's ``get_help``
+    is the one it reproduces (Hydra 1.3, the same parameters); True if it was installed."""
+    params = ["self", "help_cfg", "cfg", "args_parser", "resolve"]
+    return replace_hydra_method("get_help", params, lazy_get_help) is not None

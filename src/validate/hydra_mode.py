@@ -40,21 +40,9 @@ def install() -> bool:
     """Use :func:`quick_get_mode` in this process where Hydra's ``get_mode`` is the one it
     stands in for (Hydra 1.3, the same parameters); True if it was installed."""
     global _original
-    import inspect
+    from validate.hydra_help import replace_hydra_method
 
-    import hydra
-    from hydra._internal.hydra import Hydra
-
-    if _original is not None:
-        return True
-    if not hydra.__version__.startswith("1.3."):
-        return False
-    try:
-        params = list(inspect.signature(Hydra.get_mode).parameters)
-    except (TypeError, ValueError):
-        return False
-    if params != ["self", "config_name", "overrides"]:
-        return False
-    _original = Hydra.get_mode
-    Hydra.get_mode = quick_get_mode
-    return True
+    if _original is None:  # once: a second install would take quick_get_mode for Hydra's
+        params = ["self", "config_name", "overrides"]
+        _original = replace_hydra_method("get_mode", params, quick_get_mode)
+    return _original is not None

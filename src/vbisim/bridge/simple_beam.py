@@ -70,9 +70,9 @@ def read_simple_beam_params(params: Mapping) -> dict:
 
 
 def simple_beam_fe_model(span_m, EI_Nm2, mass_per_m_kg, n_elements) -> FEModel:
+    """Planar FE model of the simple beam: nodes on x, only ``uz`` and ``ry`` free."""
     from vbisim.bridge.assembly import Assembler, FEModel, element_dofs
 
-    """Planar FE model of the simple beam: nodes on x, only ``uz`` and ``ry`` free."""
     x = np.linspace(0.0, span_m, n_elements + 1)
     nodes = np.column_stack([x, np.zeros_like(x), np.zeros_like(x)])
     conn = np.column_stack([np.arange(n_elements), np.arange(1, n_elements + 1)])
