@@ -99,6 +99,21 @@ def test_second_process_never_recompiles(tmp_path):
     )
 
 
+def run_probe(script: str, module_dir: Path):
+    """``script`` run in a new interpreter with ``module_dir`` as its first argument and a
+    numba cache of its own there (``module_dir/cache``); the JSON of its last line."""
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(module_dir / "cache")}
+    env["PYTHONPATH"] = os.pathsep.join([str(SRC), env.get("PYTHONPATH", "")])
+    out = subprocess.run(
+        [sys.executable, "-c", script, str(module_dir)],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 STAMP_PROBE = r"""
 import json, sys
 sys.path.insert(0, sys.argv[1])
@@ -120,18 +135,9 @@ def test_a_changed_helper_file_recompiles_the_kernel_that_depends_on_it(tmp_path
         f"@njit(depends=({str(helper)!r},))\n"
         "def f(x):\n    return x + 1\n"
     )
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
-    env["PYTHONPATH"] = os.pathsep.join([str(SRC), env.get("PYTHONPATH", "")])
 
     def hits_misses():
-        out = subprocess.run(
-            [sys.executable, "-c", STAMP_PROBE, str(tmp_path)],
-            env=env,
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        return json.loads(out.stdout.strip().splitlines()[-1])
+        return run_probe(STAMP_PROBE, tmp_path)
 
     assert hits_misses() == [0, 1]  # compiled
     assert hits_misses() == [1, 0]  # loaded
@@ -182,20 +188,7 @@ def test_a_cached_kernel_loads_without_numbas_context_refresh(tmp_path):
         "@njit\n"
         "def f(x):\n    s = 0.0\n    for v in x:\n        s += v * v\n    return s\n"
     )
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
-    env["PYTHONPATH"] = os.pathsep.join([str(SRC), env.get("PYTHONPATH", "")])
-
-    def probe():
-        out = subprocess.run(
-            [sys.executable, "-c", REFRESH_PROBE, str(tmp_path)],
-            env=env,
-            capture_output=True,
-            text=True,
-            check=True,
-        )
-        return json.loads(out.stdout.strip().splitlines()[-1])
-
-    compiled, loaded = probe(), probe()
+    compiled, loaded = run_probe(REFRESH_PROBE, tmp_path), run_probe(REFRESH_PROBE, tmp_path)
     assert compiled["stats"] == [0, 1] and compiled["refreshed"]  # a compilation refreshes
     assert loaded["stats"] == [1, 0]
     assert not loaded["refreshed"]

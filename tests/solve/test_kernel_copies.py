@@ -6,25 +6,15 @@ import inspect
 
 import numpy as np
 import pytest
-from test_plain_loop import rough
+from test_plain_loop import crossing
 
-from vbisim.bridge import build_bridge
-from vbisim.solve import Scenario
 from vbisim.solve import coupled as cpl
-from vbisim.vehicle import build_vehicle
 
 OUTPUTS = ("q", "qd", "qdd", "wc", "load", "racc", "rstat", "w")
 
 
 def setup(preset, vehicle_params, bridge_name, n_modes=None):
-    veh = build_vehicle(vehicle_params)
-    params = preset("bridge", bridge_name)
-    if n_modes is not None:
-        params = {**params, "n_modes": n_modes}
-    bridge = build_bridge(params)
-    sc = Scenario(60 / 3.6, approach_m=4.0, run_m=bridge.span_m, exit_m=2.0, dt_s=2e-3)
-    road = rough(sc, veh.length_m, seed=7)
-    return cpl.kernel_setup(veh, road, sc, bridge)
+    return cpl.kernel_setup(*crossing(preset, vehicle_params, bridge_name, n_modes, seed=7))
 
 
 #: the kernel argument's place in kernel_setup's tuple

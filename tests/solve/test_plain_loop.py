@@ -18,19 +18,25 @@ def rough(sc, length_m, seed):
     return RoadProfile(x, 3e-4 * rng.standard_normal(x.size), 3e-4 * rng.standard_normal(x.size))
 
 
+def crossing(preset, vehicle_params, bridge_name, n_modes=None, seed=5):
+    """``(vehicle, road, scenario, bridge)``: a crossing at 60 km/h of the preset bridge
+    (``n_modes`` modes, if given) on a rough road."""
+    veh = build_vehicle(vehicle_params)
+    params = preset("bridge", bridge_name)
+    if n_modes is not None:
+        params = {**params, "n_modes": n_modes}
+    bridge = build_bridge(params)
+    sc = Scenario(60 / 3.6, approach_m=4.0, run_m=bridge.span_m, exit_m=2.0, dt_s=2e-3)
+    return veh, rough(sc, veh.length_m, seed=seed), sc, bridge
+
+
 @pytest.mark.parametrize(
     "bridge_name, n_modes",
     # 5 sine modes: fewer than the 8 the kernel's contact rows always write (padding kept 0)
     [("umeda_steel_40m", None), ("simple_beam", 12), ("simple_beam", 5)],
 )
 def test_plain_loop_equals_the_solver(preset, dump_params, bridge_name, n_modes):
-    veh = build_vehicle(dump_params)
-    params = preset("bridge", bridge_name)
-    if n_modes is not None:
-        params = {**params, "n_modes": n_modes}
-    bridge = build_bridge(params)
-    sc = Scenario(60 / 3.6, approach_m=4.0, run_m=bridge.span_m, exit_m=2.0, dt_s=2e-3)
-    road = rough(sc, veh.length_m, seed=5)
+    veh, road, sc, bridge = crossing(preset, dump_params, bridge_name, n_modes)
     res = simulate(veh, road, sc, bridge=bridge)
     load, w = plain_loop(veh, road, sc, bridge)
     assert load.shape == res.wheel_load_N.shape and w.shape == res.response_w_m.shape
