@@ -63,7 +63,9 @@ def run_single(cfg: dict, out_dir: Path) -> None:
                     log.info("%s", advice.message)
             elif advice.message:
                 log.warning("%s", advice.message)
-        out = simulate_config(cfg, out_dir, make_plots=False, models=models, progress=progress)
+        out = simulate_config(
+            cfg, out_dir, make_plots=False, models=models, progress=progress, write_beside=True
+        )
     except BaseException:
         if background is not None:
             background.finish("FAILED")  # no run was opened: this only stops the worker

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import pickle
+import threading
 import time
 from collections import OrderedDict
 from collections.abc import Mapping
@@ -22,7 +23,7 @@ import yaml
 from validate import interrupts
 from validate.build import Models, build_models
 from validate.config_tools import DROP, to_plain
-from vbisim.result import SimulationResult, summary_metrics, write_run_dir
+from vbisim.result import SimulationResult, summary_metrics, write_summary, write_timeseries
 from vbisim.solve import simulate
 from vbisim.spectral import spectral_metrics, spectral_summary, write_psds
 from vbisim.units import ms_to_kmh
@@ -67,6 +68,7 @@ def simulate_config(
     make_plots: bool = True,
     models: Models | None = None,
     progress=None,
+    write_beside: bool = False,
 ) -> RunOutput:
     """Run the simulation described by the resolved config ``cfg`` into ``run_dir``.
 
@@ -75,36 +77,52 @@ def simulate_config(
     ``output.timeseries_dtype`` (``float64`` default, or ``float32``) sets the precision of
     the channels stored in ``timeseries.parquet``. ``progress`` (a
     :class:`validate.console.Progress`, optional) reports the stages: the simulation (its
-    steps and modes), the metrics, the run directory.
+    steps and modes), the metrics, the run directory. ``write_beside`` writes
+    ``timeseries.parquet`` in a thread while the metrics are computed (pyarrow encodes and
+    writes without the global lock): 0.1 s less for a 234 000-step run on 2 cores, and some
+    8 MB more (the thread's own malloc arena). The app's single run does; a case's
+    simulations, whose workers already keep every core busy, do not.
     """
     t0 = time.perf_counter()
     models = models or build_models(cfg)
     stage = progress.stage if progress is not None else _quiet
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
-    # simulate() runs BLAS on one thread itself; an interrupt is deferred to the end of the
-    # simulation: no KeyboardInterrupt inside a compiled kernel.
-    with interrupts.deferred():
-        with stage(simulation_stage(models)):
-            result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
-        with stage("computing the metrics and spectra"):
-            # a channel at a time; of the spectra only what psd.npz stores is kept
-            band, spectra = spectral_summary(
-                result, PSD_MAX_HZ if output.get("psd", False) else None
-            )
-            summary = run_summary(models, result, band=band)
-    make_plots = make_plots and output.get("plots") is not False
     timeseries = bool(output.get("timeseries", True))
-    # only timeseries.parquet holds the histories: without it nothing needs the cropped copy
-    kept = result.cropped(-float(output.get("record_before_m", 20.0))) if timeseries else result
+    dtype = str(output.get("timeseries_dtype", "float64"))
+    writing = None
+    try:
+        # simulate() runs BLAS on one thread itself; an interrupt is deferred to the end of
+        # the simulation: no KeyboardInterrupt inside a compiled kernel.
+        with interrupts.deferred():
+            with stage(simulation_stage(models)):
+                result = simulate(
+                    models.vehicle, models.road, models.scenario, bridge=models.bridge
+                )
+            if timeseries:
+                # only timeseries.parquet holds the histories: nothing else needs the cropped
+                # copy; the file gets its own name only once the metrics exist
+                kept = result.cropped(-float(output.get("record_before_m", 20.0)))
+                writing = (_InThread if write_beside else _Now)(
+                    write_timeseries, kept, run_dir, dtype
+                )
+                del kept
+            with stage("computing the metrics and spectra"):
+                # a channel at a time; of the spectra only what psd.npz stores is kept
+                band, spectra = spectral_summary(
+                    result, PSD_MAX_HZ if output.get("psd", False) else None
+                )
+                summary = run_summary(models, result, band=band)
+            pending = writing.result() if writing is not None else None
+    except BaseException:
+        if writing is not None:  # a failed or interrupted run leaves no time series behind
+            with contextlib.suppress(BaseException):
+                writing.result().drop()
+        raise
+    make_plots = make_plots and output.get("plots") is not False
     with stage("writing the run directory"):
-        files = write_run_dir(
-            kept,
-            run_dir,
-            summary,
-            dtype=str(output.get("timeseries_dtype", "float64")),
-            timeseries=timeseries,
-        )
+        files = {"timeseries": pending.keep()} if pending is not None else {}
+        files["summary"] = write_summary(run_dir, summary)
     config_path = run_dir / "config_resolved.yaml"
     config_path.write_text(config_yaml(cfg))
     artifacts = [*files.values(), config_path]
@@ -182,6 +200,39 @@ def simulation_stage(models: Models) -> str:
 @contextlib.contextmanager
 def _quiet(text: str):
     yield
+
+
+class _Now:
+    """``fn(*args)`` run here and now; :meth:`result` returns its value (as :class:`_InThread`
+    does, without the thread)."""
+
+    def __init__(self, fn, *args):
+        self._value = fn(*args)
+
+    def result(self):
+        return self._value
+
+
+class _InThread:
+    """``fn(*args)`` run in a thread of its own; :meth:`result` waits for it and returns its
+    value or raises its exception (in the calling thread)."""
+
+    def __init__(self, fn, *args):
+        self._value = self._error = None
+        self._thread = threading.Thread(target=self._run, args=(fn, args), name=fn.__name__)
+        self._thread.start()
+
+    def _run(self, fn, args) -> None:
+        try:
+            self._value = fn(*args)
+        except BaseException as exc:  # noqa: BLE001 - handed to the caller by result()
+            self._error = exc
+
+    def result(self):
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        return self._value
 
 
 def draw_run_plots(out: RunOutput, road: Mapping | None = None) -> list[Path]:

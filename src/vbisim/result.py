@@ -326,20 +326,56 @@ def write_run_dir(
     name and renamed, so a crash never leaves a half-written file behind.
     """
     path = Path(path)
-    path.mkdir(parents=True, exist_ok=True)
     files = {}
     if timeseries:
-        ts = path / "timeseries.parquet"
-        tmp = path / ".timeseries.parquet.tmp"
-        _write_parquet(result, tmp, dtype)
-        tmp.replace(ts)
-        files["timeseries"] = ts
+        files["timeseries"] = write_timeseries(result, path, dtype).keep()
+    files["summary"] = write_summary(path, summary)
+    return files
+
+
+@dataclass(frozen=True)
+class PendingFile:
+    """A file written under a temporary name in its directory, not yet under its own:
+    :meth:`keep` renames it (atomically: a reader sees the whole file or none), :meth:`drop`
+    removes it."""
+
+    tmp: Path
+    path: Path
+
+    def keep(self) -> Path:
+        self.tmp.replace(self.path)
+        return self.path
+
+    def drop(self) -> None:
+        self.tmp.unlink(missing_ok=True)
+
+
+def write_timeseries(result: SimulationResult, path, dtype: str = "float64") -> PendingFile:
+    """``timeseries.parquet`` of ``result`` in the directory ``path`` (created if needed),
+    written under a temporary name: the caller keeps it (:meth:`PendingFile.keep`) once the
+    rest of the run directory can be written, or drops it. pyarrow encodes and writes
+    without Python's global lock, so this can run in a thread beside other work."""
+    path = Path(path)
+    path.mkdir(parents=True, exist_ok=True)
+    pending = PendingFile(path / ".timeseries.parquet.tmp", path / "timeseries.parquet")
+    try:
+        _write_parquet(result, pending.tmp, dtype)
+    except BaseException:
+        pending.drop()
+        raise
+    return pending
+
+
+def write_summary(path, summary: dict) -> Path:
+    """``summary.json`` (:func:`summary_json`) in the directory ``path`` (created if needed),
+    through a temporary name."""
+    path = Path(path)
+    path.mkdir(parents=True, exist_ok=True)
     sm = path / "summary.json"
     tmp = path / ".summary.json.tmp"
     tmp.write_text(summary_json(summary))
     tmp.replace(sm)
-    files["summary"] = sm
-    return files
+    return sm
 
 
 ROW_GROUP = 16_384
