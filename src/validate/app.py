@@ -52,7 +52,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     try:
         with progress.stage(_build_stage(cfg)):
             from validate.build import build_models
-            from validate.run import draw_run_plots, simulate_config
+            from validate.run import draw_run_plots, plots_imported_beside, simulate_config
 
             models = build_models(cfg)
         advice = models.time_step
@@ -63,9 +63,13 @@ def run_single(cfg: dict, out_dir: Path) -> None:
                     log.info("%s", advice.message)
             elif advice.message:
                 log.warning("%s", advice.message)
-        out = simulate_config(
-            cfg, out_dir, make_plots=False, models=models, progress=progress, write_beside=True
-        )
+        plots_wanted = (cfg.get("output") or {}).get("plots")
+        if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
+            plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
+        with plots_imported_beside() if plots_wanted else contextlib.nullcontext():
+            out = simulate_config(
+                cfg, out_dir, make_plots=False, models=models, progress=progress, write_beside=True
+            )
     except BaseException:
         if background is not None:
             background.finish("FAILED")  # no run was opened: this only stops the worker
@@ -74,9 +78,6 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     for line in console.summary_lines(cfg, out.summary, result.wheel_ids, result.response_ids):
         log.info("%s", line)
     log.info("run directory %s (simulated in %.2f s)", out.run_dir, out.seconds)
-    plots_wanted = (cfg.get("output") or {}).get("plots")
-    if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
-        plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
     work = ["drawing the plots"] if plots_wanted else []
     if tracking_glue.enabled(cfg):
         work.append("logging to MLflow")

@@ -89,10 +89,12 @@ FASTMATH = {"reassoc", "contract", "nsz"}
 """Floating-point licences of the coupled kernel: reassociation (vectorised dot products) and
 fused multiply-add; no assumptions about NaN or infinity, so a NaN still propagates."""
 
-KERNEL = {"fastmath": FASTMATH, "error_model": "numpy"}
-"""Options of the time-stepping kernels: ``FASTMATH``, and numpy's error model (a division
-by zero gives inf/NaN instead of a Python exception, so the loops carry no zero checks;
-about 10 % faster)."""
+KERNEL = {"fastmath": FASTMATH, "error_model": "numpy", "nogil": True}
+"""Options of the time-stepping kernels: ``FASTMATH``, numpy's error model (a division by
+zero gives inf/NaN instead of a Python exception, so the loops carry no zero checks; about
+10 % faster), and ``nogil``: a kernel runs without Python's global lock, so another thread
+(the app's import of matplotlib while a single run's kernel runs, :func:`on_next_load`) can
+work beside it."""
 
 
 ENTRY_SUFFIX = "_kernel"
@@ -174,7 +176,37 @@ def _load_without_refresh(cache) -> None:
     def load_overload(sig, target_context):
         rtsys.initialize(target_context)
         with guard():
-            return load(sig, target_context)
+            loaded = load(sig, target_context)
+            if loaded is not None:
+                _loaded()
+            return loaded
         return None  # the guard swallowed an I/O error: compiled instead, as numba does
 
     cache.load_overload = load_overload
+
+
+_ON_NEXT_LOAD: list = []
+
+
+def on_next_load(fn) -> None:
+    """Call ``fn()`` once, in the loading thread, right after the next kernel's machine code
+    is loaded from the cache: the moment before that kernel first runs (without the global
+    lock, :data:`KERNEL`). Nothing is called when no kernel is loaded (one loaded before, or
+    compiled instead): :func:`cancel_next_load` withdraws ``fn`` then. An exception of ``fn``
+    is ignored (the simulation goes on)."""
+    _ON_NEXT_LOAD.append(fn)
+
+
+def cancel_next_load(fn) -> None:
+    """Withdraw ``fn`` of :func:`on_next_load` if it has not been called."""
+    if fn in _ON_NEXT_LOAD:
+        _ON_NEXT_LOAD.remove(fn)
+
+
+def _loaded() -> None:
+    while _ON_NEXT_LOAD:
+        fn = _ON_NEXT_LOAD.pop(0)
+        try:
+            fn()
+        except Exception:  # noqa: BLE001, S110 - a helper's failure must not stop a simulation
+            pass

@@ -206,3 +206,71 @@ def test_vbisim_kernels_load_without_the_refresh():
     newmark = importlib.import_module("vbisim.solve.newmark")
     for kernel in (coupled_kernel._coupled_kernel, newmark._lti_kernel):
         assert "load_overload" in vars(kernel._cache), kernel
+
+
+LOAD_HOOK_PROBE = r"""
+import json, sys, threading, time
+sys.path.insert(0, sys.argv[1])
+from vbisim import _jit
+calls = []
+def first():
+    calls.append("first")
+def broken():
+    raise RuntimeError("ignored")
+def withdrawn():
+    calls.append("withdrawn")
+for fn in (first, broken, withdrawn):
+    _jit.on_next_load(fn)
+_jit.cancel_next_load(withdrawn)
+import probe_module
+probe_module.spin(10)
+probe_module.spin(10)  # loaded once: nothing more is called
+# the kernel holds no global lock: this thread counts while it runs
+count, running = [0], threading.Event()
+def counter():
+    running.set()
+    while running.is_set():
+        count[0] += 1
+t = threading.Thread(target=counter)
+t.start()
+running.wait()
+t0, c0 = time.perf_counter(), count[0]
+time.sleep(0.1)  # the counter alone
+rate = (count[0] - c0) / (time.perf_counter() - t0)
+t0, c0 = time.perf_counter(), count[0]
+probe_module.spin(20_000_000)
+during, kernel_s = count[0] - c0, time.perf_counter() - t0
+running.clear()
+t.join()
+print(json.dumps({"calls": calls, "left": len(_jit._ON_NEXT_LOAD), "during": during,
+                  "kernel_s": kernel_s, "rate": rate}))
+"""
+
+
+def test_on_next_load_is_called_once_as_a_cached_kernel_loads(tmp_path):
+    """``_jit.on_next_load`` runs its functions once, right after a kernel's machine code is
+    loaded from the cache (nothing when it is compiled instead), ignores their exceptions and
+    skips a withdrawn one; the kernel (``KERNEL``: ``nogil``) lets another thread run."""
+    (tmp_path / "probe_module.py").write_text(
+        "import math\nfrom vbisim._jit import KERNEL, njit\n"
+        "@njit(**KERNEL)\n"
+        "def spin(n):\n    s = 1.0\n    for i in range(n):\n"
+        "        s = math.sqrt(s + i)\n    return s\n"  # a chain: not vectorised
+    )
+    compiled, loaded = run_probe(LOAD_HOOK_PROBE, tmp_path), run_probe(LOAD_HOOK_PROBE, tmp_path)
+    assert compiled["calls"] == []  # compiled: no load, nothing called
+    assert loaded["calls"] == ["first"]
+    assert loaded["left"] == 0  # the broken one was called (and its error ignored) too
+    # the other thread counts during the kernel at a good part of its rate alone; a kernel
+    # holding the lock lets it count only while the caller waits for the lock, before the call
+    assert loaded["kernel_s"] > 0.05, loaded  # long enough to tell
+    assert loaded["during"] > 0.3 * loaded["rate"] * loaded["kernel_s"], loaded
+
+
+def test_vbisim_kernels_run_without_the_global_lock():
+    import importlib
+
+    coupled_kernel = importlib.import_module("vbisim.solve.coupled_kernel")
+    newmark = importlib.import_module("vbisim.solve.newmark")
+    for kernel in (coupled_kernel._coupled_kernel, newmark._lti_kernel):
+        assert kernel.targetoptions.get("nogil") is True, kernel
