@@ -2,45 +2,28 @@
 ``validate.plots`` starts as the kernel is loaded from numba's cache, and only when the run
 draws plots (``validate.run.plots_imported_beside``, ``vbisim._jit.on_next_load``)."""
 
-import json
-import os
-import subprocess
-import sys
+from app_helpers import probe_validate
 
-PROBE = """
-import atexit, json, sys, threading
+#: Every thread the app starts, by name.
+RECORD_THREADS = """
+import threading
 started = []
 _start = threading.Thread.start
 def start(self):
     started.append(self.name)
     return _start(self)
 threading.Thread.start = start
-def _report():
-    sys.__stdout__.write("\\nTHREADS " + json.dumps(started) + "\\n")
-    sys.__stdout__.flush()
-atexit.register(_report)
-sys.argv = ["validate", *json.loads(sys.argv[1])]
-import runpy
-runpy.run_module("validate", run_name="__main__", alter_sys=True)
 """
 
 RUN = ("vehicle=quarter_car", "scenario.approach_m=5", "scenario.run_m=20", "tracking=off")
 
 
 def threads_of(tmp_path, *args: str) -> list[str]:
-    env = {**os.environ, "VBISIM_ROOT": str(tmp_path)}
-    proc = subprocess.run(
-        [sys.executable, "-c", PROBE, json.dumps(list(args))],
-        cwd=tmp_path,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=300,
+    proc, started = probe_validate(
+        tmp_path, args, report="started", setup=RECORD_THREADS, timeout=300
     )
     assert proc.returncode == 0, proc.stderr[-2000:]
-    lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("THREADS ")]
-    assert lines, proc.stdout[-500:]
-    return json.loads(lines[-1].removeprefix("THREADS "))
+    return started
 
 
 def test_a_run_with_plots_imports_them_as_its_kernel_loads(tmp_path):

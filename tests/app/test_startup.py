@@ -7,12 +7,10 @@ and reads the set of imported modules it printed at exit; no timing is asserted 
 start-up times are measured by ``benchmarks/test_bench_process.py``).
 """
 
-import json
-import os
 import subprocess
-import sys
 
 import pytest
+from app_helpers import probe_validate
 
 HEAVY = (
     "numba",
@@ -29,32 +27,10 @@ HEAVY = (
     "validate.plots",
 )
 
-PROBE = """
-import atexit, json, sys
-def _report():
-    sys.__stdout__.write("\\nIMPORTED " + json.dumps(sorted(sys.modules)) + "\\n")
-    sys.__stdout__.flush()
-atexit.register(_report)
-sys.argv = ["validate", *json.loads(sys.argv[1])]
-import runpy
-runpy.run_module("validate", run_name="__main__", alter_sys=True)
-"""
-
 
 def imported_by(tmp_path, *args: str) -> tuple[subprocess.CompletedProcess, set[str]]:
-    env = {**os.environ, "VBISIM_ROOT": str(tmp_path)}
-    env.pop("HYDRA_FULL_ERROR", None)
-    proc = subprocess.run(
-        [sys.executable, "-c", PROBE, json.dumps(list(args))],
-        cwd=tmp_path,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("IMPORTED ")]
-    assert lines, f"no module report; stdout={proc.stdout[-500:]!r} stderr={proc.stderr[-500:]!r}"
-    return proc, set(json.loads(lines[-1].removeprefix("IMPORTED ")))
+    proc, modules = probe_validate(tmp_path, args, report="sorted(sys.modules)")
+    return proc, set(modules)
 
 
 def heavy_in(modules: set[str]) -> list[str]:
