@@ -12,22 +12,10 @@ import time
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_module
-from omegaconf import OmegaConf
+from config_helpers import composed
 
-from validate import schema
 from validate.cases import runner
 from validate.cases.sweep import build_all, plan_sweep, run_sweep
-
-
-def composed(*overrides: str) -> dict:
-    schema.register()
-    with initialize_config_module("validate.conf", version_base="1.3"):
-        cfg = compose("config", overrides=list(overrides))
-    plain = OmegaConf.to_container(cfg, resolve=True)
-    plain.pop("hydra", None)
-    return plain
-
 
 #: A small case: a quarter car on a sine road, three speeds x two seeds of an ISO road.
 SMALL = (

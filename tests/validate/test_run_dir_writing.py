@@ -9,22 +9,11 @@ import threading
 
 import pyarrow.parquet as pq
 import pytest
-from hydra import compose, initialize_config_module
-from omegaconf import OmegaConf
+from config_helpers import composed
 
-from validate import interrupts, schema
+from validate import interrupts
 from validate import run as run_mod
 from vbisim import result as result_mod
-
-
-def composed(*overrides: str) -> dict:
-    schema.register()
-    with initialize_config_module("validate.conf", version_base="1.3"):
-        cfg = compose("config", overrides=list(overrides))
-    plain = OmegaConf.to_container(cfg, resolve=True)
-    plain.pop("hydra", None)
-    return plain
-
 
 SHORT = ("vehicle=quarter_car", "scenario.approach_m=5", "scenario.run_m=20", "tracking=off")
 
