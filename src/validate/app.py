@@ -12,7 +12,6 @@ the suite that scores them). See README.md for the command line and docs/archite
 
 from __future__ import annotations
 
-import contextlib
 import logging
 from pathlib import Path
 
@@ -39,76 +38,90 @@ def run_single(cfg: dict, out_dir: Path) -> None:
 
     The console (:mod:`validate.console`) says what runs, each stage as it starts (and every
     few seconds while it lasts), the results as soon as the metrics exist (wheel loads, DIF
-    per girder, lift-off) and, last, where the run went in MLflow and how to open it. The
-    run directory and the metrics come first; the per-run plots (``output.plots``) are drawn
-    after the metrics are logged, and added to the same run.
+    per girder, lift-off) and, last, where the run went in MLflow and how to open it. The run
+    directory is complete before anything is logged; the per-run plots (``output.plots``)
+    are drawn after the metrics, and logged with them.
     """
-    from validate import console, tracking_glue
+    from validate import console, tracking
 
+    multirun = HydraConfig.get().mode == RunMode.MULTIRUN
     # a multirun's jobs show their results only: the sweep prints a progress line per job
-    progress = console.Progress(enabled=HydraConfig.get().mode != RunMode.MULTIRUN)
+    progress = console.Progress(enabled=not multirun)
     progress.note(f"single run: {console.describe(cfg)}")
-    background = tracking_glue.start_background(cfg)  # MLflow's import beside ours
+    parent_id = tracking.multirun_parent_id() if multirun else None
+    session = tracking.start_session(cfg)  # MLflow's import and the store beside the run
     try:
-        with progress.stage(_build_stage(cfg)):
-            from validate.build import build_models
-            from validate.run import draw_run_plots, plots_imported_beside, simulate_config
-
-            models = build_models(cfg)
-        advice = models.time_step
-        if advice is not None:
-            if advice.auto:
-                log.info("time step %.3g s (auto: %s)", advice.dt_s, advice.reason)
-                if advice.message:  # modes above the cut-off, left coarse on purpose
-                    log.info("%s", advice.message)
-            elif advice.message:
-                log.warning("%s", advice.message)
-        plots_wanted = (cfg.get("output") or {}).get("plots")
-        if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
-            plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
-        with plots_imported_beside() if plots_wanted else contextlib.nullcontext():
-            out = simulate_config(
-                cfg, out_dir, make_plots=False, models=models, progress=progress, write_beside=True
-            )
-    except BaseException:
-        if background is not None:
-            background.finish("FAILED")  # no run was opened: this only stops the worker
+        out, plot_files = _simulate(cfg, out_dir, progress, multirun)
+    except BaseException as exc:
+        if session is not None:
+            session.abort(tracking.status_for(exc))  # no run was opened: stops the thread
         raise
+    if session is None:
+        return
+    tags = {
+        **tracking.case_tags(cfg),
+        **out.tags,
+        tracking.NOTE_TAG: tracking.simulation_note(cfg, out.summary),
+    }
+    with progress.stage("logging to MLflow"):
+        session.ready()
+        if parent_id is not None:
+            tags[tracking.PARENT_TAG] = parent_id
+        session.start_parent(tracking.simulation_name(cfg), tags, params=cfg)
+        run_id = session.finish(
+            "FINISHED", metrics=out.summary, files=out.artifacts + plot_files, base_dir=out.run_dir
+        )
+    if parent_id is not None:
+        log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
+        return
+    for line in console.tracking_lines(session.store.tracking_uri, session.experiment, run_id):
+        log.info("%s", line)
+
+
+def _simulate(cfg: dict, out_dir: Path, progress, multirun: bool):
+    """The simulation, its summary on the console and its plots: ``(out, plot files)``."""
+    from validate import console
+
+    with progress.stage(_build_stage(cfg)):
+        from validate.build import build_models
+        from validate.outputs import model_tags
+        from validate.run import draw_run_plots, simulate_config
+
+        models = build_models(cfg)
+    advice = models.time_step
+    if advice is not None:
+        if advice.auto:
+            log.info("time step %.3g s (auto: %s)", advice.dt_s, advice.reason)
+            if advice.message:  # modes above the cut-off, left coarse on purpose
+                log.info("%s", advice.message)
+        elif advice.message:
+            log.warning("%s", advice.message)
+    out = simulate_config(cfg, out_dir, make_plots=False, models=models, progress=progress)
+    out.tags = model_tags(models)
     result = out.result
     for line in console.summary_lines(cfg, out.summary, result.wheel_ids, result.response_ids):
         log.info("%s", line)
     log.info("run directory %s (simulated in %.2f s)", out.run_dir, out.seconds)
-    work = ["drawing the plots"] if plots_wanted else []
-    if tracking_glue.enabled(cfg):
-        work.append("logging to MLflow")
-    with progress.stage(" and ".join(work)) if work else contextlib.nullcontext():
-        run_id = tracking_glue.log_single(
-            cfg,
-            out,
-            draw_plots=(lambda: draw_run_plots(out, cfg.get("road"))) if plots_wanted else None,
-            background=background,
-        )
-    if run_id and tracking_glue.tracking.multirun_parent_id() is None:
-        store = tracking_glue.tracking.resolve_store((cfg.get("tracking") or {}).get("uri"))
-        experiment = tracking_glue.tracking.experiment_name(cfg)
-        for line in console.tracking_lines(store.tracking_uri, experiment, run_id):
-            log.info("%s", line)
-    elif run_id:
-        log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
+    plots_wanted = (cfg.get("output") or {}).get("plots")
+    if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
+        plots_wanted = not multirun
+    if not plots_wanted:
+        return out, []
+    with progress.stage("drawing the plots"):
+        return out, draw_run_plots(out, cfg.get("road"))
 
 
 def _point_at_runs_page(cfg: dict) -> None:
     """After a tracked case: the experiment's runs page and the command that serves it."""
-    from validate import console, tracking_glue
+    from validate import console, tracking
 
-    if not tracking_glue.enabled(cfg):
+    if not tracking.enabled(cfg):
         return
-    store = tracking_glue.tracking.resolve_store((cfg.get("tracking") or {}).get("uri"))
-    experiment = tracking_glue.tracking.experiment_name(cfg)
+    experiment = tracking.experiment_name(cfg)
     log.info(
         "MLflow: the case's parent run and one child per simulation, experiment %r", experiment
     )
-    for line in console.experiment_lines(store.tracking_uri, experiment):
+    for line in console.experiment_lines(tracking.store_of(cfg).tracking_uri, experiment):
         log.info("%s", line)
 
 

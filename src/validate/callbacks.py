@@ -48,11 +48,12 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from filelock import FileLock
 from hydra.core.utils import JobReturn, JobStatus
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-from validate import tracking, tracking_glue
+from validate import tracking
 from validate.preflight import (
     BASIC_SWEEPER,
     PreflightCallback,
@@ -149,13 +150,13 @@ def _outcome_tags(
         first = next((r for r in failed if r.get("error")), None)
         if first is not None:
             job = " ".join(first.get("overrides") or []) or f"job {first.get('num')}"
-            tags[tracking_glue.ERROR_TAG] = f"{first['error']} (job {job})"
+            tags[tracking.ERROR_TAG] = f"{first['error']} (job {job})"
             lines.append(f"First failure, job `{job}`: `{first['error']}`.")
         elif len(records) < expected:
             lines.append(
                 f"{expected - len(records)} job(s) never reported: the sweep stopped early."
             )
-    tags[tracking_glue.NOTE_TAG] = "\n\n".join(lines)
+    tags[tracking.NOTE_TAG] = "\n\n".join(lines)
     return tags
 
 
@@ -220,22 +221,23 @@ class MlflowSweepCallback(Callback):
         overrides = _task_overrides(config)
         launcher = str(OmegaConf.select(config, "hydra.launcher._target_") or "")
         tags = {
-            **tracking.standard_tags(
-                case=OmegaConf.select(config, "case.name"),
-                suite=OmegaConf.select(config, "case.suite"),
+            **tracking.case_tags(
+                {"case": OmegaConf.to_container(config.case)} if "case" in config else {}
             ),
             "sweep_dir": str(sweep_dir),
             "sweep_overrides": " ".join(overrides),
             "launcher": launcher.rsplit(".", 1)[-1],
         }
-        tags[tracking_glue.NOTE_TAG] = _sweep_note(overrides, sweep["total_jobs"], tags)
+        tags[tracking.NOTE_TAG] = _sweep_note(overrides, sweep["total_jobs"], tags)
         run_name = f"sweep {' '.join(overrides)}" if overrides else f"sweep {sweep_dir.name}"
-        tracker = tracking.Tracker(store)
-        parent_id = tracker.start_parent(experiment, run_name[:200], tags)
+        client, experiment_id = tracking.open_experiment(store, experiment)
+        tracker = tracking.Tracker(client, experiment_id)
+        tracker.close_abandoned_runs()
+        parent_id = tracker.start_run(run_name[:200], tags=tags)
         sweep.update(
             parent_run_id=parent_id, tracking_uri=store.tracking_uri, experiment=experiment
         )
-        self._sweep = {**sweep, "sweep_dir": sweep_dir, "store": store}
+        self._sweep = {**sweep, "sweep_dir": sweep_dir, "tracker": tracker}
         # The close-at-exit guard is armed before the id is published, so a sweep that dies
         # from here on cannot leave the parent RUNNING.
         atexit.register(self._close_at_exit)
@@ -267,7 +269,7 @@ class MlflowSweepCallback(Callback):
             "error": f"{type(error).__name__}: {error}" if error is not None else None,
         }
         (sweep_dir / JOBS_DIR).mkdir(parents=True, exist_ok=True)
-        with tracking.exclusive_lock(sweep_dir / JOBS_DIR / ".lock"):
+        with FileLock(sweep_dir / JOBS_DIR / ".lock"):
             _write_atomic(sweep_dir / JOBS_DIR / f"{num:06d}.json", json.dumps(record))
             done = len(list((sweep_dir / JOBS_DIR).glob("*.json")))
         if self.progress:
@@ -327,8 +329,8 @@ class MlflowSweepCallback(Callback):
         self._restore_signal_handlers()
         sweep, sweep_dir = self._sweep, self._sweep["sweep_dir"]
         parent_id = sweep["parent_run_id"]
-        tracker = tracking.Tracker(sweep["store"])
-        if tracker.status(parent_id) != "RUNNING":
+        tracker = sweep["tracker"]
+        if tracker.client.get_run(parent_id).info.status != "RUNNING":
             return
         abandoned = "KILLED" if self._interrupted else "FAILED"
 
@@ -363,7 +365,9 @@ class MlflowSweepCallback(Callback):
         if (sweep_dir / "multirun.yaml").is_file():
             artifacts.append(sweep_dir / "multirun.yaml")
         tags = _outcome_tags(status, records, total, len(finished), self._interrupted)
-        tracker.finish(parent_id, status, metrics=metrics, artifacts=artifacts, tags=tags)
+        tracker.log(parent_id, metrics=metrics, tags=tags)
+        tracker.log_files(parent_id, artifacts)
+        tracker.end(parent_id, status)
 
     def _key_metric(self, key: str) -> bool:
         return key.startswith(self.summary_prefixes)

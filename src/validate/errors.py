@@ -54,6 +54,21 @@ class UnknownKeyError(ConfigError):
         return (type(self), (self.key, self.allowed_keys))
 
 
+class TrackingFailed(RuntimeError):
+    """The tracking store failed while it was created or written; the invocation's files are
+    all written (exit code 3, one line naming the store)."""
+
+    def __init__(self, store_uri: str, cause: BaseException):
+        self.store_uri, self.cause = store_uri, cause
+        super().__init__(
+            f"tracking store {store_uri} failed: {type(cause).__name__}: {cause}; the results "
+            "are in the output directory, not in the store"
+        )
+
+    def __reduce__(self):
+        return (type(self), (self.store_uri, self.cause))
+
+
 class Refused(BaseException):  # noqa: N818 - not an error of its own: a carrier
     """Carries a :class:`ConfigError` out of a Hydra callback.
 
@@ -83,6 +98,8 @@ def one_line(exc: BaseException) -> tuple[int, str]:
         exc = exc.error
     if isinstance(exc, ConfigError):
         return EXIT_BAD_INPUT, f"error: {flat(str(exc))}"
+    if isinstance(exc, TrackingFailed):
+        return EXIT_INTERNAL, f"error: {flat(str(exc))[:500]}"
     if isinstance(exc, MissingConfigException):
         first = str(exc).strip().splitlines()[0]
         options = getattr(exc, "options", None)

@@ -8,7 +8,9 @@ error and the tracking store as FAILED. So the handler installed by :func:`insta
 records the signal while a :func:`deferred` block runs (a simulation: the kernels and the
 numpy work around them) and raises ``KeyboardInterrupt`` when the block ends, i.e. between
 kernel calls; outside such blocks it raises at once, as Python's default handler does.
-SIGTERM is treated like SIGINT, so both end with the same records and exit code.
+SIGTERM and SIGHUP (a closed terminal) are treated like SIGINT, so all end with the same
+records and exit code. While the app ends its runs after an interrupt (:func:`ignored`), a
+second signal is noted and ignored, so that the runs still end KILLED.
 """
 
 from __future__ import annotations
@@ -19,8 +21,8 @@ import sys
 import threading
 from collections.abc import Iterator
 
-SIGNALS = (signal.SIGINT, signal.SIGTERM)
-_state = {"installed": False, "depth": 0, "pending": None, "noted": False}
+SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+_state = {"installed": False, "depth": 0, "pending": None, "noted": False, "ignoring": False}
 
 
 def install() -> None:
@@ -36,6 +38,9 @@ def install() -> None:
 
 
 def _handler(signum: int, frame) -> None:
+    if _state["ignoring"]:
+        print("already stopping: ending the runs", file=sys.stderr, flush=True)
+        return
     _state["pending"] = signum
     if _state["depth"] == 0:
         _state["pending"] = None
@@ -71,3 +76,15 @@ def deferred() -> Iterator[None]:
         _state["depth"] -= 1
     if _state["depth"] == 0:
         check()
+
+
+@contextlib.contextmanager
+def ignored() -> Iterator[None]:
+    """A block (the app ending its runs and processes) that a further SIGINT, SIGTERM or
+    SIGHUP does not interrupt; one line says so."""
+    before = _state["ignoring"]
+    _state["ignoring"] = True
+    try:
+        yield
+    finally:
+        _state["ignoring"] = before

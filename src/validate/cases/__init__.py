@@ -1,18 +1,18 @@
 """Validation cases: ``python -m validate +case=NAME``.
 
-A case runs its simulations (:mod:`validate.cases.sweep`), forms the simulated value of each
-reference item it scores (:mod:`validate.cases.extract`), builds the scorecard
-(:mod:`validate.scoring`), checks the acceptance gates and writes/logs everything:
+A case runs its simulations (:mod:`validate.cases.sweep`, through the simulation cache of
+:mod:`validate.cases.runner`), forms the simulated value of each reference item it scores
+(:mod:`validate.cases.extract`), builds the scorecard (:mod:`validate.scoring`), checks the
+acceptance gates and writes everything:
 
 ``<run dir>/sims/<key>/``  one run directory per simulation (docs/architecture.md, File contract)
 ``<run dir>/scorecard.{txt,md,csv}``, ``junit.xml``, ``sweep_summary.csv``, ``plots/*.png``
 
-Tracking: one parent run per case invocation in the experiment named after the case, a child
-run per simulation, ``score.*`` metrics and the reports on the parent, tags ``case``,
-``suite``, ``gate``. Every input is checked (all models built) before the parent run is
-opened, so bad input leaves no run behind. The logging runs in a second process
-(:mod:`validate.tracking_worker`), started first so that MLflow's import overlaps the
-simulations' imports; each child is queued once its run directory is written.
+Tracking (:mod:`validate.tracking`): one parent run per case invocation in the experiment
+named after the case, holding the resolved config, the reports and the per-simulation table;
+a child per simulation with the keys that vary between the case's simulations, its metrics
+and ``summary.json``. Every input is checked (all models built) before the parent run is
+opened, so bad input leaves no run behind. The logging runs in one thread beside the case.
 
 Exit code: 0 when every gate passes, 1 when one fails (the scorecard names it).
 """
@@ -26,8 +26,8 @@ from pathlib import Path
 from validate.errors import EXIT_GATE_FAILED, EXIT_OK, ConfigError
 from validate.reference import catalogue_dir, digitised_dir, load_catalogue, load_digitised
 
-# validate.tracking_glue (and through it validate.tracking) is imported where a case runs:
-# a figure process of the parametric case imports this package for its plots only.
+# validate.tracking is imported where a case runs: a figure process of the parametric case
+# imports this package for its plots only.
 
 
 def _items(case: Mapping):
@@ -43,66 +43,44 @@ def _items(case: Mapping):
 
 
 def run_case(cfg: Mapping, out_dir: Path) -> int:
-    """Run the case in ``cfg["case"]`` into ``out_dir``; return the exit code."""
-    from validate import tracking_glue
+    """Run the case in ``cfg["case"]`` into ``out_dir``; return the exit code. On an error or
+    an interrupt every process the case started is ended and its runs end FAILED or KILLED."""
+    from validate import interrupts, tracking
+    from validate.cases import executors
 
-    # The tracking worker starts before the simulation stack is imported (numba, scipy ...),
-    # so that the two imports run side by side; it opens no run until the input is checked.
-    tracker = None
-    if tracking_glue.enabled(cfg):
-        from validate import tracking
-        from validate.tracking_worker import BackgroundTracker
-
-        uri = (cfg.get("tracking") or {}).get("uri")
-        tracking.resolve_store(uri)  # a malformed tracking.uri is refused here, before any work
-        # into an existing store and experiment the runs are written with sqlite3 alone, in
-        # this process (validate.tracking_lite); else MLflow's worker starts here
-        tracker = BackgroundTracker(uri, experiment=tracking.experiment_name(cfg))
+    session = tracking.start_session(cfg)  # MLflow's import and the store beside the planning
     try:
-        return _run_case(cfg, out_dir, tracker)
+        return _run_case(cfg, out_dir, session)
     except BaseException as exc:
-        if tracker is not None:
-            status = "KILLED" if isinstance(exc, KeyboardInterrupt) else "FAILED"
-            try:
-                tracker.finish(status, tags=tracking_glue.failure_tags(exc, "case"))
-            except Exception as tracking_exc:  # noqa: BLE001 - the original error matters more
-                print(f"warning: {tracking_exc}", file=sys.stderr)
+        with interrupts.ignored():  # a second Ctrl-C cannot leave the runs RUNNING
+            executors.end_children()
+            if session is not None:
+                session.abort(tracking.status_for(exc), tracking.failure_tags(exc, "case"))
         raise
 
 
-def _run_case(cfg: Mapping, out_dir: Path, tracker) -> int:
-    from validate.cases.runner import start_fork_server
+def _varying(sims) -> tuple[list[dict], list[str]]:
+    """Each simulation's config as params, and the keys whose values differ between them."""
+    from validate import tracking
 
-    case = cfg["case"]
-    if tracker is not None and tracker.preparing:
-        # MLflow prepares a new store or experiment in a short-lived process (the first case
-        # into it): this process imports and plans meanwhile, and forks its workers once that
-        # process is gone (_run_case_with), so its memory is not held beside theirs
-        from validate.cases import executors
-
-        executors.warm_up()
-    else:
-        start_fork_server(case)  # the workers' imports beside this process's and its planning
-    figures: list = []  # the parametric study's figure processes, once started
-    try:
-        return _run_case_with(cfg, out_dir, tracker, figures)
-    except BaseException:
-        for pool in figures:
-            if pool is not None:
-                pool.stop()
-        raise
+    flat = [tracking.flatten({k: v for k, v in s.cfg.items() if k != "case"}) for s in sims]
+    keys = sorted({k for f in flat for k in f})
+    return flat, [k for k in keys if len({f.get(k) for f in flat}) > 1] or ["speed_kmh"]
 
 
-def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures: list) -> int:
-    from validate import tracking_glue
-    from validate.cases.runner import case_key, plan_case
-
-    case = cfg["case"]
-
-    from validate.cases import report
+def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
+    from validate import tracking
+    from validate.cases import executors, report
     from validate.cases.extract import simulated_values
+    from validate.cases.runner import case_key, plan_case
     from validate.cases.sweep import build_all, plan_sweep, run_sweep
 
+    case = cfg["case"]
+    if (
+        str(case.get("executor") or "local") == "local"
+        and executors.resolve_n_jobs(case.get("n_jobs")) > 1
+    ):
+        executors.start_fork_server()  # the workers' imports beside the planning
     items = _items(case)
     sims = plan_sweep(cfg)
     plan = plan_case(sims, case)  # which simulations the cache holds already
@@ -113,51 +91,45 @@ def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures: list) -> int:
         file=sys.stderr,
         flush=True,
     )
-
-    if tracker is not None:
-        from validate import tracking
-        from validate.cases.runner import start_fork_server
-
-        if tracker.preparing:
-            tracker.wait_prepared()
-            start_fork_server(case)
-        tracker.start_parent(
-            tracking.experiment_name(cfg),
+    flat, varying = _varying(sims) if session is not None else ([], [])
+    if session is not None:
+        session.ready()  # a deleted experiment is refused here, before anything runs
+        session.start_parent(
             f"{case['name']} ({len(sims)} simulations)",
-            tags=tracking_glue.case_tags(cfg, models=sims[0].models),
-            params=cfg,
-            # an interrupted invocation of the same case is continued, not started anew
-            resume_key=case_key(cfg) if case.get("resume", True) else None,
+            tags=tracking.case_tags(cfg),
+            params={k: v for k, v in cfg.items() if k != "hydra"},
+            case_key=case_key(cfg) if case.get("resume", True) else None,
+        )
+    index = {sim.key: n for n, sim in enumerate(sims)}
+
+    def log_child(sim, out) -> None:
+        if session is None:
+            return
+        note = tracking.simulation_note(
+            sim.cfg, out.summary, f"Simulation {sim.key} of case {case['name']}"
+        )
+        session.log_child(
+            sim.key,
+            out.key,
+            params={k: flat[index[sim.key]][k] for k in varying if k in flat[index[sim.key]]},
+            metrics=out.summary,
+            tags={**tracking.case_tags(cfg), **out.tags, tracking.NOTE_TAG: note},
+            files=[out.run_dir / "summary.json"],
+            base_dir=out.run_dir,
         )
 
-    def log_child(sim, out):
-        if tracker is not None:
-            tracker.log_child(
-                sim.key,
-                params={k: v for k, v in sim.cfg.items() if k != "case"},
-                metrics=out.summary,
-                artifacts=out.artifacts,
-                tags={
-                    **tracking_glue.case_tags(cfg),
-                    **out.tags,  # from the models
-                    tracking_glue.NOTE_TAG: tracking_glue.simulation_note(
-                        sim.cfg, out.summary, f"Simulation {sim.key} of case {case['name']}"
-                    ),
-                },
-                base_dir=out.run_dir,
-            )
-
     study = case.get("study")
+    figures = None
     if study == "parametric":
         from validate.cases import parametric
 
         # started with the simulations, so that the figures start drawing as soon as the
         # last one ends (their start and imports, about 1 s of CPU each, are done by then)
-        figures.append(parametric.start_figure_pool(case))
+        figures = parametric.start_figure_pool(case)
     sweep = run_sweep(sims, out_dir / "sims", on_done=log_child, case=case, plan=plan)
     extra = plots = None
     if study == "parametric":
-        plots = parametric.start_plots(cfg, sweep, out_dir, figures[0])  # while items are scored
+        plots = parametric.start_plots(cfg, sweep, out_dir, figures)  # while items are scored
         extra = parametric.sources(items)
     values = simulated_values(sweep, case.get("items") or {}, extra=extra, digitised=digitised)
     card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
@@ -167,14 +139,15 @@ def _run_case_with(cfg: Mapping, out_dir: Path, tracker, figures: list) -> int:
         files += study_files
         report.write_html(cfg, card, gates, items, out_dir, files)  # with the study's figures
     print(card.to_text(gates), flush=True)
-    if tracker is not None:
+    print(f"results in {out_dir}", file=sys.stderr)
+    if session is not None:
         metrics = {**card.metrics(), **report.aggregate_metrics(sweep), **study_metrics}
-        tracker.finish(
+        session.finish(
             "FINISHED",
             metrics=metrics,
-            artifacts=files,
-            tags=tracking_glue.case_tags(cfg, gate=gates.passed, scores=card.metrics()),
+            tags=tracking.case_tags(cfg, gate=gates.passed, scores=card.metrics()),
+            files=files,
             base_dir=out_dir,
+            table=sweep.table,
         )
-    print(f"results in {out_dir}", file=sys.stderr)
     return EXIT_OK if gates.passed else EXIT_GATE_FAILED

@@ -101,12 +101,12 @@ def write_readings(card, table, out_dir: Path) -> tuple[list[Path], dict]:
     return files, readings.metrics(summary)
 
 
-def _warm_figure_process() -> None:
-    """Initializer of a figure process: SIGINT left to the case (which stops the process),
-    the figure code and matplotlib imported before any figure is asked for."""
-    import signal
+def _warm_figure_process(app_pid: int, app_started: float) -> None:
+    """Initializer of a figure process: a case's worker (:func:`worker_init`), with the figure
+    code and matplotlib imported before any figure is asked for."""
+    from validate.cases.executors import worker_init
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    worker_init(app_pid, app_started)
     from matplotlib import figure  # noqa: F401
     from matplotlib.backends import backend_agg  # noqa: F401
 
@@ -127,21 +127,22 @@ class FigurePool:
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
+        from validate.cases.executors import app_identity
         from validate.cases.parametric import plots
 
         self.executor = ProcessPoolExecutor(
             max_workers=len(plots.PARTS),
             mp_context=mp.get_context("forkserver"),
             initializer=_warm_figure_process,
+            initargs=app_identity(),
         )
         # one call per process: each is started (and warmed) now, not at the first figure
         self._started = [self.executor.submit(_ready) for _ in plots.PARTS]
 
     def stop(self) -> None:
-        """End the processes now, drawing or not (an interrupted or failed case)."""
-        from validate.cases.executors import terminate_pool
-
-        terminate_pool(self.executor)
+        """Drop the figures not yet started (an interrupted or failed case; the case then
+        ends every process it started, :func:`validate.cases.executors.end_children`)."""
+        self.executor.shutdown(wait=False, cancel_futures=True)
 
 
 def start_figure_pool(case: Mapping) -> FigurePool | None:
