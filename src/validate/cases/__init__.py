@@ -59,13 +59,40 @@ def run_case(cfg: Mapping, out_dir: Path) -> int:
         raise
 
 
-def _varying(sims) -> tuple[list[dict], list[str]]:
-    """Each simulation's config as params, and the keys whose values differ between them."""
+#: Metrics of the models rather than of a simulation (they follow from the presets): on a
+#: case's parent where every simulation shares them, in every ``summary.json`` and the
+#: per-simulation table, not on the children.
+MODEL_METRICS = ("vehicle_freq_hz.", "vehicle_damped_freq_hz.", "vehicle_damping_ratio.",
+                 "bridge_freq_hz.")  # fmt: skip
+
+
+def _swept(sims) -> list[dict]:
+    """Each simulation's swept keys as params: the flattened config keys whose values differ
+    between the case's simulations, less those a varying preset name (``vehicle.name``, ...)
+    already determines."""
     from validate import tracking
 
     flat = [tracking.flatten({k: v for k, v in s.cfg.items() if k != "case"}) for s in sims]
     keys = sorted({k for f in flat for k in f})
-    return flat, [k for k in keys if len({f.get(k) for f in flat}) > 1] or ["speed_kmh"]
+    varying = [k for k in keys if len({f.get(k) for f in flat}) > 1]
+    names = {k.rsplit(".", 1)[0] for k in varying if k.endswith(".name")}
+
+    def determined(key: str) -> bool:
+        group = key.split(".", 1)[0]
+        if group not in names or key == f"{group}.name":
+            return False
+        values: dict = {}
+        return all(values.setdefault(f.get(f"{group}.name"), f.get(key)) == f.get(key)
+                   for f in flat)  # fmt: skip
+
+    kept = [k for k in varying if not determined(k)] or ["speed_kmh"]
+    return [{k: f[k] for k in kept if k in f} for f in flat]
+
+
+def _shared(records, prefixes=MODEL_METRICS) -> dict[str, float]:
+    """The metrics under ``prefixes`` that every record holds with one value."""
+    first = {k: v for k, v in records[0].summary.items() if k.startswith(prefixes)}
+    return {k: v for k, v in first.items() if all(r.summary.get(k) == v for r in records)}
 
 
 def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
@@ -74,6 +101,7 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
     from validate.cases.extract import simulated_values
     from validate.cases.runner import case_key, plan_case
     from validate.cases.sweep import build_all, plan_sweep, run_sweep
+    from validate.outputs import model_tags
 
     case = cfg["case"]
     if (
@@ -91,12 +119,12 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
         file=sys.stderr,
         flush=True,
     )
-    flat, varying = _varying(sims) if session is not None else ([], [])
+    swept = _swept(sims) if session is not None else []
     if session is not None:
         session.ready()  # a deleted experiment is refused here, before anything runs
         session.start_parent(
             f"{case['name']} ({len(sims)} simulations)",
-            tags=tracking.case_tags(cfg),
+            tags={**tracking.case_tags(cfg), **model_tags(sims[0].models)},
             params={k: v for k, v in cfg.items() if k != "hydra"},
             case_key=case_key(cfg) if case.get("resume", True) else None,
         )
@@ -111,9 +139,9 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
         session.log_child(
             sim.key,
             out.key,
-            params={k: flat[index[sim.key]][k] for k in varying if k in flat[index[sim.key]]},
-            metrics=out.summary,
-            tags={**tracking.case_tags(cfg), **out.tags, tracking.NOTE_TAG: note},
+            params=swept[index[sim.key]],
+            metrics={k: v for k, v in out.summary.items() if not k.startswith(MODEL_METRICS)},
+            tags={**tracking.case_tags(cfg), tracking.NOTE_TAG: note},
             files=[out.run_dir / "summary.json"],
             base_dir=out.run_dir,
         )
@@ -141,7 +169,12 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
     print(card.to_text(gates), flush=True)
     print(f"results in {out_dir}", file=sys.stderr)
     if session is not None:
-        metrics = {**card.metrics(), **report.aggregate_metrics(sweep), **study_metrics}
+        metrics = {
+            **_shared(sweep.outputs),
+            **card.metrics(),
+            **report.aggregate_metrics(sweep),
+            **study_metrics,
+        }
         session.finish(
             "FINISHED",
             metrics=metrics,

@@ -17,8 +17,10 @@ from __future__ import annotations
 
 import os
 import signal
+import sys
 import threading
 import time
+import warnings
 from collections.abc import Callable, Mapping
 
 #: What the fork server imports once, so that every worker starts warm.
@@ -64,6 +66,7 @@ def worker_init(app_pid: int, app_started: float) -> None:
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     threadpool_limits(1)
+    warnings.showwarning = _one_line_warning
 
     def watch() -> None:
         while True:
@@ -79,6 +82,11 @@ def worker_init(app_pid: int, app_started: float) -> None:
     threading.Thread(target=watch, name="vbisim-app-watch", daemon=True).start()
 
 
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """A worker's warnings as one line each, as the app prints its own."""
+    print(f"warning: {category.__name__}: {message}", file=file or sys.stderr, flush=True)
+
+
 def app_identity() -> tuple[int, float]:
     """This process's id and creation time: what :func:`worker_init` watches."""
     import psutil
@@ -87,11 +95,12 @@ def app_identity() -> tuple[int, float]:
 
 
 def end_children(timeout_s: float = 3.0) -> None:
-    """End every process this one started (workers, the fork server, figure processes):
-    SIGTERM, then SIGKILL for those still alive after ``timeout_s``."""
+    """End every process this one started (workers, the fork server, figure processes; not
+    multiprocessing's resource tracker): SIGTERM, then SIGKILL for those still alive after
+    ``timeout_s``."""
     import psutil
 
-    children = psutil.Process().children(recursive=True)
+    children = [c for c in psutil.Process().children(recursive=True) if not _tracker(c)]
     for child in children:
         try:
             child.terminate()
@@ -103,6 +112,17 @@ def end_children(timeout_s: float = 3.0) -> None:
             child.kill()
         except psutil.Error:
             pass
+
+
+def _tracker(process) -> bool:
+    """Whether ``process`` is multiprocessing's resource tracker, which ends by itself once
+    this process is gone (ended early, it reports the names it was still to release)."""
+    import psutil
+
+    try:
+        return any("resource_tracker" in part for part in process.cmdline())
+    except psutil.Error:
+        return False
 
 
 def run_pool(task: Callable, tasks: Mapping[int, tuple], n_workers: int, collect) -> None:
