@@ -1,5 +1,5 @@
 """The scorecard's report forms (issue 12): units never ambiguous, range / figure items show
-their numbers, names never cut in markdown and HTML, the console form wraps instead."""
+their numbers, names never cut in markdown, the console form wraps instead."""
 
 from __future__ import annotations
 
@@ -11,7 +11,6 @@ import pytest
 
 from validate.reference import Curve, load_catalogue_file
 from validate.scoring import Scorecard, Seeds
-from validate.scoring.formats import anchor
 
 LONG_ID = "F10.umeda.acc.analysis.front_axle_vertical_acceleration_at_the_measured_speed"
 
@@ -92,7 +91,7 @@ def test_dimensionless_values_carry_no_unit(items):
     assert card["V.daf"].simulated == "1.05"
     assert card["V.daf"].tolerance == "+-0.005"
     assert card["V.ratio"].tolerance == "+-0.05"
-    for form in (card.to_text(), card.to_markdown(), card.to_html_table()):
+    for form in (card.to_text(), card.to_markdown()):
         assert "1.0482 -" not in form and "1.05 -" not in form
 
 
@@ -141,10 +140,8 @@ def test_figure_items_show_their_numbers_and_full_names(items):
     assert r.simulated.startswith("3 seeds of curve (201 points, y in [")
     assert r.simulated.endswith("m/s^2) (first seed)")
     markdown = card.to_markdown()
-    html = card.to_html_table()
     assert f"`{LONG_ID}`" in markdown and f"figure ({LONG_ID}.csv)" in markdown
-    assert f"<code>{LONG_ID}</code>" in html and f'id="{anchor(LONG_ID)}"' in html
-    assert "..." not in markdown and "..." not in html
+    assert "..." not in markdown
 
 
 def test_console_form_wraps_long_cells_without_cutting(items):
@@ -157,17 +154,6 @@ def test_console_form_wraps_long_cells_without_cutting(items):
     row = [i for i, line in enumerate(text.splitlines()) if line.startswith(LONG_ID)][0]
     continuation = text.splitlines()[row + 1]
     assert continuation.startswith(" ") and f"({LONG_ID}.csv)" in continuation
-
-
-def test_html_table_colours_by_verdict(items):
-    card = _card(items)
-    html = card.to_html_table(link=lambda r: "#fig-x" if r.item_id == "V.daf" else None)
-    rows = dict(re.findall(r'<tr id="item-([^"]+)" class="([a-z]+)"', html))
-    assert rows["V.daf"] in {"pass", "partial", "fail"}
-    assert rows[anchor(LONG_ID)[5:]] == "missing"
-    score = card["V.daf"].score
-    assert rows["V.daf"] == ("pass" if score >= 0.9 else "partial" if score > 0 else "fail")
-    assert html.count('href="#fig-x"') == 1
 
 
 def test_total_counts_only_weighted_items(tmp_path):

@@ -8,7 +8,7 @@
   reference and simulated values (with units).
 - :mod:`validate.scoring.items`: :func:`score_item` (one item's rule applied to its value).
 - :mod:`validate.scoring.gates`: acceptance gates (:class:`GateReport`).
-- :mod:`validate.scoring.formats`: text / markdown / JUnit XML / HTML-table forms.
+- :mod:`validate.scoring.formats`: text / markdown / JUnit XML forms, each item's verdict.
 - :mod:`validate.scoring.scorecard`: :class:`Scorecard` (items + simulated values -> scores,
   total, gates, reports, DataFrame, MLflow-safe ``metrics()``).
 

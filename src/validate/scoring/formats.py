@@ -1,19 +1,19 @@
-"""The report forms of a scorecard: console text, markdown, JUnit XML and an HTML table.
+"""The report forms of a scorecard: console text, markdown and JUnit XML, and the verdict
+and row anchor of each item that ``report.html`` (validate.html_report) colours and links.
 
 Every form shows the same columns: the item, its kind and status, the score, the paper's
 value and ours (both with their unit; a dimensionless quantity has none), the tolerance.
-Names are never shortened in the markdown and HTML forms; the console form wraps long cells
-onto continuation lines instead of cutting them.
+Names are never shortened in the markdown form (nor in report.html); the console form wraps
+long cells onto continuation lines instead of cutting them.
 """
 
 from __future__ import annotations
 
-import html
 import json
 import math
 import textwrap
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -24,7 +24,7 @@ from validate.scoring.results import INVALID, ItemResult
 if TYPE_CHECKING:
     from validate.scoring.scorecard import Scorecard
 
-#: CSS class of each status in the HTML form (colours in :data:`STATUS_CSS`).
+#: The verdict (report.html's CSS class) of each status; a scored item's is by its score.
 STATUS_CLASS = {
     "scored": "pass",
     "invalid": "fail",
@@ -35,24 +35,6 @@ STATUS_CLASS = {
 }
 #: A scored item's band: pass (score >= PASS_AT), partial (> 0), fail (0).
 PASS_AT = 0.9
-
-STATUS_CSS = """
-table.scorecard { border-collapse: collapse; font-size: 13px; }
-table.scorecard th, table.scorecard td { border: 1px solid #ccc; padding: 3px 6px;
-  vertical-align: top; text-align: left; }
-table.scorecard th { background: #eee; }
-table.scorecard td.num { text-align: right; font-variant-numeric: tabular-nums; }
-table.scorecard td.nowrap { white-space: nowrap; }
-tr.pass td.verdict { background: #c8e6c9; }
-tr.partial td.verdict { background: #fff3b0; }
-tr.fail td.verdict { background: #ffcdd2; }
-tr.inconclusive td.verdict { background: #e1d5f0; }
-tr.calibration td.verdict { background: #cfe3f7; }
-tr.missing td.verdict { background: #eeeeee; color: #555; }
-tr.gate-pass td.verdict { background: #c8e6c9; }
-tr.gate-fail td.verdict { background: #ffcdd2; }
-code { font-size: 12px; }
-"""
 
 
 def verdict(result: ItemResult) -> str:
@@ -212,48 +194,3 @@ def to_junit_xml(card: Scorecard, gates=None) -> str:
 def anchor(item_id: str) -> str:
     """The HTML id of an item's row (``item-<id>`` with unsafe characters replaced)."""
     return "item-" + "".join(c if c.isalnum() or c in "-_." else "_" for c in item_id)
-
-
-def to_html_table(card: Scorecard, link: Callable[[ItemResult], str | None] | None = None) -> str:
-    """The scorecard as an HTML ``<table>`` (CSS classes of :data:`STATUS_CSS`): one row per
-    item with an ``id`` anchor; ``link(result)`` may return an href (its plot) for the row."""
-    esc = html.escape
-    head = ("item", "kind", "role", "status", "score", "paper", "ours", "tolerance", "note")
-    out = ['<table class="scorecard">', "<tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>"]
-    for r in card.results:
-        href = link(r) if link else None
-        name = f"<code>{esc(r.item_id)}</code>"
-        if href:
-            name += f' <a href="{esc(href)}">plot</a>'
-        cells = [
-            f"<td>{name}</td>",
-            f"<td>{esc(r.kind)}</td>",
-            f"<td>{esc(r.role)}</td>",
-            f'<td class="verdict">{esc(r.status)}</td>',
-            f'<td class="num verdict">{_score(r)}</td>',
-            f"<td>{esc(r.reference)}</td>",
-            f"<td>{esc(r.simulated)}</td>",
-            f'<td class="nowrap">{esc(r.tolerance)}</td>',
-            f"<td>{esc(r.message)}</td>",
-        ]
-        out.append(f'<tr id="{anchor(r.item_id)}" class="{verdict(r)}">' + "".join(cells) + "</tr>")
-    out.append("</table>")
-    return "\n".join(out)
-
-
-def gates_html_table(report: GateReport) -> str:
-    """The gates as an HTML table: name, PASS/FAIL, threshold, what was measured."""
-    esc = html.escape
-    out = [
-        '<table class="scorecard gates">',
-        "<tr><th>gate</th><th>result</th><th>threshold</th><th>measured</th></tr>",
-    ]
-    for g in report.gates:
-        threshold = "" if g.threshold is None else f"{g.threshold:g}"
-        out.append(
-            f'<tr class="gate-{"pass" if g.passed else "fail"}"><td><code>{esc(g.name)}</code>'
-            f'</td><td class="verdict">{"PASS" if g.passed else "FAIL"}</td>'
-            f'<td class="num">{threshold}</td><td>{esc(g.message)}</td></tr>'
-        )
-    out.append("</table>")
-    return "\n".join(out)

@@ -3,7 +3,7 @@
 Plain Python in, plain objects out: no Hydra, no MLflow. A case (written elsewhere) maps its
 simulations onto item quantities and passes ``{item_id: simulated value}``; the value's form
 per rule and the statuses are described in :mod:`validate.scoring.items`, the gates in
-:mod:`validate.scoring.gates`, the report forms (text, markdown, JUnit XML, HTML table) in
+:mod:`validate.scoring.gates`, the report forms (text, markdown, JUnit XML) in
 :mod:`validate.scoring.formats`.
 """
 
@@ -150,7 +150,3 @@ class Scorecard:
     def to_junit_xml(self, gates: Mapping[str, Any] | GateReport | None = None) -> str:
         """JUnit XML: one testcase per item and one per gate."""
         return formats.to_junit_xml(self, gates)
-
-    def to_html_table(self, link=None) -> str:
-        """The items as an HTML table (see :func:`validate.scoring.formats.to_html_table`)."""
-        return formats.to_html_table(self, link)
