@@ -1,21 +1,23 @@
 """``docs/findings.md``: where vbisim agrees with the paper and where it does not.
 
-Generated from the parametric case's results, never written by hand:
+Generated from the parametric case's output directory, never written by hand and never read
+back from the tracking store:
 
-    python -m validate +case=parametric                 # the study, logged to the store
-    python -m validate.findings                         # latest FINISHED parametric parent run
+    python -m validate +case=parametric                 # the study, into outputs/parametric/
+    python -m validate.findings                         # the newest outputs/parametric/* run
     python -m validate.findings --from-dir outputs/parametric/<date_time>
 
-The command copies the run's ``scorecard.csv``, ``table3.csv``, ``table4.csv`` and
-``section5_1.csv`` into ``docs/findings/`` (the evidence, with the run id and commit in
-``docs/findings/source.json``) and renders ``docs/findings.md`` from those files alone, so a
-test can re-render it and check that the page still matches its numbers.
+The command copies the run's ``scorecard.csv``, ``table3.csv``, ``table4.csv``,
+``section5_1.csv`` and the readings' tables into ``docs/findings/`` (the evidence, with the
+run directory in ``docs/findings/source.json``) and renders ``docs/findings.md`` from those
+files alone, so a test can re-render it and check that the page still matches its numbers.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -33,7 +35,9 @@ FILES = (
     "readings.csv",
     "reading_runs.csv",
 )
-EXPERIMENT = "parametric"
+#: Where ``python -m validate +case=parametric`` writes its runs (Hydra's ``hydra.run.dir``
+#: default, ``outputs/<case>/<date_time>``), relative to the working directory.
+OUTPUTS = Path("outputs") / "parametric"
 
 #: One sentence on why, for the disagreements whose cause is established (by item-id
 #: prefix; longest prefix wins). Others say "cause not established".
@@ -72,52 +76,31 @@ def _reason(item_id: str) -> str:
 # ----------------------------------------------------------------------------- sources
 
 
-def from_store(uri: str | None, dest: Path, experiment: str = EXPERIMENT) -> dict:
-    """Download the files of the latest FINISHED parent run of ``experiment`` into ``dest``."""
-    from validate import tracking
-
-    store = tracking.resolve_store(uri)
-    tracker = tracking.Tracker(store)
-    client = tracker.client
-    exp = client.get_experiment_by_name(experiment)
-    if exp is None:
-        raise SystemExit(f"error: no experiment {experiment!r} in {store.tracking_uri}")
-    parents, token = [], None
-    while True:  # every FINISHED run: a case's children outnumber its parents
-        page = client.search_runs(
-            [exp.experiment_id],
-            filter_string="attributes.status = 'FINISHED'",
-            order_by=["attributes.start_time DESC"],
-            max_results=1000,
-            page_token=token,
+def newest_run(outputs: Path = OUTPUTS) -> Path:
+    """The newest run under ``outputs`` that holds a ``scorecard.csv`` (by its directory's
+    name, Hydra's ``<date_time>``)."""
+    runs = sorted(path.parent for path in Path(outputs).glob("*/scorecard.csv"))
+    if not runs:
+        raise SystemExit(
+            f"error: no parametric case run under {outputs}/ (no */scorecard.csv): run"
+            " python -m validate +case=parametric first, or pass --from-dir"
         )
-        parents += [r for r in page if "mlflow.parentRunId" not in r.data.tags]
-        token = page.token
-        if not token:
-            break
-    parents.sort(key=lambda r: r.info.start_time, reverse=True)
-    if not parents:
-        raise SystemExit(f"error: no FINISHED parent run in experiment {experiment!r}")
-    run = parents[0]
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in FILES:
-        local = client.download_artifacts(run.info.run_id, name, str(dest / ".download"))
-        shutil.copyfile(local, dest / name)
-    shutil.rmtree(dest / ".download", ignore_errors=True)
-    return {
-        "run_id": run.info.run_id,
-        "experiment": experiment,
-        "git_commit": run.data.tags.get("git_commit", "unknown"),
-        "score_total": run.data.metrics.get("score.total"),
-    }
+    return runs[-1]
 
 
 def from_dir(src: Path, dest: Path) -> dict:
-    """Copy the files of a case's output directory into ``dest``."""
+    """Copy the files of a parametric case's output directory into ``dest``; return the
+    source record (the run directory, relative to the working directory when inside it)."""
+    src = Path(src)
+    missing = [name for name in FILES if not (src / name).is_file()]
+    if missing:
+        raise SystemExit(f"error: {src} is not a parametric case run: no {', '.join(missing)}")
     dest.mkdir(parents=True, exist_ok=True)
     for name in FILES:
-        shutil.copyfile(Path(src) / name, dest / name)
-    return {"run_dir": str(Path(src).resolve())}
+        shutil.copyfile(src / name, dest / name)
+    run_dir = src.resolve()
+    inside = run_dir.is_relative_to(Path.cwd().resolve())
+    return {"run_dir": os.path.relpath(run_dir) if inside else str(run_dir)}
 
 
 # ----------------------------------------------------------------------------- rendering
@@ -393,12 +376,12 @@ def render(folder: Path, source: dict) -> str:
     total = float((counted["score"] * counted["weight"]).sum() / counted["weight"].sum())
     counts = card["status"].value_counts().to_dict()
     where = source.get("run_id") or source.get("run_dir") or "?"
+    commit = f", commit `{source['git_commit']}`" if source.get("git_commit") else ""
     lines = [
         "# Findings: the parametric study against the paper",
         "",
         "Generated by `python -m validate.findings` from the parametric case's results"
-        f" (`{where}`, commit `{source.get('git_commit', 'unknown')}`); the numbers are in"
-        " `docs/findings/`. Do not edit by hand.",
+        f" (`{where}`{commit}); the numbers are in `docs/findings/`. Do not edit by hand.",
         "",
         f"Total score {total:.3f} over {len(counted)} counted items; statuses: "
         + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
@@ -418,9 +401,14 @@ def render(folder: Path, source: dict) -> str:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m validate.findings", description=__doc__)
-    parser.add_argument("--uri", help="tracking store (default: the embedded store)")
-    parser.add_argument("--from-dir", help="a parametric case's output directory instead")
+    parser = argparse.ArgumentParser(
+        prog="python -m validate.findings",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "--from-dir", help=f"a parametric case's output directory (default: the newest {OUTPUTS}/*)"
+    )
     parser.add_argument("--docs", default="docs", help="docs folder to write (default docs/)")
     parser.add_argument("--render-only", action="store_true", help="re-render from docs/findings/")
     args = parser.parse_args(argv)
@@ -428,11 +416,8 @@ def main(argv=None) -> int:
     data = docs / "findings"
     if args.render_only:
         source = json.loads((data / "source.json").read_text())
-    elif args.from_dir:
-        source = from_dir(Path(args.from_dir), data)
     else:
-        source = from_store(args.uri, data)
-    if not args.render_only:
+        source = from_dir(Path(args.from_dir) if args.from_dir else newest_run(), data)
         (data / "source.json").write_text(json.dumps(source, indent=2, sort_keys=True) + "\n")
     (docs / "findings.md").write_text(render(data, source) + "\n")
     print(f"wrote {docs / 'findings.md'}", file=sys.stderr)
