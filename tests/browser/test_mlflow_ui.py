@@ -5,9 +5,10 @@
   parent run is listed;
 - the parent run's page: its name and ``score.total`` are shown;
 - the parent run's ``report.html`` in MLflow's artifact viewer: the report renders inside
-  the UI's sandboxed iframe, and the total score logged on the run, the gates and the
-  embedded plots are in that iframe's rendered DOM; the URL the viewer fetches
-  (``/get-artifact``) serves the file the case wrote.
+  the UI's sandboxed iframe, and the total score logged on the run, the summary, the gates
+  and the embedded plots are in that iframe's rendered DOM, with nothing to scroll sideways;
+  the URL the viewer fetches (``/get-artifact``) serves the file the case wrote, and in a
+  1,400 px window that file has no horizontal overflow either.
 
 The browser is driven over the DevTools protocol on a pipe (``browser_cdp.py``): each check
 waits for what it looks for instead of guessing a load time.
@@ -38,6 +39,14 @@ SRC = Path(__file__).resolve().parents[2] / "src"
 BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
 
 pytestmark = pytest.mark.slow
+
+#: The page's widths: scrollable, visible (without the vertical scroll bar), the window's and
+#: the item table's [CSS px].
+WIDTHS = (
+    "({scroll: document.documentElement.scrollWidth, client: document.documentElement"
+    ".clientWidth, window: window.innerWidth, table: (document.querySelector("
+    "'table.scorecard') || {}).scrollWidth})"
+)
 
 
 def _browser() -> str:
@@ -147,14 +156,32 @@ def test_report_renders_in_the_artifact_viewer(served_case):
             frame,
         )
         text = page.evaluate("document.body.innerText", frame())
+        widths = page.evaluate(WIDTHS, frame())
         page.screenshot(served_case["shots"] / "tno_report_in_mlflow_ui.png")
     total = parent.data.metrics["score.total"]
     assert shown == f"{total:.3f}"
+    # in the 1,400 px window the viewer's frame is narrower still: nothing scrolls sideways
+    assert widths["scroll"] <= widths["client"], widths
+    assert "Agreement with the paper, part by part" in text
     verdict = "PASS" if parent.data.tags.get("gate") == "pass" else "FAIL"
     assert f"gates: {verdict}" in text
     for gate in ("min_total", "hard.S2.7dof.n_dof", "no_invalid"):
         assert gate in text
     assert "Scorecard" in text and "S3.7dof.gross_weight_kN" in text
+
+
+def test_report_reads_without_horizontal_scrolling_at_1400_px(served_case):
+    """The report on its own (the file the case wrote, which the viewer's URL serves: the
+    next test) in a 1,400 px wide window: the summary and the item table fit its width."""
+    report = (served_case["out"] / "report.html").as_uri()
+    with served_case["browser"].open(report) as page:
+        page.wait_for("document.getElementById('score-total') !== null")
+        page.wait_for("[...document.images].every(i => i.complete && i.naturalWidth > 0)")
+        widths = page.evaluate(WIDTHS)
+        page.screenshot(served_case["shots"] / "tno_report_1400px.png")
+    assert widths["window"] == 1400
+    assert widths["scroll"] <= widths["client"], widths
+    assert widths["table"] <= widths["client"], widths
 
 
 def test_viewer_url_serves_the_case_report(served_case):
