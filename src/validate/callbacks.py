@@ -14,7 +14,7 @@ in :mod:`validate.preflight` with the jobs a basic sweep will launch (:func:`job
 :func:`count_jobs`) and :func:`remove_run_dir`, and is re-exported here.
 
 In the launching process, before any job starts, :meth:`MlflowSweepCallback.on_multirun_start`
-creates the store and the experiment once (:func:`validate.tracking.prepare`), opens the
+creates the store and the experiment once (:func:`validate.tracking.open_experiment`), opens the
 parent run and writes its id to ``<sweep dir>/.mlflow_parent_run_id``; each job (in this
 process with the basic launcher, in a loky worker with the joblib launcher) reads it with
 :func:`validate.tracking.current_parent_id` and logs its simulation as a child. Each finished
@@ -218,12 +218,11 @@ class MlflowSweepCallback(Callback):
 
         store = tracking.resolve_store(OmegaConf.select(config, "tracking.uri"))
         experiment = tracking.experiment_name(config)
+        case = OmegaConf.select(config, "case")
         overrides = _task_overrides(config)
         launcher = str(OmegaConf.select(config, "hydra.launcher._target_") or "")
         tags = {
-            **tracking.case_tags(
-                {"case": OmegaConf.to_container(config.case)} if "case" in config else {}
-            ),
+            **tracking.case_tags({"case": OmegaConf.to_container(case)} if case else {}),
             "sweep_dir": str(sweep_dir),
             "sweep_overrides": " ".join(overrides),
             "launcher": launcher.rsplit(".", 1)[-1],

@@ -105,7 +105,7 @@ def test_bridge_run_shows_progress_then_dif_per_girder_and_the_run_id(project):
     assert "Creating initial MLflow database tables" not in text + stderr
     assert "alembic" not in (text + stderr).lower()
 
-    found = re.search(r"^MLflow run ([0-9a-f]{32}) \(experiment 'Default'\)$", text, re.M)
+    found = re.search(r"^MLflow run ([0-9a-f]{32}) \(experiment 'vbisim'\)$", text, re.M)
     assert found, text
     run_id = found.group(1)
     db = project / "mlruns" / "mlflow.db"
@@ -120,7 +120,7 @@ def test_bridge_run_shows_progress_then_dif_per_girder_and_the_run_id(project):
     run = client.get_run(run_id)
     assert run.info.experiment_id == page.group(2)  # the link opens this run's experiment
     names = sorted(e.name for e in client.search_experiments())
-    assert names == ["Default"], names  # no look-alike "default" beside MLflow's own
+    assert names == ["Default", "vbisim"], names  # single runs in vbisim's own experiment
     note = run.data.tags["mlflow.note.content"]
     assert "Single simulation" in note and "simple_beam" in note and "90 km/h" in note
     assert f"mid {run.data.metrics['dif.mid']:.3f}" in note
@@ -234,7 +234,7 @@ def test_progress_prints_a_line_per_stage_and_while_it_lasts(caplog):
 
 
 def test_case_note_and_failure_tags():
-    from validate import tracking_glue
+    from validate import tracking as tracking_glue
 
     cfg = {
         "case": {

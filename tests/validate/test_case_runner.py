@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 from config_helpers import composed
 
+from validate.cases import cache as cache_module
 from validate.cases import runner
 from validate.cases.sweep import build_all, plan_sweep, run_sweep
 
@@ -105,17 +106,18 @@ def test_second_run_reuses_everything_and_gives_the_same_summaries(tmp_path, sma
     assert [o.run_dir.name for o in second.outputs] == [s.key for s in small_sims]
 
 
-def test_incomplete_entries_are_recomputed(tmp_path, small_sims):
+def test_incomplete_entries_are_recomputed(tmp_path, small_sims, capsys):
     cache = tmp_path / "cache"
     case = {"n_jobs": 1, "cache_dir": str(cache)}
     run_sweep(small_sims[:2], tmp_path / "a", case=case)
-    entries = sorted(p for p in cache.iterdir())
-    # a power loss mid-write: an entry without its record, and a stray temporary folder
-    (entries[0] / runner.RECORD_FILE).unlink()
-    (cache / f"{entries[1].name}.tmp-999").mkdir()
+    entries = sorted(p for p in cache.iterdir() if not p.name.startswith("."))
+    # a power loss mid-write: an entry without its record, and a stray scratch folder
+    (entries[0] / cache_module.RECORD).unlink()
+    (cache / f".{entries[1].name}.tmp-999").mkdir()
     again = run_sweep(small_sims[:2], tmp_path / "b", case=case)
     reused = {o.run_dir.name: o.reused for o in again.outputs}
     assert sorted(reused.values()) == [False, True]
+    assert f"cache entry {entries[0]} is not used" in capsys.readouterr().err
 
 
 def test_resume_off_recomputes(tmp_path, small_sims):

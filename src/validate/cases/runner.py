@@ -226,7 +226,7 @@ def run_simulations(
     keep_results: bool = True,
     executor: str = "local",
     dask_address: str | None = None,
-    stream=sys.stderr,
+    stream=None,
     plan: Plan | None = None,
 ) -> list[RunRecord]:
     """Run (or reuse) every simulation of ``sims``; their records in plan order.
@@ -235,6 +235,7 @@ def run_simulations(
     first); one progress line per finished simulation goes to ``stream``. ``plan``: the
     :func:`plan_entries` of ``sims`` if the caller has it.
     """
+    stream = stream or sys.stderr
     cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
     cache.mkdir(parents=True, exist_ok=True)
     if plan is None:

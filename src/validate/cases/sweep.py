@@ -9,7 +9,6 @@ forms the simulated value of each reference item.
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -322,7 +321,7 @@ def run_sweep(
     sims_dir: Path,
     on_done=None,
     case: Mapping | None = None,
-    stream=sys.stderr,
+    stream=None,
     plan=None,
 ) -> SweepResults:
     """Run (or reuse) every simulation into ``sims_dir/<key>/``, in parallel and resumable

@@ -63,14 +63,17 @@ def case_note(cfg: Mapping, gate: bool | None = None, scores: Mapping | None = N
             if k.startswith("score.") and k != "score.total" and not k.startswith("score.claim.")
         )
         if scores.get("score.total") is not None:
-            lines.append(f"Total score {float(scores['score.total']):.3f} over {len(items)} items.")
+            total = float(scores["score.total"])
+            lines.append(f"Total score {total:.3f} over {len(items)} scored items.")
         if items:
             lines.append("Lowest: " + ", ".join(f"{n} {v:.2f}" for v, n in items[:5]) + ".")
     lines.append("Per-item scores: metrics `score.*`; the scorecard is in the artifacts.")
     return "\n\n".join(lines)
 
 
-def simulation_note(cfg: Mapping, summary: Mapping | None = None, title: str = "Simulation") -> str:
+def simulation_note(
+    cfg: Mapping, summary: Mapping | None = None, title: str = "Single simulation"
+) -> str:
     """A run's description: what was simulated and, with ``summary``, its RMS dynamic wheel
     loads, DIF per girder and lift-off."""
     from validate.console import describe
