@@ -9,7 +9,11 @@ interpolation does not resolve, as :func:`validate.schema.check_config` does).
 
 from __future__ import annotations
 
+import contextlib
+import os
+import tomllib
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, ListConfig, OmegaConf
@@ -65,3 +69,27 @@ def plain_copy(value: Any) -> Any:
     if isinstance(value, list | tuple):
         return [plain_copy(v) for v in value]
     return value
+
+
+PROJECT_NAME, ROOT_ENV = "vbisim", "VBISIM_ROOT"
+
+
+def project_root() -> Path:
+    """The project root [directory]: where the default ``mlruns/`` store lives.
+
+    ``$VBISIM_ROOT`` if set; else the nearest ancestor of the working directory holding a
+    ``pyproject.toml`` whose ``[project] name`` is ``vbisim``; else the working directory.
+    """
+    env = os.environ.get(ROOT_ENV)
+    if env:
+        return Path(env).expanduser().resolve()
+    cwd = Path.cwd().resolve()
+    for folder in (cwd, *cwd.parents):
+        pyproject = folder / "pyproject.toml"
+        if pyproject.is_file():
+            with contextlib.suppress(OSError, tomllib.TOMLDecodeError):
+                if tomllib.loads(pyproject.read_text()).get("project", {}).get("name") == (
+                    PROJECT_NAME
+                ):
+                    return folder
+    return cwd

@@ -1,23 +1,20 @@
-"""MLflow experiment tracking through MLflow's public API (docs/tracking.md).
+"""MLflow experiment tracking through MLflow's public API (docs/tracking.md): the store
+(:mod:`.store`), runs through ``MlflowClient`` (:mod:`.runs`), one invocation's runs on one
+thread (:mod:`.session`), run names, tags and descriptions (:mod:`.notes`).
 
-- :mod:`~validate.tracking.store`: ``tracking.uri`` resolved and checked, the store and the
-  experiment created through MLflow under a file lock;
-- :mod:`~validate.tracking.runs`: :class:`Tracker` (runs through ``MlflowClient``), configs
-  as params, finite metrics, runs left RUNNING by dead processes;
-- :mod:`~validate.tracking.session`: one invocation's runs on one thread, a case's parent
-  continued after an interrupt;
-- :mod:`~validate.tracking.notes`: run names, tags and descriptions.
-
-Runs: one experiment per case, a parent run per case invocation or multirun sweep, a child
-per simulation (tag ``mlflow.parentRunId``). Every run directory is written before anything is
-logged, so a tracking failure loses no result. Importing this package does not import MLflow.
+One experiment per case, a parent run per case invocation or multirun sweep, a child per
+simulation. Every run directory is written before anything is logged, so a tracking failure
+loses no result. Importing this package does not import MLflow.
 """
 
 from __future__ import annotations
 
+# the names imported below are this package's face (validate.tracking.X)
+# ruff: noqa: F401
 from collections.abc import Mapping
 from pathlib import Path
 
+from validate.config_tools import ROOT_ENV, project_root
 from validate.tracking.notes import (
     ERROR_TAG,
     case_note,
@@ -44,7 +41,6 @@ from validate.tracking.store import (
     check_uri,
     experiment_name,
     open_experiment,
-    project_root,
     resolve_store,
 )
 
@@ -82,38 +78,3 @@ def multirun_parent_id() -> str | None:
     if not HydraConfig.initialized() or HydraConfig.get().mode != RunMode.MULTIRUN:
         return None
     return current_parent_id(Path(str(HydraConfig.get().sweep.dir)))
-
-
-__all__ = [
-    "CASE_KEY_TAG",
-    "DEFAULT_EXPERIMENT",
-    "ERROR_TAG",
-    "NOTE_TAG",
-    "PARENT_ID_FILE",
-    "PARENT_TAG",
-    "SIM_TAG",
-    "Session",
-    "Store",
-    "Tracker",
-    "TrackingURIError",
-    "case_note",
-    "case_tags",
-    "check_uri",
-    "current_parent_id",
-    "enabled",
-    "experiment_name",
-    "failure_tags",
-    "flatten",
-    "multirun_parent_id",
-    "open_experiment",
-    "process_alive",
-    "process_tags",
-    "project_root",
-    "resolve_store",
-    "simulation_name",
-    "simulation_note",
-    "split_metrics",
-    "start_session",
-    "status_for",
-    "store_of",
-]

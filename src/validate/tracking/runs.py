@@ -137,24 +137,16 @@ def process_tags() -> dict[str, str]:
 
 def process_alive(pid: str | None, start: str | None = None) -> bool:
     """Whether process ``pid`` of this host still runs and, with ``start`` (its
-    :data:`PID_START_TAG`), is the same process, not a later one that reused the id.
-    Unknown -> True (the run is left alone)."""
+    :data:`PID_START_TAG`), is the same process, not a later one with its id. Unknown: True."""
     import psutil
 
     try:
         process = psutil.Process(int(str(pid)))
-        if process.status() == psutil.STATUS_ZOMBIE:
-            return False
-        created = process.create_time()
-    except (TypeError, ValueError):
-        return True
+        alive = process.status() != psutil.STATUS_ZOMBIE
+        return alive and (start is None or abs(float(start) - process.create_time()) < 0.01)
     except psutil.NoSuchProcess:
         return False
-    except psutil.Error:
-        return True
-    try:
-        return start is None or abs(float(start) - created) < 0.01
-    except ValueError:
+    except (TypeError, ValueError, psutil.Error):
         return True
 
 

@@ -1,16 +1,15 @@
 """One invocation's runs, logged by one thread off the critical path.
 
-:class:`Session` opens the store in its thread as soon as the app starts (MLflow's import,
-the store and the experiment created if missing, runs of dead processes ended KILLED), while
-the app checks its input and simulates; every later call is queued on that thread and runs
-in order, so the app never waits for MLflow until :meth:`Session.finish`.
+:class:`Session` opens the store in its thread at once (MLflow's import, the store and the
+experiment created if missing, runs of dead processes ended KILLED) while the app checks its
+input and simulates; later calls are queued on that thread in order, and the app waits for
+MLflow only in :meth:`Session.finish`.
 
-A case's runs are a projection of its simulation cache: its parent carries the case's key
-(tag ``case_key``) and each child its simulation's content key (tag ``sim_hash``). An
-invocation of a case whose latest parent with that key ended KILLED or FAILED continues that
-parent: its FINISHED children are kept, any other child is deleted, and only the missing
-children are logged. A failure of the store stops the logging (the case still writes all of
-its files) and :meth:`Session.finish` raises :class:`validate.errors.TrackingFailed`.
+A case's runs are a projection of its simulation cache: the parent carries the case's key
+(``case_key``), each child its simulation's content key (``sim_hash``). A case whose latest
+parent with that key ended KILLED or FAILED continues it: its FINISHED children are kept, the
+others deleted, and only the missing children are logged. A failing store stops the logging
+(the case still writes its files) and :meth:`Session.finish` raises ``TrackingFailed``.
 """
 
 from __future__ import annotations

@@ -13,22 +13,19 @@ renamed into place when complete: an interrupt during the migration leaves no ha
 
 from __future__ import annotations
 
-import contextlib
 import logging
 import os
 import re
 import shlex
-import tomllib
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from validate.config_tools import project_root
 from validate.errors import ConfigError
 
-PROJECT_NAME = "vbisim"
-ROOT_ENV = "VBISIM_ROOT"
 #: Seconds a tracking server or database gets to answer the check before anything runs.
 CHECK_TIMEOUT_S = 5.0
 #: Seconds a process waits for another to finish creating a store.
@@ -48,27 +45,6 @@ EXPERIMENT_KIND_TAG, EXPERIMENT_KIND = "mlflow.experimentKind", "custom_model_de
 #: Loggers whose INFO lines (MLflow's table creation, alembic's migration steps) are kept out
 #: of the console; their warnings still show.
 QUIET_LOGGERS = ("mlflow", "alembic", "sqlalchemy")
-
-
-def project_root() -> Path:
-    """The project root [directory]: where the default ``mlruns/`` store lives.
-
-    ``$VBISIM_ROOT`` if set; else the nearest ancestor of the working directory holding a
-    ``pyproject.toml`` whose ``[project] name`` is ``vbisim``; else the working directory.
-    """
-    env = os.environ.get(ROOT_ENV)
-    if env:
-        return Path(env).expanduser().resolve()
-    cwd = Path.cwd().resolve()
-    for folder in (cwd, *cwd.parents):
-        pyproject = folder / "pyproject.toml"
-        if pyproject.is_file():
-            with contextlib.suppress(OSError, tomllib.TOMLDecodeError):
-                if tomllib.loads(pyproject.read_text()).get("project", {}).get("name") == (
-                    PROJECT_NAME
-                ):
-                    return folder
-    return cwd
 
 
 @dataclass(frozen=True)
@@ -219,28 +195,23 @@ def _check_database(uri, text: str, base: str, timeout_s: float) -> None:
         ) from None
 
 
-def experiment_name(cfg: Mapping | Any) -> str:
-    """The experiment of a config: ``tracking.experiment``, else ``case.name``, else
-    :data:`DEFAULT_EXPERIMENT`."""
+def experiment_name(cfg: Mapping) -> str:
+    """``tracking.experiment``, else ``case.name``, else :data:`DEFAULT_EXPERIMENT`."""
     for group, key in (("tracking", "experiment"), ("case", "name")):
-        node = cfg.get(group) if isinstance(cfg, Mapping) else getattr(cfg, group, None)
-        value = node.get(key) if isinstance(node, Mapping) else None
+        value = (cfg.get(group) or {}).get(key)
         if value not in (None, ""):
             return str(value)
     return DEFAULT_EXPERIMENT
 
 
 def client(store: Store):
-    """``MlflowClient`` of the store, with SQLAlchemy's deprecation warnings about MLflow's
-    store and the INFO chatter of MLflow and alembic (:data:`QUIET_LOGGERS`) silenced."""
+    """``MlflowClient`` of the store, with MLflow's and alembic's INFO chatter (the table
+    creation) kept off the console (:data:`QUIET_LOGGERS`)."""
     warnings.filterwarnings("ignore", category=DeprecationWarning, module="sqlalchemy")
-    warnings.filterwarnings("ignore", message=".*declarative_base.*")
     from mlflow import MlflowClient
 
     for name in QUIET_LOGGERS:
-        logger = logging.getLogger(name)
-        if logger.getEffectiveLevel() < logging.WARNING:
-            logger.setLevel(logging.WARNING)
+        logging.getLogger(name).setLevel(max(logging.WARNING, logging.getLogger(name).level))
     return MlflowClient(tracking_uri=store.tracking_uri)
 
 
