@@ -50,21 +50,29 @@ def start_fork_server() -> None:
     """Start multiprocessing's fork server now, so its imports run beside the case's
     planning (a pool started later uses it)."""
     import multiprocessing as mp
-    from multiprocessing import forkserver
+    from multiprocessing import forkserver, resource_tracker
 
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")  # read when the fork server imports numpy
     mp.set_forkserver_preload(PRELOAD)
-    forkserver.ensure_running()
+    # started with SIGHUP ignored, which they keep: a closed terminal's SIGHUP is the app's
+    # to act on (resource_tracker's own start blocks SIGINT and SIGTERM the same way)
+    hangup = signal.signal(signal.SIGHUP, signal.SIG_IGN)
+    try:
+        resource_tracker.ensure_running()
+        forkserver.ensure_running()
+    finally:
+        signal.signal(signal.SIGHUP, hangup)
 
 
 def worker_init(app_pid: int, app_started: float) -> None:
-    """A worker leaves Ctrl-C to the app, uses one BLAS thread and ends itself once the app
-    is gone."""
+    """A worker leaves Ctrl-C and a closed terminal to the app, uses one BLAS thread and ends
+    itself once the app is gone."""
     import psutil
     from threadpoolctl import threadpool_limits
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGHUP, signal.SIG_IGN)
     threadpool_limits(1)
     warnings.showwarning = _one_line_warning
 
