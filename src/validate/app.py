@@ -52,7 +52,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     try:
         with progress.stage(_build_stage(cfg)):
             from validate.build import build_models
-            from validate.run import draw_run_plots, plots_imported_beside, simulate_config
+            from validate.run import draw_run_plots, simulate_config
 
             models = build_models(cfg)
         advice = models.time_step
@@ -66,10 +66,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
         plots_wanted = (cfg.get("output") or {}).get("plots")
         if plots_wanted is None:  # default: a single run draws them, a multirun's jobs do not
             plots_wanted = HydraConfig.get().mode != RunMode.MULTIRUN
-        with plots_imported_beside() if plots_wanted else contextlib.nullcontext():
-            out = simulate_config(
-                cfg, out_dir, make_plots=False, models=models, progress=progress, write_beside=True
-            )
+        out = simulate_config(cfg, out_dir, make_plots=False, models=models, progress=progress)
     except BaseException:
         if background is not None:
             background.finish("FAILED")  # no run was opened: this only stops the worker

@@ -235,31 +235,6 @@ class _InThread:
         return self._value
 
 
-@contextlib.contextmanager
-def plots_imported_beside():
-    """A block during which the kernel's first load (``vbisim._jit.on_next_load``) starts
-    importing :mod:`validate.plots` (matplotlib, some 0.45 s) in a daemon thread: the kernel
-    then runs without the global lock beside it, on the other core (a single run with plots
-    0.25-0.35 s sooner, 2026-12-23). Where the kernel was loaded or compiled before, nothing
-    starts and the plots import matplotlib when drawn, as without this. A failed import in
-    the thread is left to the import where the plots are drawn, which raises it."""
-    from vbisim import _jit
-
-    def start() -> None:
-        threading.Thread(target=_import_plots, name="import validate.plots", daemon=True).start()
-
-    _jit.on_next_load(start)
-    try:
-        yield
-    finally:
-        _jit.cancel_next_load(start)
-
-
-def _import_plots() -> None:
-    with contextlib.suppress(Exception):
-        import validate.plots  # noqa: F401
-
-
 def draw_run_plots(out: RunOutput, road: Mapping | None = None) -> list[Path]:
     """The per-run plots (wheel loads; their PSDs when the loads vary) in ``<run dir>/plots``.
 

@@ -46,13 +46,12 @@ from vbisim.result import SimulationResult
 from vbisim.road.profile import RoadProfile
 from vbisim.solve.contact import (  # noqa: F401  (public names importable from here)
     LANES,
-    RESYNC_STEPS,
     _pad,
     _twins,
     contact_rows,
     wheel_line_tables,
 )
-from vbisim.solve.coupled_kernel import _coupled_kernel  # noqa: F401
+from vbisim.solve.coupled_kernel import RESYNC_STEPS, _coupled_kernel  # noqa: F401
 from vbisim.solve.dense import coupled_force, coupled_matrices, wheel_paths  # noqa: F401
 from vbisim.solve.newmark import newmark_coefficients
 from vbisim.solve.rigid import check_lift_off, crossing_result, wheel_road_input

@@ -4,6 +4,11 @@
 a whole run, eliminating through the ``n_w`` contact variables (one ``n_w x n_w`` solve per
 step), and computes the outputs (wheel loads, contact displacements, girder responses) as it
 goes. Its inputs are prepared by :func:`vbisim.solve.coupled.kernel_setup`.
+
+Every compiled helper the kernel calls is defined in this file (the contact rows of Eq. 17,
+:func:`_contact_rows`, among them): numba's on-disk cache hashes the source file of the
+function it compiles and no other (:mod:`vbisim._jit`), so a change to a helper is a change
+to this file and compiles the kernel again.
 """
 
 from __future__ import annotations
@@ -11,7 +16,138 @@ from __future__ import annotations
 import numpy as np
 
 from vbisim._jit import KERNEL, njit
-from vbisim.solve.contact import RESYNC_STEPS, _angles, _contact_rows
+
+RESYNC_STEPS = 256
+"""Sine modes: the contact angles advance by a fixed rotation each step and are recomputed
+exactly (``cos``, ``sin``) every this many steps (rotation round-off stays below ~1e-13)."""
+
+
+@njit(inline="always", **KERNEL)
+def _contact_rows(
+    kind, X, V, S, amp, span, nmodes, line, same, offset, xf, ptr, cth, sth, P, dP, ga, gb, ds
+):  # fmt: skip
+    """Contact modal vectors ``P`` and slopes ``dP`` (n_w, n_pad) of every wheel with the
+    first axle at ``xf`` [m], from the wheel-line tables (:mod:`vbisim.bridge.wheel_lines`).
+    ``dP`` receives ``(ga[w] P[w] + gb[w] phi'_w) * ds`` per wheel (``ds`` scales each mode):
+    the slopes themselves with ``ga = 0, gb = 1, ds = 1``; the coupled kernel asks directly
+    for its contact rows ``h_w = g_w phi_w + v c_w phi'_w`` scaled by ``1 / D``, so it
+    neither copies nor stores the slopes.
+
+    ``ptr`` (n_w,) remembers each wheel's element (wheels move forward: amortised O(1)).
+    ``kind == 2`` (sine modes) takes ``cos``/``sin`` of each wheel's angle ``pi x_w / L`` from
+    ``cth, sth`` and builds ``sin(n theta)``, ``cos(n theta)`` for n = 1..nmodes: n = 1..8 by
+    double-angle formulas and sums (three products deep, where a rotation per mode is eight:
+    the sine beam's step 3-5 % faster), then in blocks of 8 by a vector rotation by 8 theta.
+    The rows must have at least 8 columns (the mode axis padded to ``LANES``, as the kernel's
+    and :func:`contact_rows`' are): the first 8 are always written.
+    ``same[w]`` is an earlier wheel with the same offset on the same line (rows copied when
+    its ``ga, gb`` are the same) or -1.
+    """
+    nw, nm = P.shape
+    nk = X.size
+    for w in range(nw):
+        twin = same[w]
+        if twin >= 0 and ga[twin] == ga[w] and gb[twin] == gb[w]:  # same point, same rows
+            for i in range(nm):
+                P[w, i] = P[twin, i]
+                dP[w, i] = dP[twin, i]
+            ptr[w] = ptr[twin]
+            continue
+        xw = xf + offset[w]
+        if xw < 0.0 or xw > span:
+            for i in range(nm):
+                P[w, i] = 0.0
+                dP[w, i] = 0.0
+            continue
+        if kind == 2:
+            kx = np.pi / span
+            c1 = cth[w]
+            s1 = sth[w]
+            # sin and cos of n theta, n = 1..8, by doubling and sums (three products deep,
+            # not eight); the row always has at least 8 (padded) entries
+            c2 = c1 * c1 - s1 * s1
+            s2 = 2.0 * s1 * c1
+            c3 = c2 * c1 - s2 * s1
+            s3 = s2 * c1 + c2 * s1
+            c4 = c2 * c2 - s2 * s2
+            s4 = 2.0 * s2 * c2
+            c8 = c4 * c4 - s4 * s4
+            s8 = 2.0 * s4 * c4
+            P[w, 0] = s1
+            P[w, 1] = s2
+            P[w, 2] = s3
+            P[w, 3] = s4
+            P[w, 4] = s4 * c1 + c4 * s1
+            P[w, 5] = s4 * c2 + c4 * s2
+            P[w, 6] = s4 * c3 + c4 * s3
+            P[w, 7] = s8
+            dP[w, 0] = c1
+            dP[w, 1] = c2
+            dP[w, 2] = c3
+            dP[w, 3] = c4
+            dP[w, 4] = c4 * c1 - s4 * s1
+            dP[w, 5] = c4 * c2 - s4 * s2
+            dP[w, 6] = c4 * c3 - s4 * s3
+            dP[w, 7] = c8
+            for i in range(nmodes, 8):  # fewer than 8 modes: the padding stays zero
+                P[w, i] = 0.0
+                dP[w, i] = 0.0
+            # rotate by 8 theta in blocks of 8
+            for i in range(8, nmodes):
+                P[w, i] = P[w, i - 8] * c8 + dP[w, i - 8] * s8
+                dP[w, i] = dP[w, i - 8] * c8 - P[w, i - 8] * s8
+            aw = ga[w]
+            bw = gb[w] * amp * kx
+            for i in range(nmodes):
+                pwi = amp * P[w, i]
+                P[w, i] = pwi
+                dP[w, i] = (aw * pwi + bw * (i + 1) * dP[w, i]) * ds[i]
+            continue
+        p = ptr[w]
+        while p > 0 and xw < X[p]:
+            p -= 1
+        while p < nk - 2 and xw >= X[p + 1]:
+            p += 1
+        ptr[w] = p
+        h = X[p + 1] - X[p]
+        s = (xw - X[p]) / h
+        ln = line[w]
+        aw = ga[w]
+        bw = gb[w]
+        if kind == 0:  # bilinear plate field along a line: linear, element slope ahead
+            for i in range(nm):
+                v0 = V[ln, p, i]
+                pwi = v0 + s * (V[ln, p + 1, i] - v0)
+                P[w, i] = pwi
+                dP[w, i] = (aw * pwi + bw * S[ln, p, i]) * ds[i]
+        else:  # cubic Hermite
+            s2 = s * s
+            s3 = s2 * s
+            h00 = 2.0 * s3 - 3.0 * s2 + 1.0
+            h10 = (s3 - 2.0 * s2 + s) * h
+            h01 = 3.0 * s2 - 2.0 * s3
+            h11 = (s3 - s2) * h
+            d00 = (6.0 * s2 - 6.0 * s) / h
+            d10 = 3.0 * s2 - 4.0 * s + 1.0
+            d01 = -d00
+            d11 = 3.0 * s2 - 2.0 * s
+            for i in range(nm):
+                v0 = V[ln, p, i]
+                t0 = S[ln, p, i]
+                v1 = V[ln, p + 1, i]
+                t1 = S[ln, p + 1, i]
+                pwi = h00 * v0 + h10 * t0 + h01 * v1 + h11 * t1
+                P[w, i] = pwi
+                dP[w, i] = (aw * pwi + bw * (d00 * v0 + d10 * t0 + d01 * v1 + d11 * t1)) * ds[i]
+
+
+@njit(**KERNEL)
+def _angles(span, offset, xf, cth, sth):  # pragma: no cover
+    """``cos``, ``sin`` of every wheel's angle ``pi x_w / L`` (sine modes)."""
+    for w in range(offset.size):
+        th = np.pi * (xf + offset[w]) / span
+        cth[w] = np.cos(th)
+        sth[w] = np.sin(th)
 
 
 @njit(inline="always", **KERNEL)
@@ -80,7 +216,7 @@ def _eight_row_product(E, F, g, sigma, beta, A, z):  # pragma: no cover
         z[j] = s
 
 
-@njit(depends=(_contact_rows,), **KERNEL)  # contact.py's helpers are compiled into it
+@njit(**KERNEL)
 def _coupled_kernel(
     TqT, TqdT, TqddT, YT, B, F, k, c, g, Ps,
     xi, Dinv, speed,
