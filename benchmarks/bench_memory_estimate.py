@@ -17,7 +17,7 @@ from omegaconf import OmegaConf
 
 from validate import schema
 from validate.build import build_models
-from vbisim.result import summary_metrics
+from vbisim.result import crossing_metrics
 from vbisim.solve import simulate
 
 CONFIGS = [
@@ -39,7 +39,7 @@ def main() -> None:
             models = build_models(cfg)
             tracemalloc.start()
             result = simulate(models.vehicle, models.road, models.scenario, models.bridge)
-            summary_metrics(result)
+            crossing_metrics(result)
             _, peak = tracemalloc.get_traced_memory()
             tracemalloc.stop()
             print(

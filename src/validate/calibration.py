@@ -36,7 +36,7 @@ import numpy as np
 
 from validate.build import vehicle_track_m
 from validate.presets import load_preset
-from vbisim.result import summary_metrics
+from vbisim.result import crossing_metrics
 from vbisim.road import make_profile
 from vbisim.solve import Scenario, simulate
 from vbisim.units import kmh_to_ms
@@ -107,8 +107,9 @@ def pooled_rear_rms_kN(
                         # lift-off at the reference level is expected and irrelevant: the
                         # calibrated level is orders of magnitude lower (checked below)
                         warnings.simplefilter("ignore")
-                        m = summary_metrics(simulate(veh, road, sc))
-                    per_run.append(np.mean([m[f"rms_kN.{w}"] for w in rear]))
+                        m = crossing_metrics(simulate(veh, road, sc))
+                    rms_N = [m.rms_dynamic_load_N[m.wheel_ids.index(w)] for w in rear]
+                    per_run.append(np.mean([v / 1e3 for v in rms_N]))
     return float(np.mean(per_run)), len(per_run)
 
 

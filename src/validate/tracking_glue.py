@@ -45,12 +45,10 @@ def case_tags(cfg: Mapping, gate=None, models=None, scores: Mapping | None = Non
     tags = tracking.standard_tags(case.get("name"), case.get("suite"), gate)
     if gate is not None and case:
         tags[NOTE_TAG] = case_note(cfg, gate, scores)
-    bridge = getattr(models, "bridge", None)
-    if bridge is not None and hasattr(bridge, "mode_type_tags"):
-        tags.update(bridge.mode_type_tags())
-    advice = getattr(models, "time_step", None)
-    if advice is not None:
-        tags.update(advice.tags())
+    if models is not None:
+        from validate.outputs import model_tags
+
+        tags.update(model_tags(models))
     return tags
 
 

@@ -1,10 +1,10 @@
-"""Simulation results, their summary metrics and the run-directory files.
+"""Simulation results and their scalar metrics.
 
-File names, columns and metric keys: docs/architecture.md, File contract.
-
-A :class:`SimulationResult` holds named SI histories. :meth:`SimulationResult.to_frame`
-gives the ``timeseries.parquet`` table; :func:`summary_metrics` the scalar metrics of
-``summary.json``; :func:`write_run_dir` writes both.
+A :class:`SimulationResult` holds named SI histories; :meth:`SimulationResult.to_frame` gives
+them as a table of named channels (the columns of the app's ``timeseries.parquet``,
+docs/architecture.md, File contract). :func:`crossing_metrics` gives the scalar metrics of a
+crossing as a :class:`CrossingMetrics` of SI arrays; the app names them and writes the files
+(``validate.outputs``).
 
 Evaluation windows. The paper evaluates wheel loads over a running distance equal to a span
 (Section 4: "length of Short span bridge as running distance"). Here each wheel is evaluated
@@ -15,9 +15,7 @@ motions and bridge responses are evaluated while any wheel is in the window.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -207,206 +205,120 @@ def window_rows(mask: np.ndarray) -> slice | np.ndarray:
     return mask
 
 
-def summary_metrics(
-    result: SimulationResult, fmin_hz: float = 0.0, fmax_hz: float | None = None
-) -> dict[str, float]:
-    """Scalar metrics of one run (keys of docs/architecture.md, File contract).
+@dataclass(frozen=True)
+class CrossingMetrics:
+    """Scalar metrics of one crossing (SI), over the evaluation windows (module docstring).
 
-    ``static_kN.<wheel>`` and ``static_kN.total``; per wheel over its window
-    ``rms_kN.<wheel>`` (RMS of P - P_static), ``dlc.<wheel>`` (dynamic load coefficient
-    RMS / static), ``max_kN.<wheel>``, ``min_kN.<wheel>`` and ``domfreq_hz.<wheel>``;
-    per vehicle DOF ``domfreq_hz.<dof>`` of its acceleration; for a bridge ``dif.<id>`` and
-    ``domfreq_hz.<id>`` of the dynamic midspan deflection (total minus the static response
-    under the same loads at the same positions) over the vehicle window; with three or more
-    girders ``dif_external.max`` (the two outer girders) and ``dif_internal.max``.
+    Attributes
+    ----------
+    wheel_ids : per wheel, the order of the wheel arrays
+    static_load_N : (n_w,) static wheel loads [N] (Eqs. 18-19)
+    rms_dynamic_load_N : (n_w,) RMS of ``P - P_static`` over the wheel's window [N]
+    max_load_N, min_load_N : (n_w,) extremes of ``P`` over the wheel's window [N]
+    load_dominant_hz : (n_w,) dominant frequency of ``P - P_static`` [Hz] (NaN when flat)
+    liftoff : True if any wheel load reached 0 anywhere in the record (the linear contact,
+        without separation, is invalid there)
+    dof_names : vehicle DOFs, the order of ``acceleration_dominant_hz``
+    acceleration_dominant_hz : (n_dof,) dominant frequency of each DOF's acceleration over
+        the vehicle window [Hz]
+    response_ids : bridge response points (girders ``G1..``, or ``mid``)
+    response_dominant_hz : (n_r,) dominant frequency of the dynamic midspan deflection
+        (total minus the static response under the same loads at the same positions) over
+        the vehicle window [Hz]
+    dif : (n_r,) dynamic increment factor of each response point over the whole record [-]
+        (:func:`vbisim.signals.dif`), or None without a static response
     """
-    out: dict[str, float] = {}
+
+    wheel_ids: tuple[str, ...]
+    static_load_N: np.ndarray
+    rms_dynamic_load_N: np.ndarray
+    max_load_N: np.ndarray
+    min_load_N: np.ndarray
+    load_dominant_hz: np.ndarray
+    liftoff: bool
+    dof_names: tuple[str, ...]
+    acceleration_dominant_hz: np.ndarray
+    response_ids: tuple[str, ...] = ()
+    response_dominant_hz: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    dif: np.ndarray | None = None
+
+    @property
+    def dynamic_load_coefficient(self) -> np.ndarray:
+        """(n_w,) RMS of the dynamic wheel load / static load [-]."""
+        return self.rms_dynamic_load_N / self.static_load_N
+
+    @property
+    def dif_external(self) -> np.ndarray | None:
+        """DIF of the two outer girders (the paper's "-E" cases) [-], with three or more
+        response points and a DIF; else None."""
+        if self.dif is None or len(self.response_ids) < 3:
+            return None
+        return self.dif[[0, -1]]
+
+    @property
+    def dif_internal(self) -> np.ndarray | None:
+        """DIF of the girders between the outer two (the paper's "-I" cases) [-], as
+        :attr:`dif_external`."""
+        if self.dif is None or len(self.response_ids) < 3:
+            return None
+        return self.dif[1:-1]
+
+
+def crossing_metrics(
+    result: SimulationResult, fmin_hz: float = 0.0, fmax_hz: float | None = None
+) -> CrossingMetrics:
+    """The :class:`CrossingMetrics` of ``result``; dominant frequencies are PSD peaks in
+    ``(fmin_hz, fmax_hz]`` [Hz] (:func:`vbisim.signals.dominant_frequency`).
+
+    Raises ValueError when a wheel never enters the evaluation window, or when a DIF is
+    undefined (a non-finite response, a static response without a positive maximum).
+    """
     fs = result.fs_hz
-    for w, wid in enumerate(result.wheel_ids):
-        out[f"static_kN.{wid}"] = result.static_load_N[w] / 1e3
-    out["static_kN.total"] = float(result.static_load_N.sum()) / 1e3
 
     def domfreq(x):
         if x.size < 8 or np.ptp(x) == 0:
             return float("nan")
         return signals.dominant_frequency(x, fs, fmin_hz=fmin_hz, fmax_hz=fmax_hz)
 
-    # Windows as row slices (the same samples as the boolean masks, without the gathers);
-    # each channel a contiguous array, as the masks gave.
+    n_w = len(result.wheel_ids)
+    rms, high, low, load_hz = np.empty(n_w), np.empty(n_w), np.empty(n_w), np.empty(n_w)
+    # windows as row slices (the samples of the boolean masks, without the gathers)
     for w, wid in enumerate(result.wheel_ids):
-        rows = result.wheel_rows(wid)
-        load = result.wheel_load_N[rows, w]
+        load = result.wheel_load_N[result.wheel_rows(wid), w]
         if load.size == 0:
             raise ValueError(f"wheel {wid} never enters the evaluation window")
         dyn = load - result.static_load_N[w]
-        rms = signals.rms(dyn)
-        out[f"rms_kN.{wid}"] = rms / 1e3
-        out[f"dlc.{wid}"] = rms / result.static_load_N[w]
-        out[f"max_kN.{wid}"] = float(load.max()) / 1e3
-        out[f"min_kN.{wid}"] = float(load.min()) / 1e3
-        out[f"domfreq_hz.{wid}"] = domfreq(dyn)
-    # Lift-off flag: the linear contact (no separation) is invalid where a load reaches 0.
-    out["liftoff"] = float(np.any(result.wheel_load_N <= 0.0))
+        rms[w] = signals.rms(dyn)
+        high[w], low[w] = load.max(), load.min()
+        load_hz[w] = domfreq(dyn)
     vrows = result.vehicle_rows()
-    for i, dof in enumerate(result.dof_names):
-        out[f"domfreq_hz.{dof}"] = domfreq(np.ascontiguousarray(result.qdd[vrows, i]))
+    dof_hz = np.array(
+        [domfreq(np.ascontiguousarray(result.qdd[vrows, i])) for i in range(len(result.dof_names))]
+    )
+    response_hz, dif = np.zeros(0), None
     if result.response_w_m is not None:
-        difs = None  # every girder's DIF from one pass over each array
-        if result.static_response_w_m is not None:
-            try:
-                difs = signals.dif_columns(result.response_w_m, result.static_response_w_m)
-            except ValueError:  # reported below, girder by girder, as signals.dif reports it
-                difs = None
-        for r, rid in enumerate(result.response_ids):
-            # The dynamic part: without the quasi-static crossing shape, whose 1/T content
-            # would otherwise always be the PSD's peak.
+        static = result.static_response_w_m
+        response_hz = np.empty(len(result.response_ids))
+        for r in range(len(result.response_ids)):
+            # the dynamic part: without the quasi-static crossing shape, whose 1/T content
+            # would otherwise always be the PSD's peak
             w_dyn = result.response_w_m[vrows, r]
-            if result.static_response_w_m is not None:
-                w_dyn = w_dyn - result.static_response_w_m[vrows, r]
-            out[f"domfreq_hz.{rid}"] = domfreq(np.ascontiguousarray(w_dyn))
-            if result.static_response_w_m is not None:
-                out[f"dif.{rid}"] = (
-                    difs[r]
-                    if difs is not None
-                    else signals.dif(result.response_w_m[:, r], result.static_response_w_m[:, r])
-                )
-        ids = result.response_ids
-        if len(ids) >= 3 and f"dif.{ids[0]}" in out:
-            # the paper's "-E" / "-I" cases: the two outer girders and the others
-            external = [out[f"dif.{g}"] for g in (ids[0], ids[-1])]
-            internal = [out[f"dif.{g}"] for g in ids[1:-1]]
-            out["dif_external.max"] = max(external)
-            out["dif_internal.max"] = max(internal)
-            out["dif_external.mean"] = float(np.mean(external))
-            out["dif_internal.mean"] = float(np.mean(internal))
-    return {k: float(v) for k, v in out.items()}
-
-
-def _jsonable(value):
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not np.isfinite(value):
-        return None
-    return value
-
-
-def summary_json(summary: dict) -> str:
-    """The text of ``summary.json``: ``json.dumps(summary, indent=2, sort_keys=True)`` with
-    non-finite values as ``null``. A flat mapping of scalars (what a run's summary is) is
-    written entry by entry with the C encoder (the same text; ``indent`` alone would select
-    the pure-Python encoder, some 1 ms for a run's 150 metrics); anything else as above."""
-    data = _jsonable(summary)
-    if (
-        not isinstance(data, dict)
-        or not data
-        or not all(v is None or type(v) in (str, int, float, bool) for v in data.values())
-        or not all(type(k) is str for k in data)
-    ):
-        return json.dumps(data, indent=2, sort_keys=True)
-    encode = json.dumps
-    return "{\n" + ",\n".join(f"  {encode(k)}: {encode(data[k])}" for k in sorted(data)) + "\n}"
-
-
-def write_run_dir(
-    result: SimulationResult,
-    path,
-    summary: dict,
-    dtype: str = "float64",
-    timeseries: bool = True,
-) -> dict[str, Path]:
-    """Write ``timeseries.parquet`` (unless ``timeseries`` is False) and ``summary.json`` into
-    ``path`` (created if needed).
-
-    ``dtype`` is the precision of the stored channels (:meth:`SimulationResult.to_frame`).
-    Non-finite metric values are written as JSON ``null``. Files are written to a temporary
-    name and renamed, so a crash never leaves a half-written file behind.
-    """
-    path = Path(path)
-    files = {}
-    if timeseries:
-        files["timeseries"] = write_timeseries(result, path, dtype).keep()
-    files["summary"] = write_summary(path, summary)
-    return files
-
-
-@dataclass(frozen=True)
-class PendingFile:
-    """A file written under a temporary name in its directory, not yet under its own:
-    :meth:`keep` renames it (atomically: a reader sees the whole file or none), :meth:`drop`
-    removes it."""
-
-    tmp: Path
-    path: Path
-
-    def keep(self) -> Path:
-        self.tmp.replace(self.path)
-        return self.path
-
-    def drop(self) -> None:
-        self.tmp.unlink(missing_ok=True)
-
-
-def write_timeseries(result: SimulationResult, path, dtype: str = "float64") -> PendingFile:
-    """``timeseries.parquet`` of ``result`` in the directory ``path`` (created if needed),
-    written under a temporary name: the caller keeps it (:meth:`PendingFile.keep`) once the
-    rest of the run directory can be written, or drops it. pyarrow encodes and writes
-    without Python's global lock, so this can run in a thread beside other work."""
-    path = Path(path)
-    path.mkdir(parents=True, exist_ok=True)
-    pending = PendingFile(path / ".timeseries.parquet.tmp", path / "timeseries.parquet")
-    try:
-        _write_parquet(result, pending.tmp, dtype)
-    except BaseException:
-        pending.drop()
-        raise
-    return pending
-
-
-def write_summary(path, summary: dict) -> Path:
-    """``summary.json`` (:func:`summary_json`) in the directory ``path`` (created if needed),
-    through a temporary name."""
-    path = Path(path)
-    path.mkdir(parents=True, exist_ok=True)
-    sm = path / "summary.json"
-    tmp = path / ".summary.json.tmp"
-    tmp.write_text(summary_json(summary))
-    tmp.replace(sm)
-    return sm
-
-
-ROW_GROUP = 16_384
-"""Rows per row group of ``timeseries.parquet``: the table is converted and written one row
-group at a time, so writing adds about ``ROW_GROUP x n_columns x 8`` bytes (some 7 MB for 50
-channels), not a copy of the whole table."""
-
-
-def _write_parquet(result: SimulationResult, path: Path, dtype: str) -> None:
-    """``result``'s channels into the Parquet file ``path``, a row group at a time.
-
-    pyarrow directly, its arrays made on the numpy buffers (``Array.from_buffers``: no copy,
-    and no pandas: ``pa.array`` and ``pa.table`` import pandas to check for its types, a
-    0.4-1 s import and some 40 MB). No dictionary encoding: the channels are floating-point
-    histories, whose dictionaries grow to the 1 MB page limit and are then abandoned (twice
-    the CPU time and memory of plain encoding).
-    """
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    def table(cols):
-        arrays = [
-            pa.Array.from_buffers(pa.from_numpy_dtype(v.dtype), v.size, [None, pa.py_buffer(v)])
-            for v in cols.values()
-        ]
-        return pa.Table.from_arrays(arrays, names=list(cols))
-
-    n = result.t_s.size
-    first = table(result.columns(dtype, slice(0, min(n, ROW_GROUP))))
-    with pq.ParquetWriter(path, first.schema, use_dictionary=False) as writer:
-        writer.write_table(first)
-        del first
-        for start in range(ROW_GROUP, n, ROW_GROUP):
-            writer.write_table(table(result.columns(dtype, slice(start, start + ROW_GROUP))))
+            if static is not None:
+                w_dyn = w_dyn - static[vrows, r]
+            response_hz[r] = domfreq(np.ascontiguousarray(w_dyn))
+        if static is not None:
+            dif = np.array(signals.dif_columns(result.response_w_m, static))
+    return CrossingMetrics(
+        wheel_ids=tuple(result.wheel_ids),
+        static_load_N=np.array(result.static_load_N, dtype=float),
+        rms_dynamic_load_N=rms,
+        max_load_N=high,
+        min_load_N=low,
+        load_dominant_hz=load_hz,
+        liftoff=bool(np.any(result.wheel_load_N <= 0.0)),
+        dof_names=tuple(result.dof_names),
+        acceleration_dominant_hz=dof_hz,
+        response_ids=tuple(result.response_ids) if result.response_w_m is not None else (),
+        response_dominant_hz=response_hz,
+        dif=dif,
+    )

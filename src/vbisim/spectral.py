@@ -1,7 +1,7 @@
 """Spectra of one crossing: the PSDs behind the paper's Figs. 24-29 and the band metrics of
 Section 5.4.
 
-Channels and windows are those of :func:`vbisim.result.summary_metrics`: the dynamic wheel
+Channels and windows are those of :func:`vbisim.result.crossing_metrics`: the dynamic wheel
 load ``P - P_static`` of each wheel over the time its contact point is in the evaluation
 window [kN], and the dynamic midspan deflection of each girder (total minus the static
 response under the same loads at the same positions) over the vehicle window [mm]. PSDs are
@@ -10,7 +10,8 @@ one-sided Welch estimates (:func:`vbisim.signals.psd`), in kN^2/Hz and mm^2/Hz.
 
 from __future__ import annotations
 
-from pathlib import Path
+from collections.abc import Iterator
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -20,41 +21,26 @@ from vbisim import signals
 #: front and rear hop and tramp modes of Table 4's 7-DOF column (11.8-14.5 Hz).
 HOP_BAND_HZ = (11.0, 16.0)
 
+WHEEL_LOAD = "wheel_load"
+"""Channel kind: the dynamic wheel load ``P - P_static`` of a wheel [kN]."""
+DEFLECTION = "deflection"
+"""Channel kind: the dynamic midspan deflection of a bridge response point [mm]."""
 
-def channels(result) -> dict[str, np.ndarray]:
-    """``{"P_<wheel>": kN, "w_<girder>": mm}`` dynamic signals over their windows."""
-    return dict(iter_channels(result))
 
-
-def iter_channels(result):
-    """The ``(name, signal)`` pairs of :func:`channels`, in its order, each made when asked
-    for (a caller that handles one channel at a time holds one of them, not all)."""
+def iter_channels(result) -> Iterator[tuple[str, str, np.ndarray]]:
+    """``(kind, id, signal)`` of every channel: :data:`WHEEL_LOAD` per wheel id [kN], then
+    :data:`DEFLECTION` per girder id [mm] when the result has a static response; each made
+    when asked for (a caller that handles one channel at a time holds one of them)."""
     # the windows as row slices: the samples of the boolean masks, without the gathers
     for w, wid in enumerate(result.wheel_ids):
         rows = result.wheel_rows(wid)
-        yield f"P_{wid}", (result.wheel_load_N[rows, w] - result.static_load_N[w]) / 1e3
+        yield WHEEL_LOAD, wid, (result.wheel_load_N[rows, w] - result.static_load_N[w]) / 1e3
     if result.response_w_m is not None and result.static_response_w_m is not None:
         vrows = result.vehicle_rows()
         for r, rid in enumerate(result.response_ids):
             dyn = result.response_w_m[vrows, r] - result.static_response_w_m[vrows, r]
             dyn *= 1e3  # in place: the same values as ``dyn * 1e3``
-            yield f"w_{rid}", dyn
-
-
-def channel_psds(result, data=None) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-    """``({channel: f [Hz]}, {channel: PSD})`` of every channel of :func:`channels` (channels
-    that are constant or too short are left out); ``data``: :func:`channels` of ``result``,
-    when the caller has it already."""
-    freqs, psds = {}, {}
-    grids: dict[int, np.ndarray] = {}  # channels of the same length share one frequency axis
-    for name, x in (channels(result) if data is None else data).items():
-        if x.size < 8 or np.ptp(x) == 0:
-            continue
-        spectrum = signals.psd(x, result.fs_hz)
-        f = np.asarray(spectrum.freq_hz)
-        freqs[name] = grids.setdefault(f.size, f)
-        psds[name] = np.asarray(spectrum.psd)
-    return freqs, psds
+            yield DEFLECTION, rid, dyn
 
 
 def band_fraction(f: np.ndarray, p: np.ndarray, lo_hz: float, hi_hz: float) -> float:
@@ -66,85 +52,47 @@ def band_fraction(f: np.ndarray, p: np.ndarray, lo_hz: float, hi_hz: float) -> f
     return float(np.sum(p[band]) / total)
 
 
-def spectral_metrics(result, spectra=None, data=None) -> dict[str, float]:
-    """Band metrics of Section 5.4 per channel.
+@dataclass(frozen=True)
+class ChannelSpectrum:
+    """The band metrics of Section 5.4 of one channel, and its PSD up to a frequency.
 
-    ``ms_kN2.<wheel>`` mean square of the dynamic wheel load (its PSD's area) [kN^2];
-    ``ms_w_mm2.<girder>`` mean square of the dynamic midspan deflection [mm^2];
-    ``hop_frac.<wheel|girder>`` share of the PSD's power in :data:`HOP_BAND_HZ` [-].
-    ``spectra``: :func:`channel_psds` of ``result``, and ``data``: its :func:`channels`, when
-    the caller has them already; without them, see :func:`spectral_summary`.
+    Attributes
+    ----------
+    kind : :data:`WHEEL_LOAD` or :data:`DEFLECTION`
+    id : the wheel id or the girder id
+    mean_square : mean square of the signal (its PSD's area) [kN^2 or mm^2]; NaN when empty
+    hop_fraction : share of the PSD's power in :data:`HOP_BAND_HZ` [-]; NaN without a PSD
+    freq_hz, psd : the PSD [Hz], [kN^2/Hz or mm^2/Hz] up to the ``f_max_hz`` asked for, or
+        None (not asked for, or a constant or too short channel: no PSD)
     """
-    if spectra is None and data is None:
-        return spectral_summary(result)[0]
-    out: dict[str, float] = {}
-    data = channels(result) if data is None else data
-    freqs, psds = spectra if spectra is not None else channel_psds(result, data)
-    for name, x in data.items():
-        _channel_metrics(out, name, x, freqs.get(name), psds.get(name))
-    return out
+
+    kind: str
+    id: str
+    mean_square: float
+    hop_fraction: float
+    freq_hz: np.ndarray | None = None
+    psd: np.ndarray | None = None
 
 
-def _channel_metrics(out: dict, name: str, x: np.ndarray, f, p) -> None:
-    """One channel's entries of :func:`spectral_metrics` into ``out`` (``f``, ``p``: its PSD,
-    or None when it has none)."""
-    kind, cid = name.split("_", 1)
-    key = f"ms_kN2.{cid}" if kind == "P" else f"ms_w_mm2.{cid}"
-    out[key] = float(np.mean(x**2)) if x.size else float("nan")
-    if p is not None:
-        out[f"hop_frac.{cid}"] = band_fraction(f, p, *HOP_BAND_HZ)
-    else:
-        out[f"hop_frac.{cid}"] = float("nan")
+def channel_spectra(result, f_max_hz: float | None = None) -> list[ChannelSpectrum]:
+    """The :class:`ChannelSpectrum` of every channel of :func:`iter_channels`, in its order,
+    with the PSD kept up to ``f_max_hz`` [Hz] (none kept when it is None).
 
-
-def spectral_summary(
-    result, f_max_hz: float | None = None
-) -> tuple[dict[str, float], tuple[dict[str, np.ndarray], dict[str, np.ndarray]]]:
-    """``(spectral_metrics(result), spectra)`` computed a channel at a time: each channel's
-    signal and full PSD are dropped before the next one is made, so the histories' channels
-    and spectra are never all held at once. ``spectra`` is ``({channel: f}, {channel: PSD})``
-    of :func:`channel_psds` cut to ``f <= f_max_hz`` (what :func:`write_psds` stores of them,
-    the same values), or empty dicts when ``f_max_hz`` is None."""
-    out: dict[str, float] = {}
-    freqs: dict[str, np.ndarray] = {}
-    psds: dict[str, np.ndarray] = {}
-    grids: dict[int, np.ndarray] = {}  # as channel_psds: one frequency axis per length
-    for name, x in iter_channels(result):
-        f = p = None
+    Computed a channel at a time: each channel's signal and full PSD are dropped before the
+    next one is made, so the channels and spectra of a long run are never all held at once.
+    """
+    out = []
+    for kind, cid, x in iter_channels(result):
+        freq = psd = None
+        hop = float("nan")
         if x.size >= 8 and np.ptp(x) != 0:
             spectrum = signals.psd(x, result.fs_hz)
-            f = np.asarray(spectrum.freq_hz)
-            f = grids.setdefault(f.size, f)
-            p = np.asarray(spectrum.psd)
+            hop = band_fraction(spectrum.freq_hz, spectrum.psd, *HOP_BAND_HZ)
+            if f_max_hz is not None:
+                keep = spectrum.freq_hz <= f_max_hz
+                freq, psd = spectrum.freq_hz[keep], spectrum.psd[keep]
             del spectrum
-        _channel_metrics(out, name, x, f, p)
+        mean_square = float(np.mean(x**2)) if x.size else float("nan")
+        out.append(ChannelSpectrum(kind, cid, mean_square, hop, freq, psd))
         del x
-        if p is not None and f_max_hz is not None:
-            keep = f <= f_max_hz
-            freqs[name], psds[name] = f[keep], p[keep]
-        del p
-    return out, (freqs, psds)
-
-
-def write_psds(result, path: Path, f_max_hz: float = 30.0, spectra=None) -> Path:
-    """``psd.npz`` of every channel up to ``f_max_hz`` [Hz] (float32): arrays ``f_<ch>`` and
-    ``psd_<ch>`` (kN^2/Hz for ``P_<wheel>``, mm^2/Hz for ``w_<girder>``); ``spectra`` as in
-    :func:`spectral_metrics`."""
-    freqs, psds = spectra if spectra is not None else channel_psds(result)
-    arrays = {}
-    for name in psds:
-        keep = freqs[name] <= f_max_hz
-        arrays[f"f_{name}"] = freqs[name][keep].astype(np.float32)
-        arrays[f"psd_{name}"] = psds[name][keep].astype(np.float32)
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    tmp.replace(path)
-    return path
-
-
-def read_psds(path: Path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """``{channel: (f, psd)}`` from a file of :func:`write_psds`."""
-    with np.load(path) as data:
-        names = [k[2:] for k in data.files if k.startswith("f_")]
-        return {n: (data[f"f_{n}"].astype(float), data[f"psd_{n}"].astype(float)) for n in names}
+    return out

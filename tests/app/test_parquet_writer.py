@@ -8,8 +8,8 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from vbisim import result as result_mod
-from vbisim.result import SimulationResult, write_run_dir
+from validate import outputs
+from vbisim.result import SimulationResult
 
 
 def small_result(n=1000, n_w=2, n_dof=3):
@@ -39,9 +39,9 @@ def small_result(n=1000, n_w=2, n_dof=3):
 
 @pytest.mark.parametrize("dtype", ["float64", "float32"])
 def test_row_groups_hold_the_same_table(tmp_path, monkeypatch, dtype):
-    monkeypatch.setattr(result_mod, "ROW_GROUP", 300)
+    monkeypatch.setattr(outputs, "ROW_GROUP", 300)
     res = small_result()
-    write_run_dir(res, tmp_path, {"a": 1.0}, dtype=dtype)
+    assert outputs.write_timeseries(res, tmp_path, dtype) == tmp_path / "timeseries.parquet"
     f = pq.ParquetFile(tmp_path / "timeseries.parquet")
     assert f.metadata.num_row_groups == 4  # 300 + 300 + 300 + 100 rows
     table = f.read()
@@ -60,8 +60,9 @@ def test_writing_imports_no_pandas(tmp_path):
         import sys
         sys.path.insert(0, {str(__import__("pathlib").Path(__file__).parent)!r})
         from test_parquet_writer import small_result
-        from vbisim.result import write_run_dir
-        write_run_dir(small_result(), {str(tmp_path)!r}, {{}})
+        from validate.outputs import write_summary, write_timeseries
+        write_timeseries(small_result(), {str(tmp_path)!r})
+        write_summary({str(tmp_path)!r}, {{"a": 1.0}})
         assert "pandas" not in sys.modules, "pandas imported"
         """
     )

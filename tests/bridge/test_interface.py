@@ -63,13 +63,12 @@ def test_girder_outputs_are_consistent_with_the_field(small_bridge):
     assert b.support_ids[:3] == ("G1_start", "G2_start", "G3_start")
 
 
-def test_metrics_and_tags(small_bridge):
-    metrics = small_bridge.metrics()
-    assert list(metrics)[:2] == ["bridge_freq_hz.1", "bridge_freq_hz.2"]
-    assert len(metrics) == small_bridge.n_modes
-    assert all(isinstance(v, float) and np.isfinite(v) for v in metrics.values())
-    tags = small_bridge.mode_type_tags()
-    assert set(tags.values()) <= {"bending", "torsion", "plate", "lateral", "longitudinal"}
+def test_frequencies_mode_types_and_table(small_bridge):
+    assert small_bridge.freq_hz.shape == (small_bridge.n_modes,)
+    assert np.all(np.isfinite(small_bridge.freq_hz)) and np.all(np.diff(small_bridge.freq_hz) >= 0)
+    assert len(small_bridge.mode_types) == small_bridge.n_modes
+    kinds = {"bending", "torsion", "plate", "lateral", "longitudinal"}
+    assert set(small_bridge.mode_types) <= kinds
     table = small_bridge.mode_table()
     assert table[0]["mode"] == 1 and table[0]["type"] == small_bridge.mode_types[0]
 

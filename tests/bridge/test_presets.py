@@ -130,8 +130,8 @@ def test_umeda_interface_values(umeda_params):
     assert bridge.name == "umeda_steel_40m" and bridge.span_m == 40.4
     assert bridge.girder_ids == ("G1", "G2", "G3", "G4")
     assert bridge.deck_y_range_m == pytest.approx((-4.75, 4.75))
-    assert bridge.metrics()["bridge_freq_hz.1"] == pytest.approx(2.34, rel=1e-6)
-    assert bridge.mode_type_tags()["bridge_mode_type.2"] == "torsion"
+    assert bridge.freq_hz[0] == pytest.approx(2.34, rel=1e-6)
+    assert bridge.mode_types[1] == "torsion"
     assert bridge.support_reaction_modes().shape == (8, 30)
     strain = bridge.girder_midspan_strain_modes()
     assert strain.shape == (4, 30) and np.all(strain[:, 0] > 0)  # sagging: bottom in tension

@@ -1,4 +1,4 @@
-"""Evaluation windows of vbisim.result.summary_metrics, on hand-made results.
+"""Evaluation windows of vbisim.result.crossing_metrics, on hand-made results.
 
 docs/architecture.md (Metrics): each wheel is evaluated while its own contact point is in
 ``0 <= x <= run_m``; vehicle motions and bridge responses while the vehicle is over the
@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vbisim.result import SimulationResult, summary_metrics
+from vbisim.result import SimulationResult, crossing_metrics
 
 STATIC_N = np.array([40_000.0, 60_000.0])
 OFFSETS_M = np.array([0.0, -4.0])  # front wheel, a wheel 4 m behind it
@@ -62,18 +62,20 @@ def test_each_wheel_is_evaluated_exactly_over_its_own_window():
         return np.where((xw >= 0) & (xw <= RUN_M), 1000.0 * (1.0 + xw), outside)
 
     res = make_result(dt_s=0.5, speed_m_s=1.0, approach_m=6.0, exit_m=3.0, dynamic=dynamic)
-    m = summary_metrics(res)
+    m = crossing_metrics(res)
+    assert m.wheel_ids == ("F", "R")
     k = np.arange(21)
-    expected_rms_kN = np.sqrt(np.mean((1.0 + 0.5 * k) ** 2))
+    expected_rms_N = 1e3 * np.sqrt(np.mean((1.0 + 0.5 * k) ** 2))
     for w, wid in enumerate(("F", "R")):
-        assert m[f"rms_kN.{wid}"] == pytest.approx(expected_rms_kN, rel=1e-12)
-        assert m[f"dlc.{wid}"] == pytest.approx(1e3 * expected_rms_kN / STATIC_N[w], rel=1e-12)
-        assert m[f"max_kN.{wid}"] == pytest.approx(STATIC_N[w] / 1e3 + 11.0, rel=1e-12)
-        assert m[f"min_kN.{wid}"] == pytest.approx(STATIC_N[w] / 1e3 + 1.0, rel=1e-12)
-        assert m[f"static_kN.{wid}"] == STATIC_N[w] / 1e3
+        assert m.rms_dynamic_load_N[w] == pytest.approx(expected_rms_N, rel=1e-12)
+        dlc = m.dynamic_load_coefficient[w]
+        assert dlc == pytest.approx(expected_rms_N / STATIC_N[w], rel=1e-12)
+        assert m.max_load_N[w] == pytest.approx(STATIC_N[w] + 11e3, rel=1e-12)
+        assert m.min_load_N[w] == pytest.approx(STATIC_N[w] + 1e3, rel=1e-12)
+        assert m.static_load_N[w] == STATIC_N[w]
         assert int(res.wheel_window(wid).sum()) == 21
-    assert m["static_kN.total"] == pytest.approx(100.0)
-    assert m["liftoff"] == 0.0
+    assert m.static_load_N.sum() == pytest.approx(100e3)
+    assert m.liftoff is False
 
 
 def test_rms_over_the_window_of_a_sine_is_amplitude_over_sqrt2():
@@ -85,11 +87,11 @@ def test_rms_over_the_window_of_a_sine_is_amplitude_over_sqrt2():
         return np.where(inside, amp * np.sin(2 * np.pi * 4.0 * xw / 5.0), 3 * amp)
 
     res = make_result(dt_s=1e-3, speed_m_s=5.0, approach_m=5.0, exit_m=2.0, dynamic=dynamic)
-    m = summary_metrics(res)
-    for wid in ("F", "R"):
+    m = crossing_metrics(res)
+    for w in range(2):
         # 2001 samples over 8 periods: the extra end sample sin(2 pi 8) = 0 adds (n-1)/n
-        assert m[f"rms_kN.{wid}"] == pytest.approx(amp / np.sqrt(2) / 1e3, rel=1e-3)
-        assert abs(m[f"domfreq_hz.{wid}"] - 4.0) <= 1.0 / 2.0  # resolution 1 / (2 s)
+        assert m.rms_dynamic_load_N[w] == pytest.approx(amp / np.sqrt(2), rel=1e-3)
+        assert abs(m.load_dominant_hz[w] - 4.0) <= 1.0 / 2.0  # resolution 1 / (2 s)
 
 
 def test_vehicle_window_is_the_instants_with_a_wheel_in_the_window():
@@ -111,7 +113,9 @@ def test_dof_dominant_frequency_uses_the_vehicle_window_only():
     res = make_result(
         dt_s=2e-3, speed_m_s=2.0, approach_m=20.0, exit_m=20.0, dynamic=no_dynamic, qdd=qdd
     )
-    f = summary_metrics(res)["domfreq_hz.bounce"]
+    m = crossing_metrics(res)
+    assert m.dof_names == ("bounce",)
+    f = m.acceleration_dominant_hz[0]
     assert abs(f - 3.0) <= 1.0 / 7.0  # window of 14 m at 2 m/s = 7 s
 
 
@@ -142,18 +146,18 @@ def test_dif_per_girder_and_external_internal_maxima():
         dynamic=no_dynamic,
         bridge=bridge_fields(factors),
     )
-    m = summary_metrics(res)
-    for i, f in enumerate(factors):
-        assert m[f"dif.G{i + 1}"] == pytest.approx(f, rel=1e-12)
-    assert m["dif_external.max"] == pytest.approx(1.12, rel=1e-12)
-    assert m["dif_internal.max"] == pytest.approx(1.31, rel=1e-12)
+    m = crossing_metrics(res)
+    assert m.response_ids == ("G1", "G2", "G3")
+    np.testing.assert_allclose(m.dif, factors, rtol=1e-12)
+    np.testing.assert_allclose(m.dif_external, [1.08, 1.12], rtol=1e-12)
+    np.testing.assert_allclose(m.dif_internal, [1.31], rtol=1e-12)
     # the dynamic part of the deflection is (factor - 1) x the crossing shape: a record with
     # no oscillation, so its PSD peaks at the lowest bins, never above 1 Hz here
-    assert m["domfreq_hz.G1"] < 1.0
+    assert m.response_dominant_hz[0] < 1.0
 
 
 def test_a_wheel_that_never_enters_the_window_is_an_error():
     res = make_result(dt_s=0.5, speed_m_s=1.0, approach_m=6.0, exit_m=3.0, dynamic=no_dynamic)
     res.wheel_offset_m[1] = -100.0  # far behind: never reaches x = 0 during the record
     with pytest.raises(ValueError, match="never enters"):
-        summary_metrics(res)
+        crossing_metrics(res)

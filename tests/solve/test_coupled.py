@@ -195,7 +195,7 @@ def test_crawl_dif_is_one_on_sine_beam(dump_params):
 
 
 def test_lift_off_is_flagged(tno_params):
-    from vbisim.result import summary_metrics
+    from vbisim.result import crossing_metrics
     from vbisim.solve import LiftOffWarning
 
     veh = build_vehicle(tno_params)
@@ -205,8 +205,8 @@ def test_lift_off_is_flagged(tno_params):
     bumpy = 0.05 * np.sin(2 * np.pi * x / 2.0)  # 5 cm at 12.5 Hz: the axles hop off
     with pytest.warns(LiftOffWarning):
         res = simulate(veh, RoadProfile(x, bumpy, bumpy), sc)
-    assert summary_metrics(res)["liftoff"] == 1.0
+    assert crossing_metrics(res).liftoff is True
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         res = simulate(veh, RoadProfile(x, 0 * x, 0 * x), sc)
-    assert summary_metrics(res)["liftoff"] == 0.0
+    assert crossing_metrics(res).liftoff is False

@@ -40,7 +40,6 @@ def test_average_acceleration_never_refused(beam):
     expected = [k + 1 for k in range(f.size) if f[k] > 1.0 / (20 * 1e-3)]
     assert [int(label.split()[-1]) for label, _ in advice.under_resolved] == expected
     assert "lose accuracy" in advice.message and "bridge mode" in advice.message
-    assert advice.tags()["dt_warning"] == advice.message
 
 
 def test_static_share_of_the_simple_beam_is_the_closed_form(beam):
@@ -57,7 +56,6 @@ def test_static_share_of_the_simple_beam_is_the_closed_form(beam):
 def test_resolved_step_gives_no_message(beam):
     advice = time_step_advice(1e-6, [1.0], ["bounce"], beam)
     assert advice.under_resolved == [] and advice.message == ""
-    assert "dt_warning" not in advice.tags()
 
 
 def test_conditionally_stable_rule_beyond_its_limit_is_refused(beam):

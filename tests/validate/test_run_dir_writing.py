@@ -1,19 +1,19 @@
-"""simulate_config's run directory: timeseries.parquet written beside the metrics (in a
-thread) or before them gives the same files; a run whose metrics fail, or that is
-interrupted, leaves no time series behind (validate.run)."""
+"""simulate_config's run directory: the files once the metrics exist; a run whose metrics
+fail, that is interrupted or whose write fails leaves no time series behind (validate.run)."""
 
 from __future__ import annotations
 
 import json
-import threading
+import math
 
 import pyarrow.parquet as pq
 import pytest
+import yaml
 from config_helpers import composed
 
-from validate import interrupts
+from validate import interrupts, outputs
 from validate import run as run_mod
-from vbisim import result as result_mod
+from validate.config_tools import to_plain
 
 SHORT = ("vehicle=quarter_car", "scenario.approach_m=5", "scenario.run_m=20", "tracking=off")
 
@@ -23,41 +23,40 @@ def cfg():
     return composed(*SHORT, "output.plots=false")
 
 
-@pytest.mark.parametrize("beside", [False, True])
-def test_the_run_directory_is_the_same_written_beside_or_not(tmp_path, cfg, beside):
-    ref = run_mod.simulate_config(cfg, tmp_path / "ref", make_plots=False)
-    out = run_mod.simulate_config(cfg, tmp_path / "out", make_plots=False, write_beside=beside)
+def test_the_run_directory_holds_the_files_of_the_run(tmp_path):
+    cfg = composed(*SHORT, "output.plots=false", "output.record_before_m=1")
+    out = run_mod.simulate_config(cfg, tmp_path / "out", make_plots=False)
     names = sorted(p.name for p in out.run_dir.iterdir())
-    assert names == sorted(p.name for p in ref.run_dir.iterdir())
     assert names == ["config_resolved.yaml", "summary.json", "timeseries.parquet"]
-    assert pq.read_table(out.run_dir / "timeseries.parquet").equals(
-        pq.read_table(ref.run_dir / "timeseries.parquet")
-    )
-    s_out = json.loads((out.run_dir / "summary.json").read_text())
-    s_ref = json.loads((ref.run_dir / "summary.json").read_text())
-    assert s_out == s_ref
-    assert [p.name for p in out.artifacts] == [p.name for p in ref.artifacts]
+    assert [p.name for p in out.artifacts] == [
+        "timeseries.parquet",
+        "summary.json",
+        "config_resolved.yaml",
+    ]
+    summary = json.loads((out.run_dir / "summary.json").read_text())
+    assert summary == {k: v if math.isfinite(v) else None for k, v in out.summary.items()}
+    assert summary["domfreq_hz.bounce"] is None  # a smooth road: no dominant frequency
+    table = pq.read_table(out.run_dir / "timeseries.parquet")
+    kept = out.result.cropped(-1.0)
+    assert table.column_names == list(kept.channel_views())
+    assert table.num_rows == kept.t_s.size < out.result.t_s.size
+    text = (out.run_dir / "config_resolved.yaml").read_text()
+    assert text == yaml.safe_dump(to_plain(cfg), sort_keys=False)
 
 
-@pytest.mark.parametrize("beside", [False, True])
-def test_failed_metrics_leave_no_time_series(tmp_path, cfg, monkeypatch, beside):
+def test_failed_metrics_leave_no_time_series(tmp_path, cfg, monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("metrics broke")
 
     monkeypatch.setattr(run_mod, "run_summary", broken)
     with pytest.raises(RuntimeError, match="metrics broke"):
-        run_mod.simulate_config(cfg, tmp_path / "run", make_plots=False, write_beside=beside)
-    assert not [t for t in threading.enumerate() if t.name == "write_timeseries"]  # joined
-    left = sorted(p.name for p in (tmp_path / "run").iterdir())
-    assert left == []  # neither timeseries.parquet nor its temporary file
+        run_mod.simulate_config(cfg, tmp_path / "run", make_plots=False)
+    assert not (tmp_path / "run").exists()
 
 
-@pytest.mark.parametrize("beside", [False, True])
-def test_an_interrupt_during_the_simulation_leaves_no_time_series(
-    tmp_path, cfg, monkeypatch, beside
-):
-    """The signal is recorded inside the deferred block and raised at its end, after the time
-    series was written under its temporary name: that file is removed."""
+def test_an_interrupt_during_the_simulation_leaves_no_time_series(tmp_path, cfg, monkeypatch):
+    """The signal is recorded inside the deferred block and raised at its end, before the
+    metrics and the files."""
     simulate = run_mod.simulate
 
     def interrupted(*args, **kwargs):
@@ -67,16 +66,16 @@ def test_an_interrupt_during_the_simulation_leaves_no_time_series(
 
     monkeypatch.setattr(run_mod, "simulate", interrupted)
     with pytest.raises(KeyboardInterrupt):
-        run_mod.simulate_config(cfg, tmp_path / "run", make_plots=False, write_beside=beside)
+        run_mod.simulate_config(cfg, tmp_path / "run", make_plots=False)
     assert interrupts.pending() is None
-    assert sorted(p.name for p in (tmp_path / "run").iterdir()) == []
+    assert not (tmp_path / "run").exists()
 
 
-def test_a_failed_write_is_raised_in_the_caller(tmp_path, cfg, monkeypatch):
+def test_a_failed_write_is_raised_and_leaves_no_half_written_file(tmp_path, cfg, monkeypatch):
     def full_disk(*args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(result_mod, "_write_parquet", full_disk)
+    monkeypatch.setattr(outputs, "_arrow_array", full_disk)
     with pytest.raises(OSError, match="No space left"):
-        run_mod.simulate_config(cfg, tmp_path / "run", make_plots=False, write_beside=True)
+        run_mod.simulate_config(cfg, tmp_path / "run", make_plots=False)
     assert sorted(p.name for p in (tmp_path / "run").iterdir()) == []

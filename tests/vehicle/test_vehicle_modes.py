@@ -48,7 +48,8 @@ def test_truck_modes_are_labelled_once_each(preset, request):
     body = {"bounce", "roll", "pitch"}
     for lab, f in zip(modes.labels, modes.freq_hz, strict=True):
         assert (f < 4.0) if lab in body else (f > 10.0), (lab, f)
-    assert set(modes.metrics()) >= {f"vehicle_freq_hz.{d}" for d in v.dof_names}
+    assert modes.damped_freq_hz.shape == modes.damping_ratio.shape == (v.n_dof,)
+    assert np.all((modes.damping_ratio > 0) & (modes.damping_ratio < 1))
 
 
 def test_tno_body_damping_is_light(tno_params):

@@ -198,14 +198,6 @@ class ModalBridge:
         return self.modal_load(x_eval, y_eval) @ a
 
     # ---- reporting ------------------------------------------------------------------------
-    def metrics(self) -> dict[str, float]:
-        """``{"bridge_freq_hz.<k>": f_k}`` with k from 1 [Hz] (docs/architecture.md metric keys)."""
-        return {f"bridge_freq_hz.{k + 1}": float(f) for k, f in enumerate(self.freq_hz)}
-
-    def mode_type_tags(self) -> dict[str, str]:
-        """``{"bridge_mode_type.<k>": type}`` for logging as params/tags."""
-        return {f"bridge_mode_type.{k + 1}": t for k, t in enumerate(self.mode_types)}
-
     def mode_table(self) -> list[dict]:
         """One row per mode: number, frequency [Hz], type, half waves, damping ratio."""
         return [

@@ -82,15 +82,6 @@ class TimeStepAdvice:
             f"{100 * self.static_share:.2f} % of the static midspan response"
         )
 
-    def tags(self) -> dict[str, str]:
-        """Run tags recording the step and the advice."""
-        tags = {"dt_s": f"{self.dt_s:.6g}", "dt_auto": "true" if self.auto else "false"}
-        if self.reason:
-            tags["dt_reason"] = self.reason
-        if self.message:
-            tags["dt_warning"] = self.message
-        return tags
-
 
 def is_unconditionally_stable(beta: float, gamma: float) -> bool:
     """Newmark-beta is unconditionally stable for ``gamma >= 1/2`` and ``2 beta >= gamma``."""

@@ -61,15 +61,6 @@ class VehicleModes:
             for k, lab in enumerate(self.labels)
         }
 
-    def metrics(self) -> dict[str, float]:
-        """``vehicle_freq_hz.<mode>`` (undamped) and ``vehicle_damped_freq_hz.<mode>``."""
-        out = {}
-        for k, lab in enumerate(self.labels):
-            out[f"vehicle_freq_hz.{lab}"] = float(self.freq_hz[k])
-            out[f"vehicle_damped_freq_hz.{lab}"] = float(self.damped_freq_hz[k])
-            out[f"vehicle_damping_ratio.{lab}"] = float(self.damping_ratio[k])
-        return out
-
     def table(self) -> str:
         """Plain-text table of the modes."""
         rows = [f"{'mode':<13}{'f [Hz]':>9}{'fd [Hz]':>9}{'zeta [%]':>10}{'share':>8}"]

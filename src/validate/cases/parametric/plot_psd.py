@@ -28,7 +28,8 @@ from validate.cases.parametric.plot_common import (  # noqa: F401 - shared names
     _unique_value,
     plain_log_ticks,
 )
-from vbisim.spectral import HOP_BAND_HZ, read_psds
+from validate.outputs import read_psds
+from vbisim.spectral import HOP_BAND_HZ
 
 
 @lru_cache(maxsize=512)

@@ -1,0 +1,345 @@
+"""A simulation's outputs as the app names and stores them (docs/architecture.md, File contract).
+
+vbisim returns typed results (:class:`vbisim.result.SimulationResult`,
+:class:`vbisim.result.CrossingMetrics`, :class:`vbisim.spectral.ChannelSpectrum`, the
+models' frequencies); this module is the one home of what the app makes of them:
+
+- the metric keys of ``summary.json`` and MLflow (:func:`run_summary`: :func:`result_metrics`,
+  :func:`spectral_metrics`, :func:`model_metrics`) and the models' tags (:func:`model_tags`);
+- the run directory's files: ``timeseries.parquet`` (:func:`write_timeseries`),
+  ``summary.json`` (:func:`write_summary`), ``psd.npz`` (:func:`write_psds`,
+  :func:`read_psds`);
+- the lossless, pickle-free form of a whole result, ``result.parquet`` and ``result.json``
+  (:func:`save_result`, :func:`load_result`), which the simulation cache keeps.
+
+Every file is written under a temporary name in its directory and renamed, so a reader sees
+a whole file or none.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from vbisim.result import CrossingMetrics, SimulationResult, crossing_metrics
+from vbisim.spectral import WHEEL_LOAD, ChannelSpectrum
+from vbisim.units import ms_to_kmh
+
+if TYPE_CHECKING:  # validate.build imports vbisim's model builders
+    from validate.build import Models
+
+TIMESERIES_FILE = "timeseries.parquet"
+SUMMARY_FILE = "summary.json"
+PSD_FILE = "psd.npz"
+RESULT_ARRAYS_FILE = "result.parquet"
+RESULT_FIELDS_FILE = "result.json"
+
+PSD_MAX_HZ = 30.0
+"""The band of the spectra stored in ``psd.npz`` (``output.psd``) [Hz]."""
+
+ROW_GROUP = 16_384
+"""Rows per row group of ``timeseries.parquet``: the table is converted and written one row
+group at a time, so writing adds about ``ROW_GROUP x n_columns x 8`` bytes (some 7 MB for 50
+channels), not a copy of the whole table."""
+
+
+# -- metric keys and tags -------------------------------------------------------------------
+def result_metrics(result: SimulationResult | CrossingMetrics) -> dict[str, float]:
+    """The crossing's metrics by key (``vbisim.result.crossing_metrics``, units in the keys).
+
+    ``static_kN.<wheel>``, ``static_kN.total``; per wheel over its window ``rms_kN.<wheel>``
+    (RMS of P - P_static), ``dlc.<wheel>`` (RMS / static), ``max_kN.<wheel>``,
+    ``min_kN.<wheel>``, ``domfreq_hz.<wheel>``; ``liftoff`` (1.0 or 0.0); per vehicle DOF
+    ``domfreq_hz.<dof>`` of its acceleration; per bridge response point
+    ``domfreq_hz.<id>`` of the dynamic midspan deflection and ``dif.<id>``; with three or
+    more girders ``dif_external.max``, ``dif_internal.max``, ``dif_external.mean``,
+    ``dif_internal.mean``.
+    """
+    m = crossing_metrics(result) if isinstance(result, SimulationResult) else result
+    out: dict[str, float] = {}
+    for w, wid in enumerate(m.wheel_ids):
+        out[f"static_kN.{wid}"] = m.static_load_N[w] / 1e3
+    out["static_kN.total"] = float(m.static_load_N.sum()) / 1e3
+    dlc = m.dynamic_load_coefficient
+    for w, wid in enumerate(m.wheel_ids):
+        out[f"rms_kN.{wid}"] = m.rms_dynamic_load_N[w] / 1e3
+        out[f"dlc.{wid}"] = dlc[w]
+        out[f"max_kN.{wid}"] = float(m.max_load_N[w]) / 1e3
+        out[f"min_kN.{wid}"] = float(m.min_load_N[w]) / 1e3
+        out[f"domfreq_hz.{wid}"] = m.load_dominant_hz[w]
+    out["liftoff"] = float(m.liftoff)
+    for i, dof in enumerate(m.dof_names):
+        out[f"domfreq_hz.{dof}"] = m.acceleration_dominant_hz[i]
+    for r, rid in enumerate(m.response_ids):
+        out[f"domfreq_hz.{rid}"] = m.response_dominant_hz[r]
+        if m.dif is not None:
+            out[f"dif.{rid}"] = m.dif[r]
+    if m.dif_external is not None:
+        out["dif_external.max"] = float(m.dif_external.max())
+        out["dif_internal.max"] = float(m.dif_internal.max())
+        out["dif_external.mean"] = float(np.mean(m.dif_external))
+        out["dif_internal.mean"] = float(np.mean(m.dif_internal))
+    return {k: float(v) for k, v in out.items()}
+
+
+def spectral_metrics(spectra: list[ChannelSpectrum]) -> dict[str, float]:
+    """Section 5.4's band metrics by key (``vbisim.spectral.channel_spectra``):
+    ``ms_kN2.<wheel>`` (mean square of the dynamic wheel load [kN^2]), ``ms_w_mm2.<girder>``
+    (of the dynamic midspan deflection [mm^2]) and ``hop_frac.<wheel|girder>`` (share of
+    the PSD's power in the hop band [-])."""
+    out: dict[str, float] = {}
+    for s in spectra:
+        key = f"ms_kN2.{s.id}" if s.kind == WHEEL_LOAD else f"ms_w_mm2.{s.id}"
+        out[key] = s.mean_square
+        out[f"hop_frac.{s.id}"] = s.hop_fraction
+    return out
+
+
+def model_metrics(models: Models) -> dict[str, float]:
+    """The models' frequencies by key: ``vehicle_freq_hz.<mode>`` (undamped),
+    ``vehicle_damped_freq_hz.<mode>``, ``vehicle_damping_ratio.<mode>`` per vehicle mode
+    (named by its dominant DOF, ``vbisim.vehicle.modal``) and ``bridge_freq_hz.<k>``, k from
+    1, with a bridge [Hz]."""
+    modes = models.modes
+    out = {}
+    for k, label in enumerate(modes.labels):
+        out[f"vehicle_freq_hz.{label}"] = float(modes.freq_hz[k])
+        out[f"vehicle_damped_freq_hz.{label}"] = float(modes.damped_freq_hz[k])
+        out[f"vehicle_damping_ratio.{label}"] = float(modes.damping_ratio[k])
+    if models.bridge is not None:
+        for k, f in enumerate(models.bridge.freq_hz):
+            out[f"bridge_freq_hz.{k + 1}"] = float(f)
+    return out
+
+
+def model_tags(models: Models) -> dict[str, str]:
+    """The models' run tags: ``bridge_mode_type.<k>`` (k from 1: ``bending``, ``torsion``
+    ...) with a bridge that types its modes; ``dt_s``, ``dt_auto`` (``true``/``false``) and,
+    when there are, ``dt_reason`` and ``dt_warning`` of the time-step advice
+    (``vbisim.solve.timestep.TimeStepAdvice``)."""
+    tags = {}
+    bridge = getattr(models, "bridge", None)
+    for k, kind in enumerate(getattr(bridge, "mode_types", None) or ()):
+        tags[f"bridge_mode_type.{k + 1}"] = kind
+    advice = getattr(models, "time_step", None)
+    if advice is not None:
+        tags["dt_s"] = f"{advice.dt_s:.6g}"
+        tags["dt_auto"] = "true" if advice.auto else "false"
+        if advice.reason:
+            tags["dt_reason"] = advice.reason
+        if advice.message:
+            tags["dt_warning"] = advice.message
+    return tags
+
+
+def run_summary(
+    models: Models, result: SimulationResult, spectra: list[ChannelSpectrum]
+) -> dict[str, float]:
+    """``summary.json``: :func:`result_metrics`, :func:`spectral_metrics` of ``spectra``
+    (``vbisim.spectral.channel_spectra`` of the result), :func:`model_metrics`,
+    ``speed_kmh`` and ``dt_s`` (the run's step [s])."""
+    summary = result_metrics(result)
+    summary.update(spectral_metrics(spectra))
+    summary.update(model_metrics(models))
+    summary["speed_kmh"] = ms_to_kmh(result.speed_m_s)
+    summary["dt_s"] = float(models.scenario.dt_s)
+    return summary
+
+
+# -- the run directory's files --------------------------------------------------------------
+def _replace_atomically(path: Path, write) -> Path:
+    """``write(tmp)`` into a temporary name beside ``path``, then renamed to ``path``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        write(tmp)
+        tmp.replace(path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    return path
+
+
+def _jsonable(value):
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def summary_json(summary: Mapping) -> str:
+    """The text of ``summary.json``: sorted keys, two-space indent, non-finite values as
+    ``null``."""
+    return json.dumps(_jsonable(dict(summary)), indent=2, sort_keys=True)
+
+
+def write_summary(directory, summary: Mapping) -> Path:
+    """``summary.json`` (:func:`summary_json`) in ``directory`` (created if needed)."""
+    path = Path(directory) / SUMMARY_FILE
+    return _replace_atomically(path, lambda tmp: tmp.write_text(summary_json(summary)))
+
+
+def _arrow_array(values: np.ndarray):
+    """A pyarrow array on the buffer of the 1-D numeric array ``values`` (no copy; not
+    ``pa.array``, which imports pandas to look for its types: 0.4-1 s and some 40 MB)."""
+    import pyarrow as pa
+
+    values = np.ascontiguousarray(values)
+    return pa.Array.from_buffers(
+        pa.from_numpy_dtype(values.dtype), values.size, [None, pa.py_buffer(values)]
+    )
+
+
+def write_timeseries(result: SimulationResult, directory, dtype: str = "float64") -> Path:
+    """``timeseries.parquet`` of ``result`` in ``directory`` (created if needed): the
+    columns of :meth:`SimulationResult.columns` (``dtype``: ``float64`` or ``float32`` for
+    every channel but ``t_s`` and ``x_m``), a row group of :data:`ROW_GROUP` rows at a
+    time, without dictionary encoding (the channels are floating-point histories, whose
+    dictionaries grow to the page limit and are abandoned)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    def table(cols):
+        return pa.Table.from_arrays([_arrow_array(v) for v in cols.values()], names=list(cols))
+
+    def write(tmp: Path) -> None:
+        n = result.t_s.size
+        first = table(result.columns(dtype, slice(0, min(n, ROW_GROUP))))
+        with pq.ParquetWriter(tmp, first.schema, use_dictionary=False) as writer:
+            writer.write_table(first)
+            del first
+            for start in range(ROW_GROUP, n, ROW_GROUP):
+                writer.write_table(table(result.columns(dtype, slice(start, start + ROW_GROUP))))
+
+    return _replace_atomically(Path(directory) / TIMESERIES_FILE, write)
+
+
+def _psd_channel(spectrum: ChannelSpectrum) -> str:
+    return f"{'P' if spectrum.kind == WHEEL_LOAD else 'w'}_{spectrum.id}"
+
+
+def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
+    """``psd.npz`` of the channels that have a PSD (float32): arrays ``f_<ch>`` [Hz] and
+    ``psd_<ch>``, ``<ch>`` = ``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]. The
+    spectra are kept up to what ``vbisim.spectral.channel_spectra`` was asked for
+    (:data:`PSD_MAX_HZ` in a run)."""
+    arrays = {}
+    for s in spectra:
+        if s.psd is not None:
+            arrays[f"f_{_psd_channel(s)}"] = s.freq_hz.astype(np.float32)
+            arrays[f"psd_{_psd_channel(s)}"] = s.psd.astype(np.float32)
+
+    def write(tmp: Path) -> None:
+        with tmp.open("wb") as handle:  # a file object: savez adds no .npz to the name
+            np.savez_compressed(handle, **arrays)
+
+    return _replace_atomically(Path(path), write)
+
+
+def read_psds(path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """``{channel: (f [Hz], psd)}`` (float64) from a file of :func:`write_psds`."""
+    with np.load(path) as data:
+        names = [k[2:] for k in data.files if k.startswith("f_")]
+        return {n: (data[f"f_{n}"].astype(float), data[f"psd_{n}"].astype(float)) for n in names}
+
+
+# -- a whole result, lossless ---------------------------------------------------------------
+def _encode(value):
+    """A field's value in JSON, tagged where JSON alone would lose it (tuples, non-finite
+    floats); refuses anything it cannot give back as it was."""
+    if value is None or isinstance(value, bool | int | str):
+        return value
+    if isinstance(value, np.generic):
+        return _encode(value.item())
+    if isinstance(value, float):
+        return value if math.isfinite(value) else {"float": repr(value)}
+    if isinstance(value, tuple):
+        return {"tuple": [_encode(v) for v in value]}
+    if isinstance(value, list):
+        return [_encode(v) for v in value]
+    if isinstance(value, dict) and all(isinstance(k, str) for k in value):
+        return {"dict": {k: _encode(v) for k, v in value.items()}}
+    raise TypeError(f"cannot store {type(value).__name__} {value!r} in {RESULT_FIELDS_FILE}")
+
+
+def _decode(value):
+    if isinstance(value, list):
+        return [_decode(v) for v in value]
+    if isinstance(value, dict):
+        ((tag, inner),) = value.items()
+        if tag == "float":
+            return float(inner)
+        if tag == "tuple":
+            return tuple(_decode(v) for v in inner)
+        return {k: _decode(v) for k, v in inner.items()}
+    return value
+
+
+def save_result(result: SimulationResult, directory) -> list[Path]:
+    """Store every field of ``result`` in ``directory`` (created if needed), losslessly and
+    without pickle: its arrays in ``result.parquet`` (one column per array, holding the
+    array's values in C order as one list; float64 stays bit for bit), the other fields
+    (scalars, names, ``meta``) and each array's shape and dtype in ``result.json``. Returns
+    the two paths; :func:`load_result` reads them back."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    columns, names, fields = [], [], {}
+    for f in dataclasses.fields(result):
+        value = getattr(result, f.name)
+        if isinstance(value, np.ndarray):
+            if value.dtype.kind not in "biuf":
+                raise TypeError(f"cannot store the {value.dtype} array {f.name!r}")
+            flat = np.ascontiguousarray(value).view(np.uint8) if value.dtype.kind == "b" else value
+            offsets = _arrow_array(np.array([0, value.size], dtype=np.int64))
+            columns.append(pa.LargeListArray.from_arrays(offsets, _arrow_array(flat.ravel())))
+            names.append(f.name)
+            fields[f.name] = {"array": {"shape": list(value.shape), "dtype": value.dtype.str}}
+        else:
+            fields[f.name] = {"value": _encode(value)}
+    directory = Path(directory)
+    arrays = _replace_atomically(
+        directory / RESULT_ARRAYS_FILE,
+        lambda tmp: pq.write_table(
+            pa.Table.from_arrays(columns, names=names), tmp, use_dictionary=False
+        ),
+    )
+    text = json.dumps({"fields": fields}, indent=1, allow_nan=False)
+    return [
+        arrays,
+        _replace_atomically(directory / RESULT_FIELDS_FILE, lambda t: t.write_text(text)),
+    ]
+
+
+def load_result(directory) -> SimulationResult:
+    """The :class:`SimulationResult` that :func:`save_result` stored in ``directory``: every
+    field as it was (arrays of the same dtype, shape and values, writable)."""
+    import pyarrow.parquet as pq
+
+    directory = Path(directory)
+    fields = json.loads((directory / RESULT_FIELDS_FILE).read_text())["fields"]
+    table = pq.read_table(directory / RESULT_ARRAYS_FILE)
+    kwargs = {}
+    for name, stored in fields.items():
+        if "value" in stored:
+            kwargs[name] = _decode(stored["value"])
+            continue
+        dtype = np.dtype(stored["array"]["dtype"])
+        flat = table.column(name).combine_chunks().flatten().to_numpy(zero_copy_only=False)
+        if dtype.kind == "b":  # stored as its bytes
+            values = np.array(flat, dtype=np.uint8).view(bool)
+        else:
+            values = np.array(flat, dtype=dtype)  # a writable copy
+        kwargs[name] = values.reshape(stored["array"]["shape"])
+    return SimulationResult(**kwargs)
