@@ -9,28 +9,21 @@
 
 PSD estimate and frequency grid. The evaluation windows of the paper are short (one span,
 1-10 s), so by default the PSD is a single Hann-windowed segment over the whole record
-(Welch with one segment). Its true frequency resolution is ``1 / T`` (T the segment length
-[s]; :class:`PSD` carries it as ``resolution_hz``), and every dominant frequency should be
-read with it. The spectrum is evaluated on the grid of an FFT of ``nfft`` points, the
-smallest power of two holding twice the segment (grid spacing ``fs / nfft`` <= 1 / (2 T)),
-not on a fixed fine grid: an FFT of 131 072 points per channel cost more than the
-simulation. :func:`dominant_frequency` then locates the peak on a fine grid (``df_hz``,
-default 0.01 Hz, as before) by evaluating the same Welch estimate on that grid (a chirp
-transform of a few hundred bins) around the largest local maxima of the FFT grid: the answer
-is that of zero-padding every segment to ``fs / df_hz`` points, at a small fraction of the
-cost.
-
-Welch is implemented here with numpy (segments, constant detrend, window, one-sided density
-scaling, as ``scipy.signal.welch`` with ``detrend="constant"``, ``scaling="density"``,
-``average="mean"``), so that a simulation does not import ``scipy.signal`` (1-4 s). Windows
-other than ``hann``, ``hamming`` and ``boxcar`` are taken from ``scipy.signal.get_window``.
+(Welch with one segment, ``scipy.signal.welch``). Its true frequency resolution is ``1 / T``
+(T the segment length [s]; :class:`PSD` carries it as ``resolution_hz``), and every dominant
+frequency should be read with it. The spectrum is evaluated on the grid of an FFT of
+``nfft`` points, the smallest power of two holding twice the segment (grid spacing
+``fs / nfft`` <= 1 / (2 T)), not on a fixed fine grid: an FFT of 131 072 points per channel
+cost more than the simulation. :func:`dominant_frequency` then locates the peak on a fine
+grid (``df_hz``, default 0.01 Hz) by evaluating the same Welch estimate on that grid with
+``scipy.signal.zoom_fft`` (a chirp transform of a few hundred bins) around the largest local
+maxima of the FFT grid: the answer is that of zero-padding every segment to ``fs / df_hz``
+points, at a small fraction of the cost.
 """
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
@@ -90,160 +83,6 @@ def dynamic_rms(load, static: float) -> float:
     return rms(np.asarray(load, dtype=float) - static)
 
 
-def _window(name: str, n: int) -> np.ndarray:
-    """Periodic (DFT-even) window of ``n`` points, as ``scipy.signal.get_window(name, n)``
-    (computed once per name and length in a process; read-only)."""
-    return _window_cached(name, int(n))
-
-
-@lru_cache(maxsize=64)
-def _window_cached(name: str, n: int) -> np.ndarray:
-    win = _window_values(name, n)
-    win.setflags(write=False)
-    return win
-
-
-def _window_values(name: str, n: int) -> np.ndarray:
-    k = np.arange(n)
-    if name in ("hann", "hanning"):
-        return 0.5 - 0.5 * np.cos(2.0 * np.pi * k / n)
-    if name == "hamming":
-        return 0.54 - 0.46 * np.cos(2.0 * np.pi * k / n)
-    if name in ("boxcar", "rectangular", "ones"):
-        return np.ones(n)
-    from scipy.signal import get_window  # any other window; imported only when asked for
-
-    return np.array(get_window(name, n), dtype=float)
-
-
-@dataclass(frozen=True)
-class _Welch:
-    """Detrended, windowed segments and the density scale of one Welch estimate."""
-
-    segments: np.ndarray  # (n_seg, nperseg), mean-removed and windowed
-    scale: float  # 1 / (fs * sum(window^2)) [1/Hz]
-    fs: float
-    nperseg: int
-
-    def on_grid(self, k0: int, m: int, n_grid: int) -> np.ndarray:
-        """One-sided density at the ``m`` frequencies ``(k0 + j) fs / n_grid``, j = 0..m-1
-        [unit^2/Hz]: the bins ``k0 .. k0+m-1`` of an ``n_grid``-point zero-padded FFT,
-        computed by Bluestein's chirp transform with FFTs of about nperseg + m points.
-
-        The factors that depend only on the sizes (the chirps, the kernel's FFT) and the
-        input weights of a start bin ``k0`` are kept per process (:func:`_chirp_factors`,
-        :func:`_input_weights`): the channels of one run share their lengths and often their
-        peaks. Each is the very array the transform computed before, so the result is too.
-        """
-        n = self.nperseg
-        length = int(2 ** np.ceil(np.log2(n + m - 1)))
-        kernel_fft, out_chirp = _chirp_factors(n, m, n_grid, length)
-        conv = np.fft.ifft(
-            np.fft.fft(self.segments * _input_weights(k0, n, n_grid), n=length, axis=1)
-            * kernel_fft,
-            axis=1,
-        )[:, :m]
-        spectrum = conv * out_chirp
-        k = k0 + np.arange(m)
-        one_sided = np.where((k > 0) & (2 * k < n_grid), 2.0, 1.0)
-        return _segment_mean(spectrum.real**2 + spectrum.imag**2) * self.scale * one_sided
-
-
-def _chirp(j, n_grid: int) -> np.ndarray:
-    """``exp(-i pi j^2 / n_grid)``, its phase reduced exactly in integers."""
-    j = np.asarray(j, dtype=np.int64)
-    return np.exp(-1j * np.pi * ((j * j) % (2 * n_grid)) / n_grid)
-
-
-class _Memo:
-    """A small least-recently-used cache of read-only arrays, bounded in bytes."""
-
-    def __init__(self, max_bytes: int):
-        self.max_bytes, self.bytes, self.items = max_bytes, 0, OrderedDict()
-
-    def get(self, key, make):
-        hit = self.items.get(key)
-        if hit is not None:
-            self.items.move_to_end(key)
-            return hit
-        value = make()
-        arrays = value if isinstance(value, tuple) else (value,)
-        for a in arrays:
-            a.setflags(write=False)
-        size = sum(a.nbytes for a in arrays)
-        if size <= self.max_bytes:
-            self.items[key] = value
-            self.bytes += size
-            while self.bytes > self.max_bytes:
-                _, old = self.items.popitem(last=False)
-                self.bytes -= sum(a.nbytes for a in (old if isinstance(old, tuple) else (old,)))
-        return value
-
-
-_FACTORS = _Memo(16 << 20)
-_WEIGHTS = _Memo(16 << 20)
-
-
-def _chirp_factors(n: int, m: int, n_grid: int, length: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(FFT of the chirp kernel, output chirp)`` of a Bluestein transform of ``n`` points
-    to ``m`` bins of an ``n_grid``-point DFT, with FFTs of ``length`` points (read-only)."""
-
-    def make():
-        kernel = np.zeros(length, dtype=complex)
-        kernel[:m] = np.conj(_chirp(np.arange(m), n_grid))
-        if n > 1:
-            kernel[length - n + 1 :] = np.conj(_chirp(np.arange(n - 1, 0, -1), n_grid))
-        return np.fft.fft(kernel), _chirp(np.arange(m), n_grid)
-
-    return _FACTORS.get((n, m, n_grid, length), make)
-
-
-def _input_weights(k0: int, n: int, n_grid: int) -> np.ndarray:
-    """``exp(-2 pi i k0 j / n_grid) chirp(j)``, j = 0..n-1: the weights of the input samples
-    of a Bluestein transform starting at bin ``k0`` (read-only)."""
-
-    def make():
-        idx = np.arange(n, dtype=np.int64)
-        shift = np.exp(-2j * np.pi * ((k0 * idx) % n_grid) / n_grid)
-        chirp = _WEIGHTS.get(("chirp", n, n_grid), lambda: _chirp(idx, n_grid))
-        return shift * chirp
-
-    return _WEIGHTS.get((k0, n, n_grid), make)
-
-
-def _power(spectrum: np.ndarray) -> np.ndarray:
-    """``spectrum.real**2 + spectrum.imag**2`` of a C-contiguous complex128 spectrum, the same
-    values, squared in the spectrum's own memory (which is overwritten): one array of the
-    power's size is allocated, not three (two squares and their sum)."""
-    parts = spectrum.view(np.float64)  # real and imaginary parts interleaved on the last axis
-    np.square(parts, out=parts)
-    return parts[..., 0::2] + parts[..., 1::2]
-
-
-def _segment_mean(power: np.ndarray) -> np.ndarray:
-    """The mean over the segments (axis 0) of a Welch estimate's power; for one segment its
-    row itself (what the mean of one row is, exactly: the row divided by 1)."""
-    return power[0] if power.shape[0] == 1 else power.mean(axis=0)
-
-
-def _welch(x: np.ndarray, fs: float, nperseg: int, noverlap: int, window: str) -> _Welch:
-    step = nperseg - noverlap
-    if nperseg == x.size:  # one segment, the whole record (the default)
-        segments = x[None, :]
-    else:
-        segments = np.lib.stride_tricks.sliding_window_view(x, nperseg)[::step]
-    win = _window(window, nperseg)
-    segments = (segments - segments.mean(axis=1, keepdims=True)) * win
-    return _Welch(segments, 1.0 / (fs * _window_power(window, nperseg)), fs, nperseg)
-
-
-@lru_cache(maxsize=64)
-def _window_power(name: str, n: int) -> float:
-    """``sum(window^2)`` of :func:`_window`."""
-    win = _window(name, n)
-    return float(np.sum(win * win))
-
-
 def _segment_length(n: int, fs: float, segment_s: float | None) -> int:
     return n if segment_s is None else min(n, max(8, int(round(segment_s * fs))))
 
@@ -257,6 +96,27 @@ def _check(x, fs: float) -> np.ndarray:
     return x
 
 
+@dataclass(frozen=True)
+class _Segments:
+    """How :func:`psd` cuts a signal: ``nperseg`` samples a segment, ``noverlap`` shared
+    with the next, zero-padded to ``nfft``."""
+
+    nperseg: int
+    noverlap: int
+    nfft: int
+
+
+def _segments(n: int, fs: float, segment_s: float | None, overlap: float, df_hz) -> _Segments:
+    nperseg = _segment_length(n, fs, segment_s)
+    noverlap = int(overlap * nperseg) if nperseg < n else 0
+    nfft = int(2 ** np.ceil(np.log2(2 * nperseg)))
+    if df_hz is not None:
+        if not df_hz > 0:
+            raise ValueError(f"df_hz must be > 0, got {df_hz}")
+        nfft = max(nfft, int(2 ** np.ceil(np.log2(fs / df_hz))))
+    return _Segments(nperseg, noverlap, nfft)
+
+
 def psd(
     x,
     fs: float,
@@ -265,15 +125,17 @@ def psd(
     df_hz: float | None = None,
     window: str = "hann",
 ) -> PSD:
-    """Welch PSD of ``x`` sampled at ``fs`` [Hz], one-sided [unit^2/Hz].
+    """Welch PSD of ``x`` sampled at ``fs`` [Hz], one-sided [unit^2/Hz]
+    (``scipy.signal.welch``, density scaling, mean of the segments).
 
     ``segment_s`` is the segment length T [s] (default: the whole record, i.e. one segment);
     segments overlap by ``overlap``; each is mean-removed (constant detrend), windowed
-    (``window``, periodic Hann by default) and zero-padded to ``nfft`` points. ``nfft`` is the
-    smallest power of two >= 2 x the segment, so the grid spacing is ``fs / nfft`` <=
-    1 / (2 T); ``df_hz`` [Hz] asks for a finer grid (``nfft`` = the power of two >=
-    ``fs / df_hz``), e.g. for a smooth plot. Either way the true resolution is 1 / T
-    (``resolution_hz``); the Hann window's -3 dB main-lobe width is 1.44 / T.
+    (``window``, any name of ``scipy.signal.get_window``; periodic Hann by default) and
+    zero-padded to ``nfft`` points. ``nfft`` is the smallest power of two >= 2 x the
+    segment, so the grid spacing is ``fs / nfft`` <= 1 / (2 T); ``df_hz`` [Hz] asks for a
+    finer grid (``nfft`` = the power of two >= ``fs / df_hz``), e.g. for a smooth plot.
+    Either way the true resolution is 1 / T (``resolution_hz``); the Hann window's -3 dB
+    main-lobe width is 1.44 / T.
 
     References
     ----------
@@ -292,39 +154,48 @@ def psd(
     >>> round(float(spec.psd.sum() * (spec.freq_hz[1] - spec.freq_hz[0])), 6)
     2.0
     """
-    return _psd(_check(x, fs), fs, segment_s, overlap, df_hz, window)[0]
+    from scipy.signal import welch
+
+    x = _check(x, fs)
+    cut = _segments(x.size, fs, segment_s, overlap, df_hz)
+    f, p = welch(
+        x,
+        fs=fs,
+        window=window,
+        nperseg=cut.nperseg,
+        noverlap=cut.noverlap,
+        nfft=cut.nfft,
+        detrend="constant",
+        scaling="density",
+        average="mean",
+    )
+    return PSD(f, p, fs / cut.nperseg)
 
 
-def _psd(
-    x: np.ndarray,
-    fs: float,
-    segment_s: float | None = None,
-    overlap: float = 0.5,
-    df_hz: float | None = None,
-    window: str = "hann",
-) -> tuple[PSD, _Welch]:
-    """:func:`psd` of the checked signal ``x`` and its Welch estimate (segments, scale)."""
-    nperseg = _segment_length(x.size, fs, segment_s)
-    noverlap = int(overlap * nperseg) if nperseg < x.size else 0
-    nfft = int(2 ** np.ceil(np.log2(2 * nperseg)))
-    if df_hz is not None:
-        if not df_hz > 0:
-            raise ValueError(f"df_hz must be > 0, got {df_hz}")
-        nfft = max(nfft, int(2 ** np.ceil(np.log2(fs / df_hz))))
-    est = _welch(x, fs, nperseg, noverlap, window)
-    power = _power(np.fft.rfft(est.segments, n=nfft, axis=1))
-    p = _segment_mean(power)
-    p *= est.scale  # in place: the values of ``_segment_mean(power) * est.scale``
-    p[1 : -1 if nfft % 2 == 0 else None] *= 2.0
-    return PSD(_rfftfreq(nfft, fs), p, fs / nperseg), est
+def _windowed_segments(x: np.ndarray, cut: _Segments, window: str) -> tuple[np.ndarray, float]:
+    """The segments of :func:`psd`'s estimate of ``x``, detrended and windowed as
+    ``scipy.signal.welch`` does, and ``sum(window^2)``."""
+    from scipy.signal import detrend, get_window
+
+    step = cut.nperseg - cut.noverlap
+    segments = np.lib.stride_tricks.sliding_window_view(x, cut.nperseg)[::step]
+    win = get_window(window, cut.nperseg)
+    return detrend(segments, type="constant", axis=-1) * win, float(np.sum(win * win))
 
 
-@lru_cache(maxsize=64)
-def _rfftfreq(nfft: int, fs: float) -> np.ndarray:
-    """``numpy.fft.rfftfreq(nfft, 1 / fs)``, once per size and rate (read-only)."""
-    f = np.fft.rfftfreq(nfft, 1.0 / fs)
-    f.setflags(write=False)
-    return f
+def _density_on_grid(segments, window_power: float, fs: float, k0: int, m: int, n_grid: int):
+    """The one-sided Welch density of ``segments`` (:func:`_windowed_segments`) at the ``m``
+    frequencies ``(k0 + j) fs / n_grid``, j = 0..m-1 [unit^2/Hz]: the bins ``k0 .. k0+m-1``
+    of the estimate with every segment zero-padded to ``n_grid`` points, computed by
+    ``scipy.signal.zoom_fft`` (a chirp transform of about ``nperseg + m`` points)."""
+    from scipy.signal import zoom_fft
+
+    band = [k0 * fs / n_grid, (k0 + m) * fs / n_grid]
+    spectrum = zoom_fft(segments, band, m=m, fs=fs, endpoint=False, axis=-1)
+    k = k0 + np.arange(m)
+    one_sided = np.where((k > 0) & (2 * k < n_grid), 2.0, 1.0)
+    power = np.mean(spectrum.real**2 + spectrum.imag**2, axis=0)
+    return power * one_sided / (fs * window_power)
 
 
 def dominant_frequency(
@@ -354,7 +225,7 @@ def dominant_frequency(
     12.5
     """
     x = _check(x, fs)
-    spec, est = _psd(x, fs, **psd_kwargs)
+    spec = psd(x, fs, **psd_kwargs)
     hi = fmax_hz if fmax_hz is not None else np.inf
     lo = max(fmin_hz, 0.0)
     sel = (spec.freq_hz > lo) & (spec.freq_hz <= hi)
@@ -374,6 +245,8 @@ def dominant_frequency(
     peaks = np.flatnonzero((p >= left) & (p >= right) & (p >= 0.5 * p.max()))
     peaks = peaks[np.argsort(p[peaks])[::-1][:8]]
     ratio = n_fine // (spec.freq_hz.size * 2 - 2)  # fine bins per FFT bin (a power of 2)
+    cut = _segments(x.size, fs, psd_kwargs.get("segment_s"), psd_kwargs.get("overlap", 0.5), None)
+    segments, window_power = _windowed_segments(x, cut, psd_kwargs.get("window", "hann"))
     best_f, best_p = float(f[np.argmax(p)]), -np.inf
     for i in peaks:
         centre = int(round(f[i] / coarse_df)) * ratio  # the FFT bin on the fine grid
@@ -382,7 +255,8 @@ def dominant_frequency(
         if not keep.any():
             continue
         k_lo, k_hi = k[keep][0], k[keep][-1]
-        fine = est.on_grid(int(k_lo), int(k_hi - k_lo + 1), n_fine)
+        m = int(k_hi - k_lo + 1)
+        fine = _density_on_grid(segments, window_power, fs, int(k_lo), m, n_fine)
         j = int(np.argmax(fine))
         if fine[j] > best_p:
             best_f, best_p = float((k_lo + j) * fine_df), float(fine[j])

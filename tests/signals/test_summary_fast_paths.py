@@ -45,21 +45,6 @@ def test_dif_columns_refuses_non_finite(bad):
         signals.dif_columns(np.ones((3, 1)), -np.ones((3, 1)))
 
 
-def test_dominant_frequency_same_with_kept_factors():
-    rng = np.random.default_rng(11)
-    fs = 2600.0
-    t = np.arange(3000) / fs
-    signals_ = [np.sin(2 * np.pi * f * t) + 0.3 * rng.standard_normal(t.size) for f in (3, 9.7)]
-    first = [signals.dominant_frequency(x, fs) for x in signals_]
-    again = [signals.dominant_frequency(x, fs) for x in signals_]  # factors from the memo
-    assert first == again
-    # the memo's arrays are read-only: a caller cannot change what later transforms use
-    est = signals._welch(signals_[0], fs, t.size, 0, "hann")
-    kernel, chirp = signals._chirp_factors(t.size, 9, 1 << 18, 4096)
-    assert not kernel.flags.writeable and not chirp.flags.writeable
-    assert est.on_grid(100, 9, 1 << 18).shape == (9,)
-
-
 @pytest.mark.parametrize("shape", [(1, 3), (7, 5), (4096, 1), (126003, 5), (5000, 12)])
 def test_column_reduce_equals_numpy(shape):
     rng = np.random.default_rng(shape[0])
@@ -69,11 +54,3 @@ def test_column_reduce_equals_numpy(shape):
     a[shape[0] // 2, shape[1] - 1] = np.nan
     assert np.isnan(signals._column_reduce(a, np.maximum)[-1])
     assert np.isnan(signals._column_reduce(a, np.minimum)[-1])
-
-
-def test_power_in_place_equals_the_sum_of_squares():
-    rng = np.random.default_rng(8)
-    spectrum = np.fft.rfft(rng.standard_normal((3, 1000)), n=4096, axis=1)
-    expected = spectrum.real**2 + spectrum.imag**2
-    got = signals._power(spectrum.copy())
-    assert got.shape == expected.shape and got.tobytes() == expected.tobytes()

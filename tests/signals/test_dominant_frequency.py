@@ -1,5 +1,6 @@
-"""The numpy Welch of ``vbisim.signals`` against ``scipy.signal.welch``, and the dominant
-frequency against the former method (every segment zero-padded to fs / 0.01 Hz points)."""
+"""The PSD's frequency grid, and the dominant frequency located on the fine grid by a chirp
+transform (``scipy.signal.zoom_fft``) against Welch with every segment zero-padded to
+fs / 0.01 Hz points (the answer it stands for, at a fraction of the cost)."""
 
 import numpy as np
 import pytest
@@ -19,29 +20,6 @@ def _record(seed: int, n: int, fs: float) -> np.ndarray:
     return x + 0.3 * np.sin(2 * np.pi * rng.uniform(0.5, 20.0) * t) + 5.0  # offset: detrend
 
 
-@pytest.mark.parametrize("window", ["hann", "hamming", "boxcar", "blackman"])
-@pytest.mark.parametrize(("n", "segment_s"), [(937, None), (8400, None), (8400, 1.3)])
-def test_psd_equals_scipy_welch(window, n, segment_s):
-    fs = 1000.0
-    x = _record(1, n, fs)
-    spec = signals.psd(x, fs, segment_s=segment_s, window=window)
-    nperseg = n if segment_s is None else int(round(segment_s * fs))
-    nfft = spec.freq_hz.size * 2 - 2
-    f, p = sps.welch(
-        x,
-        fs=fs,
-        window=window,
-        nperseg=nperseg,
-        noverlap=nperseg // 2 if nperseg < n else 0,
-        nfft=nfft,
-        detrend="constant",
-        scaling="density",
-    )
-    np.testing.assert_allclose(spec.freq_hz, f, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(spec.psd, p, rtol=1e-9, atol=1e-12 * p.max())
-    assert spec.resolution_hz == pytest.approx(fs / nperseg)
-
-
 def test_default_grid_is_twice_the_segment_not_a_fixed_fine_grid():
     fs = 1000.0
     spec = signals.psd(_record(2, 937, fs), fs)
@@ -51,8 +29,8 @@ def test_default_grid_is_twice_the_segment_not_a_fixed_fine_grid():
     assert fine.freq_hz.size == 131072 // 2 + 1
 
 
-def _old_dominant(x, fs, fmin_hz=0.0, fmax_hz=None, segment_s=None):
-    """The former method: Welch with every segment zero-padded to 2^ceil(log2(fs / 0.01))."""
+def _zero_padded_dominant(x, fs, fmin_hz=0.0, fmax_hz=None, segment_s=None):
+    """Welch with every segment zero-padded to 2^ceil(log2(fs / 0.01)) points: the peak."""
     nperseg = x.size if segment_s is None else int(round(segment_s * fs))
     nfft = max(nperseg, int(2 ** np.ceil(np.log2(fs / 0.01))))
     f, p = sps.welch(
@@ -75,17 +53,17 @@ def _old_dominant(x, fs, fmin_hz=0.0, fmax_hz=None, segment_s=None):
 )
 def test_dominant_frequency_equals_the_zero_padded_answer(seed, n, fs, segment_s):
     x = _record(seed, n, fs)
-    new = signals.dominant_frequency(x, fs, segment_s=segment_s)
-    old = _old_dominant(x, fs, segment_s=segment_s)
-    assert new == pytest.approx(old, abs=1e-9)
+    found = signals.dominant_frequency(x, fs, segment_s=segment_s)
+    padded = _zero_padded_dominant(x, fs, segment_s=segment_s)
+    assert found == pytest.approx(padded, abs=1e-9)
 
 
 def test_dominant_frequency_respects_the_band():
     fs = 1000.0
     x = _record(3, 2000, fs)
-    new = signals.dominant_frequency(x, fs, fmin_hz=6.0, fmax_hz=18.0)
-    assert 6.0 < new <= 18.0
-    assert new == pytest.approx(_old_dominant(x, fs, 6.0, 18.0), abs=1e-9)
+    found = signals.dominant_frequency(x, fs, fmin_hz=6.0, fmax_hz=18.0)
+    assert 6.0 < found <= 18.0
+    assert found == pytest.approx(_zero_padded_dominant(x, fs, 6.0, 18.0), abs=1e-9)
 
 
 def test_dominant_frequency_of_a_tone_between_bins():
@@ -94,4 +72,4 @@ def test_dominant_frequency_of_a_tone_between_bins():
     t = np.arange(900) / fs
     f = signals.dominant_frequency(np.sin(2 * np.pi * 2.3456 * t), fs)
     assert abs(f - 2.3456) < 0.2  # the Hann-windowed 0.9 s record biases a lone tone a little
-    assert f == pytest.approx(_old_dominant(np.sin(2 * np.pi * 2.3456 * t), fs), abs=1e-9)
+    assert f == pytest.approx(_zero_padded_dominant(np.sin(2 * np.pi * 2.3456 * t), fs), abs=1e-9)
