@@ -299,7 +299,7 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
     for f in dataclasses.fields(result):
         value = getattr(result, f.name)
         if isinstance(value, np.ndarray):
-            if value.dtype.kind not in "biuf":
+            if value.dtype.kind not in "biuf" or not value.dtype.isnative:
                 raise TypeError(f"cannot store the {value.dtype} array {f.name!r}")
             flat = np.ascontiguousarray(value).view(np.uint8) if value.dtype.kind == "b" else value
             offsets = _arrow_array(np.array([0, value.size], dtype=np.int64))
@@ -322,6 +322,18 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
     ]
 
 
+def _numpy_copy(values, dtype: np.dtype) -> np.ndarray:
+    """A writable numpy copy of the primitive pyarrow array ``values`` (no nulls), read from
+    its data buffer (``Array.to_numpy`` imports pandas)."""
+    if values.null_count:
+        raise ValueError(f"{RESULT_ARRAYS_FILE} holds missing values")
+    if len(values) == 0:
+        return np.empty(0, dtype=dtype)
+    data = values.buffers()[1]
+    offset = values.offset * dtype.itemsize
+    return np.frombuffer(data, dtype=dtype, count=len(values), offset=offset).copy()
+
+
 def load_result(directory) -> SimulationResult:
     """The :class:`SimulationResult` that :func:`save_result` stored in ``directory``: every
     field as it was (arrays of the same dtype, shape and values, writable)."""
@@ -329,17 +341,18 @@ def load_result(directory) -> SimulationResult:
 
     directory = Path(directory)
     fields = json.loads((directory / RESULT_FIELDS_FILE).read_text())["fields"]
-    table = pq.read_table(directory / RESULT_ARRAYS_FILE)
+    # ParquetFile, not pq.read_table: that imports pyarrow.dataset and pandas (0.3 s)
+    table = pq.ParquetFile(directory / RESULT_ARRAYS_FILE).read()
     kwargs = {}
     for name, stored in fields.items():
         if "value" in stored:
             kwargs[name] = _decode(stored["value"])
             continue
         dtype = np.dtype(stored["array"]["dtype"])
-        flat = table.column(name).combine_chunks().flatten().to_numpy(zero_copy_only=False)
+        flat = table.column(name).combine_chunks().flatten()
         if dtype.kind == "b":  # stored as its bytes
-            values = np.array(flat, dtype=np.uint8).view(bool)
+            values = _numpy_copy(flat, np.dtype(np.uint8)).view(bool)
         else:
-            values = np.array(flat, dtype=dtype)  # a writable copy
+            values = _numpy_copy(flat, dtype)
         kwargs[name] = values.reshape(stored["array"]["shape"])
     return SimulationResult(**kwargs)

@@ -128,6 +128,10 @@ def test_what_cannot_be_stored_as_it_was_is_refused(tmp_path, rigid):
         outputs.save_result(dataclasses.replace(base, meta={"road": object()}), tmp_path)
     with pytest.raises(TypeError, match="cannot store"):
         outputs.save_result(dataclasses.replace(base, meta={1: "int key"}), tmp_path)
+    with pytest.raises(TypeError, match="cannot store"):
+        outputs.save_result(dataclasses.replace(base, x_m=base.x_m.astype(">f8")), tmp_path)
+    with pytest.raises(TypeError, match="cannot store"):
+        outputs.save_result(dataclasses.replace(base, x_m=base.x_m.astype(complex)), tmp_path)
 
 
 # -- metric keys, tags, summary.json ----------------------------------------------------------
@@ -222,3 +226,29 @@ def test_psd_file_holds_the_spectra_kept(tmp_path, girder):
         assert f.max() <= outputs.PSD_MAX_HZ
         np.testing.assert_array_equal(f, s.freq_hz.astype(np.float32))
         np.testing.assert_array_equal(p, s.psd.astype(np.float32))
+
+
+def test_saving_and_loading_a_result_import_no_pandas(tmp_path):
+    """A case's workers store and read results without pandas (a 0.4-1 s import)."""
+    import subprocess
+    import sys
+    import textwrap
+
+    code = textwrap.dedent(
+        f"""
+        import sys
+        import numpy as np
+        from validate.outputs import load_result, save_result
+        from vbisim.result import SimulationResult
+        n = 50
+        result = SimulationResult(
+            np.arange(n) * 1e-3, np.linspace(-1, 1, n), 10.0, ("bounce",), np.zeros((n, 1)),
+            np.zeros((n, 1)), np.zeros((n, 1)), ("L",), ("left",), np.zeros(1), np.zeros(1),
+            np.ones(1), np.ones((n, 1)), np.zeros((n, 1)), np.zeros((n, 1)), 1.0,
+        )
+        save_result(result, {str(tmp_path)!r})
+        load_result({str(tmp_path)!r})
+        assert "pandas" not in sys.modules, "pandas imported"
+        """
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
