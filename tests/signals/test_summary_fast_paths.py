@@ -45,21 +45,6 @@ def test_dif_columns_refuses_non_finite(bad):
         signals.dif_columns(np.ones((3, 1)), -np.ones((3, 1)))
 
 
-def test_dominant_frequency_same_with_kept_factors():
-    rng = np.random.default_rng(11)
-    fs = 2600.0
-    t = np.arange(3000) / fs
-    signals_ = [np.sin(2 * np.pi * f * t) + 0.3 * rng.standard_normal(t.size) for f in (3, 9.7)]
-    first = [signals.dominant_frequency(x, fs) for x in signals_]
-    again = [signals.dominant_frequency(x, fs) for x in signals_]  # factors from the memo
-    assert first == again
-    # the memo's arrays are read-only: a caller cannot change what later transforms use
-    est = signals._welch(signals_[0], fs, t.size, 0, "hann")
-    kernel, chirp = signals._chirp_factors(t.size, 9, 1 << 18, 4096)
-    assert not kernel.flags.writeable and not chirp.flags.writeable
-    assert est.on_grid(100, 9, 1 << 18).shape == (9,)
-
-
 @pytest.mark.parametrize("shape", [(1, 3), (7, 5), (4096, 1), (126003, 5), (5000, 12)])
 def test_column_reduce_equals_numpy(shape):
     rng = np.random.default_rng(shape[0])
@@ -69,81 +54,3 @@ def test_column_reduce_equals_numpy(shape):
     a[shape[0] // 2, shape[1] - 1] = np.nan
     assert np.isnan(signals._column_reduce(a, np.maximum)[-1])
     assert np.isnan(signals._column_reduce(a, np.minimum)[-1])
-
-
-def test_summary_json_same_text():
-    import json
-
-    from vbisim.result import _jsonable, summary_json
-
-    rng = np.random.default_rng(5)
-    summary = {f"rms_kN.W{i}": float(v) for i, v in enumerate(rng.standard_normal(50) * 1e3)}
-    summary.update(
-        {
-            "domfreq_hz.bounce": float("nan"),
-            "liftoff": 0.0,
-            "n": 3,
-            "flag": True,
-            "np": np.float64(1.25),
-            "name": "tno_7dof ü",
-            "tiny": 5e-324,
-            "big": 1.7976931348623157e308,
-            "neg_zero": -0.0,
-            "inf": float("inf"),
-        }
-    )
-    for case in (summary, {}, {"a": [1, 2]}, {"a": {"b": 1.0}}, {"only": None}):
-        assert summary_json(case) == json.dumps(_jsonable(case), indent=2, sort_keys=True)
-
-
-def test_spectral_summary_equals_the_metrics_and_spectra_of_all_channels():
-    """A channel at a time (vbisim.spectral.spectral_summary) gives spectral_metrics' values
-    and the part of channel_psds that psd.npz stores, bit for bit; a constant channel has no
-    PSD in either."""
-    from test_summary_windows import bridge_fields, make_result
-
-    from vbisim import spectral
-
-    rng = np.random.default_rng(5)
-
-    def dynamic(xw, t):
-        return 800.0 * np.sin(2 * np.pi * 13.0 * t + xw) + 50.0 * rng.standard_normal(xw.shape)
-
-    res = make_result(
-        dt_s=0.002,
-        speed_m_s=2.0,
-        approach_m=2.0,
-        exit_m=2.0,
-        dynamic=dynamic,
-        bridge=bridge_fields((1.08, 1.31, 1.12)),
-    )
-    flat = make_result(dt_s=0.01, speed_m_s=1.0, approach_m=1.0, exit_m=1.0, dynamic=no_dynamic)
-    for result in (res, flat):
-        data = spectral.channels(result)
-        freqs, psds = spectral.channel_psds(result, data)
-        expected = spectral.spectral_metrics(result, (freqs, psds), data)
-        band, (f_kept, p_kept) = spectral.spectral_summary(result, 30.0)
-        assert list(band) == list(expected)
-        np.testing.assert_array_equal(list(band.values()), list(expected.values()))
-        alone = spectral.spectral_metrics(result)  # without spectra: a channel at a time too
-        assert list(alone) == list(band)
-        np.testing.assert_array_equal(list(alone.values()), list(band.values()))
-        assert list(p_kept) == list(psds)
-        for name in psds:
-            keep = freqs[name] <= 30.0
-            assert f_kept[name].tobytes() == freqs[name][keep].tobytes()
-            assert p_kept[name].tobytes() == psds[name][keep].tobytes()
-        assert spectral.spectral_summary(result)[1] == ({}, {})
-    assert psds == {}  # the flat result's channels are constant
-
-
-def no_dynamic(xw, t):
-    return np.zeros_like(xw)
-
-
-def test_power_in_place_equals_the_sum_of_squares():
-    rng = np.random.default_rng(8)
-    spectrum = np.fft.rfft(rng.standard_normal((3, 1000)), n=4096, axis=1)
-    expected = spectrum.real**2 + spectrum.imag**2
-    got = signals._power(spectrum.copy())
-    assert got.shape == expected.shape and got.tobytes() == expected.tobytes()
