@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/bench_parametric_plots.py RUN_DIR [--speeds 10] [--seeds 5]
 
 RUN_DIR is a finished (possibly reduced) ``+case=parametric`` run directory holding
-``sweep_summary.csv`` and ``sims/<key>/psd.npz``. Its rows are replicated onto ``--speeds``
+``sweep_summary.csv`` and ``sims/<key>/psd.parquet``. Its rows are replicated onto ``--speeds``
 speeds from 10 to 100 km/h x ``--seeds`` seeds (each new row a copy of the nearest-speed row
 of a stored seed, metrics multiplied by 1 + 5 % noise; its PSD file the copied row's), so the
 figures are drawn from a table of the full study's size (800 rows by default).
@@ -46,7 +46,7 @@ def replicate(run_dir: Path, n_speeds: int, n_seeds: int, rng) -> tuple[pd.DataF
             pick["speed_kmh"], pick["seed"] = speed, seed
             pick["key"] = [f"{k}_v{speed:g}_s{seed}" for k in old_keys]
             for old, new in zip(old_keys, pick["key"], strict=True):
-                psd[new] = run_dir / "sims" / old / "psd.npz"
+                psd[new] = run_dir / "sims" / old / "psd.parquet"
             rows.append(pick)
     return pd.concat(rows, ignore_index=True), psd
 

@@ -7,7 +7,7 @@ models' frequencies); this module is the one home of what the app makes of them:
 - the metric keys of ``summary.json`` and MLflow (:func:`run_summary`: :func:`result_metrics`,
   :func:`spectral_metrics`, :func:`model_metrics`) and the models' tags (:func:`model_tags`);
 - the run directory's files: ``timeseries.parquet`` (:func:`write_timeseries`),
-  ``summary.json`` (:func:`write_summary`), ``psd.npz`` (:func:`write_psds`,
+  ``summary.json`` (:func:`write_summary`), ``psd.parquet`` (:func:`write_psds`,
   :func:`read_psds`);
 - the lossless, pickle-free form of a whole result, ``result.parquet`` and ``result.json``
   (:func:`save_result`, :func:`load_result`), which the simulation cache keeps.
@@ -36,12 +36,12 @@ if TYPE_CHECKING:  # validate.build imports vbisim's model builders
 
 TIMESERIES_FILE = "timeseries.parquet"
 SUMMARY_FILE = "summary.json"
-PSD_FILE = "psd.npz"
+PSD_FILE = "psd.parquet"
 RESULT_ARRAYS_FILE = "result.parquet"
 RESULT_FIELDS_FILE = "result.json"
 
 PSD_MAX_HZ = 30.0
-"""The band of the spectra stored in ``psd.npz`` (``output.psd``) [Hz]."""
+"""The band of the spectra stored in ``psd.parquet`` (``output.psd``) [Hz]."""
 
 ROW_GROUP = 16_384
 """Rows per row group of ``timeseries.parquet``: the table is converted and written one row
@@ -230,28 +230,33 @@ def _psd_channel(spectrum: ChannelSpectrum) -> str:
 
 
 def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
-    """``psd.npz`` of the channels that have a PSD (float32): arrays ``f_<ch>`` [Hz] and
-    ``psd_<ch>``, ``<ch>`` = ``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]. The
-    spectra are kept up to what ``vbisim.spectral.channel_spectra`` was asked for
-    (:data:`PSD_MAX_HZ` in a run)."""
-    arrays = {}
-    for s in spectra:
-        if s.psd is not None:
-            arrays[f"f_{_psd_channel(s)}"] = s.freq_hz.astype(np.float32)
-            arrays[f"psd_{_psd_channel(s)}"] = s.psd.astype(np.float32)
+    """``psd.parquet`` of the channels that have a PSD (float32), one row per frequency:
+    columns ``channel`` (``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]), ``f_hz``
+    [Hz] and ``psd``. The spectra are kept up to what ``vbisim.spectral.channel_spectra``
+    was asked for (:data:`PSD_MAX_HZ` in a run)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
 
-    def write(tmp: Path) -> None:
-        with tmp.open("wb") as handle:  # a file object: savez adds no .npz to the name
-            np.savez_compressed(handle, **arrays)
-
-    return _replace_atomically(Path(path), write)
+    kept = [s for s in spectra if s.psd is not None]
+    table = pa.table(
+        {
+            "channel": pa.array([_psd_channel(s) for s in kept for _ in s.freq_hz], pa.string()),
+            "f_hz": np.concatenate([s.freq_hz for s in kept] or [[]]).astype(np.float32),
+            "psd": np.concatenate([s.psd for s in kept] or [[]]).astype(np.float32),
+        }
+    )
+    return _replace_atomically(Path(path), lambda tmp: pq.write_table(table, tmp))
 
 
 def read_psds(path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """``{channel: (f [Hz], psd)}`` (float64) from a file of :func:`write_psds`."""
-    with np.load(path) as data:
-        names = [k[2:] for k in data.files if k.startswith("f_")]
-        return {n: (data[f"f_{n}"].astype(float), data[f"psd_{n}"].astype(float)) for n in names}
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(path)
+    channels = np.asarray(table.column("channel").to_pylist(), dtype=object)
+    f = table.column("f_hz").to_numpy().astype(float)
+    psd = table.column("psd").to_numpy().astype(float)
+    return {str(c): (f[channels == c], psd[channels == c]) for c in dict.fromkeys(channels)}
 
 
 # -- a whole result, lossless ---------------------------------------------------------------

@@ -58,7 +58,7 @@ def simulate_config(
     ``make_plots`` draws the per-run plots right away (when ``output.plots`` is not false);
     the app passes False and calls :func:`draw_run_plots` after logging the metrics.
     ``output.timeseries_dtype`` (``float64`` default, or ``float32``) sets the precision of
-    the channels stored in ``timeseries.parquet``; ``output.psd`` adds ``psd.npz``. The files
+    the channels stored in ``timeseries.parquet``; ``output.psd`` adds ``psd.parquet``. The files
     are written once the metrics exist, so a run that fails or is interrupted before leaves
     none. ``progress`` (a :class:`validate.console.Progress`, optional) reports the stages:
     the simulation (its steps and modes), the metrics, the run directory.
@@ -74,7 +74,7 @@ def simulate_config(
         with stage(simulation_stage(models)):
             result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
     with stage("computing the metrics and spectra"):
-        # a channel at a time; of the spectra only what psd.npz stores is kept
+        # a channel at a time; of the spectra only what psd.parquet stores is kept
         spectra = channel_spectra(result, PSD_MAX_HZ if output.get("psd", False) else None)
         summary = run_summary(models, result, spectra)
     with stage("writing the run directory"):

@@ -1,5 +1,5 @@
 """The app's names and files of a simulation (validate.outputs): the metric keys and tags made
-from vbisim's typed results, summary.json, psd.npz, and the lossless result.parquet +
+from vbisim's typed results, summary.json, psd.parquet, and the lossless result.parquet +
 result.json that the simulation cache keeps."""
 
 from __future__ import annotations
@@ -215,8 +215,8 @@ def test_summary_json_is_sorted_with_non_finite_values_as_null(tmp_path):
 def test_psd_file_holds_the_spectra_kept(tmp_path, girder):
     _, result = girder
     spectra = channel_spectra(result, outputs.PSD_MAX_HZ)
-    path = outputs.write_psds(spectra, tmp_path / "psd.npz")
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["psd.npz"]
+    path = outputs.write_psds(spectra, tmp_path / "psd.parquet")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["psd.parquet"]
     back = outputs.read_psds(path)
     assert list(back) == [f"P_{w}" for w in result.wheel_ids] + [
         f"w_{g}" for g in result.response_ids

@@ -31,14 +31,27 @@ FAMILIES = {
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
+def _save_psds(path, spectra):
+    """A ``psd.parquet`` file (validate.outputs.write_psds's layout) of ``{channel: (f, psd)}``."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    columns = {"channel": [], "f_hz": [], "psd": []}
+    for ch, (f, psd) in spectra.items():
+        columns["channel"] += [ch] * len(f)
+        columns["f_hz"] += list(np.asarray(f, np.float32))
+        columns["psd"] += list(np.asarray(psd, np.float32))
+    pq.write_table(pa.table(columns), path)
+
+
 def _write_psd(path, channels, peak_hz, rng):
     f = np.linspace(0.0, 30.0, 601)
-    data = {}
+    spectra = {}
     for ch in channels:
         psd = 1.0 / (1.0 + ((f - peak_hz) / 0.4) ** 2) * (1.0 + 0.1 * rng.random()) + 1e-6
-        data[f"f_{ch}"], data[f"psd_{ch}"] = f.astype(np.float32), psd.astype(np.float32)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez(path, **data)
+        spectra[ch] = (f, psd)
+    _save_psds(path, spectra)
 
 
 def synthetic_study(tmp_path, speeds=(30.0, 50.0), seeds=(1, 2), road="scr", trucks=tuple(WHEELS)):
@@ -78,7 +91,7 @@ def synthetic_study(tmp_path, speeds=(30.0, 50.0), seeds=(1, 2), road="scr", tru
                             row["dif_internal.mean"] = row["dif.G2"]
                             row["bridge_freq_hz.1"], row["bridge_freq_hz.2"] = f1, f2
                             channels += [f"w_{g}" for g in girders]
-                        path = tmp_path / "sims" / key / "psd.npz"
+                        path = tmp_path / "sims" / key / "psd.parquet"
                         _write_psd(path, channels, BOUNCE_HZ[truck], rng)
                         psd_files[key] = path
                         rows.append(row)
@@ -160,18 +173,17 @@ def test_by_speed_mean_and_seed_range():
 
 def test_mean_psd_over_channels_then_seeds(tmp_path):
     f = np.linspace(0.0, 30.0, 301)
-    a, b = tmp_path / "a.npz", tmp_path / "b.npz"
-    np.savez(
+    a, b = tmp_path / "a.parquet", tmp_path / "b.parquet"
+    _save_psds(
         a,
-        f_P_FL=f,
-        psd_P_FL=np.full_like(f, 1.0),
-        f_P_FR=f,
-        psd_P_FR=np.full_like(f, 3.0),
-        f_w_G1=f,
-        psd_w_G1=np.full_like(f, 9.0),
+        {
+            "P_FL": (f, np.full_like(f, 1.0)),
+            "P_FR": (f, np.full_like(f, 3.0)),
+            "w_G1": (f, np.full_like(f, 9.0)),
+        },
     )
     g = np.linspace(0.0, 30.0, 97)  # another grid: interpolated onto the first run's
-    np.savez(b, f_P_FL=g, psd_P_FL=5.0 + g, f_P_FR=g, psd_P_FR=7.0 + g)
+    _save_psds(b, {"P_FL": (g, 5.0 + g), "P_FR": (g, 7.0 + g)})
     freq, mean, lo, hi, n_ch, n_runs = plots._mean_psd(["a", "b", "absent"], {"a": a, "b": b}, "P_")
     assert freq.max() <= plots.PSD_FMAX_HZ and freq.max() > plots.PSD_FMAX_HZ - 0.2
     np.testing.assert_allclose(lo, 2.0)

@@ -181,7 +181,7 @@ class OutputConfig:
     plots: bool | None = None
     record_before_m: float = 20.0  # approach kept in timeseries.parquet before x = 0 [m]
     timeseries: bool = True  # write timeseries.parquet (false: summary and config only)
-    psd: bool = False  # write psd.npz (wheel-load and girder PSDs up to 30 Hz)
+    psd: bool = False  # write psd.parquet (wheel-load and girder PSDs up to 30 Hz)
     timeseries_dtype: str = "float64"  # channels of timeseries.parquet: float64 | float32
 
 

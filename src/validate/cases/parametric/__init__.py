@@ -3,7 +3,7 @@
 Both trucks x both road stand-ins x both bridges, each bridge run paired with a rigid-surface
 run over the span's length on the same road realisation (``case.rigid_twins``), over a speed
 sweep and several roughness seeds (``conf/case/parametric.yaml``). The runs are summaries only
-(``output.timeseries: false``) plus each run's wheel-load and girder PSDs (``psd.npz``).
+(``output.timeseries: false``) plus each run's wheel-load and girder PSDs (``psd.parquet``).
 
 From the sweep table this package forms the value of every Section 5 item of the catalogue
 (:mod:`.quantities`, item source ``from: catalogue``), recomputes Table 3, Table 4 and the
@@ -210,7 +210,7 @@ def start_plots(
     table = reading_rows(sweep.table)
     keys = set(table["key"])
     psd_files = {
-        s.key: Path(o.run_dir) / "psd.npz"
+        s.key: Path(o.run_dir) / "psd.parquet"
         for s, o in zip(sweep.sims, sweep.outputs, strict=True)
         if s.key in keys
     }

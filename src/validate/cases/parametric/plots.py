@@ -446,7 +446,7 @@ def study_plots(
     ``table``: one row per simulation with the study's label columns (``key``, ``speed_kmh``,
     ``seed``, ``vehicle``, ``road``, ``surface``, ``span``, ``run_m``) and metric columns
     (``rms_kN.<wheel>`` [kN], ``dif_external.mean`` [-], ``domfreq_hz.<channel>`` [Hz],
-    ``bridge_freq_hz.<k>`` [Hz], ...). ``psd_files``: run key -> its ``psd.npz``. A family
+    ``bridge_freq_hz.<k>`` [Hz], ...). ``psd_files``: run key -> its ``psd.parquet``. A family
     without data (no rigid twins: no Fig. 14; no PSD files: no Figs. 24-29) is left out.
     """
     unknown = [p for p in parts if p not in PARTS]

@@ -6,7 +6,7 @@
 # rigid-surface run over the span's length on the same road realisation (case.rigid_twins)
 # x 10 speeds x 5 roughness seeds = 800 simulations, plus 200 bridge runs under two readings
 # of the paper (8-DOF body mass, RMS unit; see case.runs), run in parallel and resumable
-# (validate/cases/runner.py). Each run keeps its summary, config and PSDs (psd.npz), not its
+# (validate/cases/runner.py). Each run keeps its summary, config and PSDs (psd.parquet), not its
 # time series: 800 parquet files would take ~2 GB here and in the tracking store.
 defaults:
   - override /vehicle: tno_7dof

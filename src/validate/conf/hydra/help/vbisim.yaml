@@ -43,7 +43,7 @@ template: |
     scenario.lateral_offset_m=0  vehicle centreline from the deck centreline [m], left +
     tracking.uri=URI             another MLflow store (sqlite:////abs/path/mlflow.db, http://host:5000)
     tracking.experiment=NAME     MLflow experiment (default: the case name; single runs: Default)
-    output.plots=false           no per-run plots; output.psd=true writes psd.npz
+    output.plots=false           no per-run plots; output.psd=true writes psd.parquet
     case.n_jobs=N                a case's parallel simulations (default: all cores)
     case.gates.min_total=0.8     a case's acceptance gate on the total score
 
