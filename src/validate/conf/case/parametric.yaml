@@ -251,6 +251,7 @@ case:
     S3.uer.roughness_class: 0
     S3.8dof.gross_weight_kN: 0
   gates:
-    # Regression floor, not a claim of agreement (docs/validation_cases.md).
-    min_total: 0.2
+    # Regression floor, not a claim of agreement (docs/validation_cases.md). Achieved 0.700;
+    # the floor sits within 0.05 of it (docs/validation.md, "Raising a floor").
+    min_total: 0.66
     min_scored: 60

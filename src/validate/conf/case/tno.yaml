@@ -57,8 +57,9 @@ case:
     S5.2.claim.rms_increases_with_speed.7dof_scr: {from: sweep, metric: rms_kN, channels: wheels, reduce: trend_speed}
   gates:
     # Regression floor, not a claim of agreement: several Table 4 items disagree with Table 2
-    # (docs/vehicles.md), so the honest total is low. Raise it when the model improves.
-    min_total: 0.3
+    # (docs/vehicles.md), so the honest total is low. Achieved 0.398; the floor sits within
+    # 0.05 of it so that a regression fails (docs/validation.md, "Raising a floor").
+    min_total: 0.36
     hard:
       S2.7dof.n_dof: 1.0
       S3.7dof.gross_weight_kN: 0.9

@@ -58,8 +58,9 @@ case:
     S5.3.8dof.uer.bridge_domfreq_near_bounce_hz: {from: sweep, metric: domfreq_hz, channels: girders, reduce: median}
     S5.2.claim.rms_increases_with_speed.8dof_uer: {from: sweep, metric: rms_kN, channels: wheels, reduce: trend_speed}
   gates:
-    # Regression floor, not a claim of agreement (see docs/validation_cases.md).
-    min_total: 0.3
+    # Regression floor, not a claim of agreement (see docs/validation_cases.md). Achieved
+    # 0.536; the floor sits within 0.05 of it (docs/validation.md, "Raising a floor").
+    min_total: 0.5
     hard:
       S2.8dof.n_dof: 1.0
       S2.8dof.n_axles: 1.0
