@@ -60,7 +60,8 @@ def test_file_with_offset_and_coverage_check(tmp_path):
     assert "needs -10.000 .. 50.000 m" in message
     erd = tmp_path / "measured.dat"
     erd.write_text(path.read_text())
-    assert make_profile({"type": "file", "path": str(erd), "format": "csv"}, 0, 10).x_max == 100
+    read = make_profile({"type": "file", "path": str(erd), "format": "csv"}, 0, 10)
+    assert read.meta["format"] == "csv" and read.meta["file_x_m"] == [0.0, 100.0]
 
 
 @pytest.mark.parametrize(

@@ -200,3 +200,34 @@ def test_missing_file_and_unknown_format(tmp_path):
     with pytest.raises(ProfileFileError, match="unknown profile format"):
         read_profile(tmp_path / "road.txt")
     assert read_profile(tmp_path / "road.txt", format="csv").x_max == 1.0
+
+
+def test_a_file_that_is_not_a_regular_file_is_refused_with_its_kind(tmp_path):
+    """A FIFO is refused without waiting for a writer (it is opened without blocking and
+    looked at before a byte is read), a device or a directory with what it is."""
+    import os
+    import threading
+
+    fifo = tmp_path / "pipe.csv"
+    os.mkfifo(fifo)
+    raised: list[BaseException] = []
+
+    def read():
+        try:
+            read_csv(fifo)
+        except BaseException as exc:  # noqa: BLE001 - what the reader raised
+            raised.append(exc)
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    reader.join(20)
+    if reader.is_alive():
+        with open(fifo, "w"):
+            pass  # release the reader
+        pytest.fail("read_csv waited on a FIFO")
+    assert str(raised[0]) == "pipe.csv: is a FIFO, not a regular file"
+    with pytest.raises(ProfileFileError, match=r"^zero: is a character device, not a regular"):
+        read_profile("/dev/zero", format="csv")
+    with pytest.raises(ProfileFileError, match=r"^road.erd: is a directory, not a regular file"):
+        (tmp_path / "road.erd").mkdir()
+        read_erd(tmp_path / "road.erd")

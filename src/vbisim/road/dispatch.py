@@ -35,13 +35,12 @@ from pathlib import Path
 import numpy as np
 
 from vbisim.road import shapes
-from vbisim.road.profile import RoadProfile
+from vbisim.road.profile import RoadProfile, grid_size
 from vbisim.road.profile_io import ProfileFileError, read_profile
+from vbisim.road.reading import MAX_ELEVATION_M
 from vbisim.road.roughness import DEFAULT_DX_M, iso8608
 
 COMMON_KEYS = ("type", "name", "dx_m")
-MAX_ELEVATION_M = 1.0
-"""Largest road elevation magnitude accepted [m] (a profile is measured about its datum)."""
 IGNORED_KEYS = ("description", "notes", "source")
 
 _REQUIRED = {
@@ -122,9 +121,12 @@ def _arguments(kind: str, params: Mapping) -> dict:
 def make_profile(params: Mapping, x_start: float, x_end: float) -> RoadProfile:
     """Road profile covering [x_start, x_end] [m] described by ``params`` (module table).
 
-    For ``type: file`` the whole file is returned, shifted by ``offset_m`` (and linearly
-    resampled to ``dx_m`` if that is given), after checking that it covers
-    [x_start, x_end]; a file that does not raises :class:`ProfileFileError`.
+    For ``type: file`` the file is shifted by ``offset_m`` (and linearly resampled to
+    ``dx_m`` if that is given), after checking that it covers [x_start, x_end]; a file that
+    does not raises :class:`ProfileFileError`. Only the part of the file [x_start, x_end]
+    needs is kept (``window`` of :func:`vbisim.road.read_csv`): its elevation and slope there
+    are those of the whole file (resampled on the whole file's grid), every line of the file
+    is checked, and memory follows that part, not the file.
     """
     kind = str(params.get("type", "")).strip().lower()
     if kind not in _REQUIRED:
@@ -135,8 +137,8 @@ def make_profile(params: Mapping, x_start: float, x_end: float) -> RoadProfile:
     dx = DEFAULT_DX_M if dx_given is None else float(dx_given)
 
     if kind == "file":
-        profile = _from_file(args, x_start, x_end, name)
-        return check_elevations(profile if dx_given is None else profile.resampled(dx))
+        profile = _from_file(args, x_start, x_end, name, None if dx_given is None else dx)
+        return check_elevations(profile)
     if kind == "iso8608":
         if "seed" in args:
             args["seed"] = int(args["seed"])
@@ -161,14 +163,20 @@ def check_elevations(profile: RoadProfile, limit_m: float = MAX_ELEVATION_M) -> 
     return profile
 
 
-def _from_file(args: dict, x_start: float, x_end: float, name: str | None) -> RoadProfile:
+def _from_file(
+    args: dict, x_start: float, x_end: float, name: str | None, dx: float | None
+) -> RoadProfile:
     path = Path(str(args.pop("path"))).expanduser()
     offset = args.pop("offset_m", 0.0)
     fmt = args.pop("format", None)
     options = {k: args[k] for k in ("left_channel", "right_channel") if k in args}
     if name is not None:
         options["name"] = name
+    # in the file's x; a resampled grid needs samples a few of its steps beyond the ends
+    margin = 0.0 if dx is None else 4.0 * dx
+    options["window"] = (x_start - offset - margin, x_end - offset + margin)
     profile = read_profile(path, format=fmt, **options)
+    first, last = (x + offset for x in profile.meta["file_x_m"])
     if offset:
         profile = profile.shifted(offset)
         profile.meta["offset_m"] = offset
@@ -177,7 +185,29 @@ def _from_file(args: dict, x_start: float, x_end: float, name: str | None) -> Ro
     except ValueError as err:
         raise ProfileFileError(
             path,
-            f"covers x = {profile.x_min:.3f} .. {profile.x_max:.3f} m (after offset_m = "
+            f"covers x = {first:.3f} .. {last:.3f} m (after offset_m = "
             f"{offset:g} m) but the run needs {x_start:.3f} .. {x_end:.3f} m",
         ) from err
-    return profile
+    return profile if dx is None else _resampled(profile, dx, x_start, x_end)
+
+
+def _resampled(profile: RoadProfile, dx: float, x_start: float, x_end: float) -> RoadProfile:
+    """The part over [x_start, x_end] [m] of the whole file resampled to ``dx``
+    (:meth:`RoadProfile.resampled` of the whole file, whose first and last x and steps
+    ``profile.meta`` records), from the window of it that ``profile`` holds."""
+    meta = profile.meta
+    n_file = int(meta["file_rows"])
+    offset = float(meta.get("offset_m", 0.0))
+    x_min, x_max = (x + offset for x in meta["file_x_m"])
+    n, step = grid_size(x_min, x_max, dx)
+    mean = (x_max - x_min) / (n_file - 1)
+    uniform = max(abs(s - mean) for s in meta["file_step_m"]) <= 1e-6 * mean
+    if n == n_file and uniform:
+        return profile  # the file is on that grid already (as RoadProfile.resampled)
+    i0 = max(0, int(np.floor((x_start - x_min) / step)) - 2)
+    i1 = min(n - 1, int(np.ceil((x_end - x_min) / step)) + 2)
+    x = np.arange(i0, i1 + 1, dtype=float) * step + x_min  # as numpy.linspace computes it
+    if i1 == n - 1:
+        x[-1] = x_max
+    left, right = (np.interp(x, profile.x, profile.track(s)) for s in ("left", "right"))
+    return RoadProfile(x, left, right, profile.name, {**meta, "resampled_dx_m": step})

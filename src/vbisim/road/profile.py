@@ -50,6 +50,16 @@ class ShiftedShape:
         return self.base.slope(np.asarray(x, dtype=float) - self.dx_m, side)
 
 
+def grid_size(x_min: float, x_max: float, dx: float) -> tuple[int, float]:
+    """``(points, spacing [m])`` of the uniform grid from ``x_min`` to ``x_max`` [m] with a
+    spacing of at most ``dx`` [m] (:meth:`RoadProfile.resampled`)."""
+    step = float(dx)
+    if not step > 0:
+        raise ValueError(f"dx must be > 0 m, got {dx}")
+    n = int(np.ceil((x_max - x_min) / step - 1e-9)) + 1
+    return n, (x_max - x_min) / (n - 1)
+
+
 @dataclass(frozen=True, eq=False)
 class RoadProfile:
     """Elevation of two wheel tracks on a common abscissa.
@@ -166,14 +176,11 @@ class RoadProfile:
         """The profile linearly interpolated onto a uniform grid of spacing <= ``dx`` [m]
         (default: the mean spacing) from ``x_min`` to ``x_max``; ``self`` if already uniform
         at that spacing. A resampled profile is a sampled one (no :attr:`shape`)."""
-        step = self.dx if dx is None else float(dx)
-        if not step > 0:
-            raise ValueError(f"dx must be > 0 m, got {dx}")
-        n = int(np.ceil(self.length / step - 1e-9)) + 1
+        n, step = grid_size(self.x_min, self.x_max, self.dx if dx is None else dx)
         if n == self.x.size and self.is_uniform():
             return self
         x = np.linspace(self.x_min, self.x_max, n)
-        meta = {**self.meta, "resampled_dx_m": self.length / (n - 1)}
+        meta = {**self.meta, "resampled_dx_m": step}
         return RoadProfile(
             x, np.interp(x, self.x, self.left), np.interp(x, self.x, self.right), self.name, meta
         )

@@ -37,25 +37,56 @@ ERD (``.erd``, the text variant of the UMTRI ERD format read by RoadRuf and ProV
     ``feet``, ``inches`` ...).
 
 Malformed files raise :class:`ProfileFileError` (a ``ValueError``) whose message names the
-file, the line and the problem. A file that is not UTF-8 text (binary content, another
-encoding) is refused before it is parsed, and no message ever echoes bytes of it that are
-not printable text. Elevations must be finite and within +-``MAX_ELEVATION_M`` (1 m) after
-unit conversion.
+file, the line and the problem. A file that is not a regular file (a FIFO, a device, a
+directory) or not UTF-8 text (binary content, another encoding) is refused, and no message
+ever echoes bytes of it that are not printable text. Elevations must be finite and within
++-``MAX_ELEVATION_M`` (1 m) after unit conversion.
+
+Files are read a block of lines at a time (:mod:`vbisim.road.reading`); numpy's parser reads
+the plain data rows, the line parser the rest and every line numpy refuses, so the checks
+and messages are those of a line-by-line reading. With ``window=(x_from, x_to)`` a reader
+keeps only the samples that part of the road needs (a crossing reads a long measured
+profile in memory proportional to its approach, run and exit, not to the file).
 """
 
 from __future__ import annotations
 
-import math
 import re
 from pathlib import Path
 
 import numpy as np
 
 from vbisim.road.profile import RoadProfile
+from vbisim.road.reading import (
+    MAX_ELEVATION_M,
+    WINDOW_PAD,
+    ProfileFileError,
+    Samples,
+    decode_text,
+    fast_rows,
+    parse_numbers,
+    pieces,
+    printable,
+    samples_profile,
+    text_blocks,
+)
+
+__all__ = [
+    "CSV_HEADER",
+    "LENGTH_UNITS_M",
+    "MAX_ELEVATION_M",
+    "PROFILE_FORMATS",
+    "WINDOW_PAD",
+    "ProfileFileError",
+    "decode_text",
+    "read_csv",
+    "read_erd",
+    "read_profile",
+    "write_csv",
+    "write_erd",
+]
 
 CSV_HEADER = ("x_m", "left_m", "right_m")
-MAX_ELEVATION_M = 1.0
-"""Largest elevation magnitude accepted [m] (as ``vbisim.road.dispatch.MAX_ELEVATION_M``)."""
 
 LENGTH_UNITS_M = {
     "m": 1.0,
@@ -82,112 +113,34 @@ LENGTH_UNITS_M = {
 """Length units accepted in ERD headers -> metres per unit (international foot and inch)."""
 
 
-class ProfileFileError(ValueError):
-    """A road-profile file that cannot be read; the message names file, line and problem."""
-
-    def __init__(self, path, problem: str, line: int | None = None):
-        self.path = str(path)
-        self.line = line
-        self.problem = problem
-        where = f"{Path(path).name} line {line}" if line is not None else f"{Path(path).name}"
-        super().__init__(f"{where}: {problem}")
-
-
-def _read_lines(path: Path) -> list[str]:
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise ProfileFileError(path, "file not found") from None
-    except IsADirectoryError:
-        raise ProfileFileError(path, "is a directory, not a profile file") from None
-    except OSError as err:
-        raise ProfileFileError(path, f"cannot be read ({err.strerror or err})") from None
-    return decode_text(path, data).splitlines()
-
-
-def decode_text(path, data: bytes) -> str:
-    """``data`` as UTF-8 text (an optional BOM dropped), else :class:`ProfileFileError`
-    saying where the first non-text byte is, without echoing it."""
-    nul = data.find(b"\x00")
-    if nul >= 0:
-        raise ProfileFileError(path, f"is not a text file (NUL byte at offset {nul})")
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError as err:
-        raise ProfileFileError(
-            path, f"is not UTF-8 text (undecodable byte at offset {err.start}); save it as UTF-8"
-        ) from None
-    bad = next((i for i, ch in enumerate(text) if _is_control(ch)), None)
-    if bad is not None:
-        raise ProfileFileError(
-            path, f"is not a text file (control character U+{ord(text[bad]):04X} at char {bad})"
-        )
-    return text
-
-
-def _is_control(ch: str) -> bool:
-    code = ord(ch)
-    return (code < 32 and ch not in "\t\n\r\f\v") or 0x7F <= code < 0xA0
-
-
-def _printable(raw: str, limit: int = 80) -> str:
-    """A data line for an error message: stripped, cut to ``limit`` characters."""
-    text = raw.strip()
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def _check_elevations(path, values, lines, side: str) -> None:
-    bad = np.flatnonzero(~(np.abs(np.asarray(values, float)) <= MAX_ELEVATION_M))
-    if bad.size:
-        i = int(bad[0])
-        raise ProfileFileError(
-            path,
-            f"{side} elevation {float(values[i]):.6g} m is outside +-{MAX_ELEVATION_M:g} m "
-            "(wrong unit, or an absolute level instead of a profile?)",
-            lines[i] if lines is not None else None,
-        )
-
-
-def _checked_profile(path, x, left, right, lines, name, meta) -> RoadProfile:
-    """Build the profile, turning non-increasing x into an error naming the line."""
-    x = np.asarray(x, dtype=float)
-    if x.size < 2:
-        raise ProfileFileError(path, f"needs at least 2 data rows, found {x.size}")
-    bad = np.flatnonzero(np.diff(x) <= 0)
-    if bad.size:
-        i = int(bad[0]) + 1
-        raise ProfileFileError(
-            path,
-            f"x = {float(x[i])!r} m does not increase (previous x = {float(x[i - 1])!r} m at line "
-            f"{lines[i - 1]})",
-            lines[i],
-        )
-    _check_elevations(path, left, lines, "left")
-    _check_elevations(path, right, lines, "right")
-    return RoadProfile(x, np.asarray(left, float), np.asarray(right, float), name, meta)
-
-
-def _parse_numbers(path, fields: list[str], line_no: int, what: str, raw: str) -> list[float]:
-    try:
-        values = [float(f) for f in fields]
-    except ValueError:
-        raise ProfileFileError(path, f"expected {what}, got {_printable(raw)!r}", line_no) from None
-    for f, v in zip(fields, values, strict=True):
-        if not math.isfinite(v):
-            raise ProfileFileError(path, f"non-finite value {f.strip()!r}", line_no)
-    return values
-
-
 # -- CSV -----------------------------------------------------------------------------------
-def read_csv(path, name: str | None = None) -> RoadProfile:
-    """Read a ``x_m,left_m,right_m`` CSV file (module docstring) into a profile [m]."""
-    path = Path(path)
-    lines = _read_lines(path)
-    header_seen = False
-    rows: list[list[float]] = []
-    row_lines: list[int] = []
-    comments: list[str] = []
-    for line_no, raw in enumerate(lines, start=1):
+_CSV_ROW = f"3 numeric columns {','.join(CSV_HEADER)}"
+
+
+def _csv_header(path, lines: list[str], first: int, comments: list[str]) -> int | None:
+    """Index in ``lines`` of the line after the header, or None if the block has none;
+    comment lines before it go to ``comments``."""
+    for i, raw in enumerate(lines):
+        stripped = raw.strip()
+        if not stripped:
+            continue
+        if stripped.startswith("#"):
+            comments.append(stripped[1:].strip())
+            continue
+        if tuple(f.strip().lower() for f in stripped.split(",")) != CSV_HEADER:
+            raise ProfileFileError(
+                path,
+                f"expected the header line {','.join(CSV_HEADER)!r}, got {printable(raw)!r}",
+                first + i,
+            )
+        return i + 1
+    return None
+
+
+def _csv_lines(path, lines: list[str], first: int):
+    """The data lines of a CSV block one by one: ``(rows, line numbers, comments)``."""
+    rows, row_lines, comments = [], [], []
+    for line_no, raw in enumerate(lines, start=first):
         stripped = raw.strip()
         if not stripped:
             continue
@@ -195,29 +148,50 @@ def read_csv(path, name: str | None = None) -> RoadProfile:
             comments.append(stripped[1:].strip())
             continue
         fields = [f.strip() for f in stripped.split(",")]
-        if not header_seen:
-            if tuple(f.lower() for f in fields) != CSV_HEADER:
-                raise ProfileFileError(
-                    path,
-                    f"expected the header line {','.join(CSV_HEADER)!r}, got {_printable(raw)!r}",
-                    line_no,
-                )
-            header_seen = True
-            continue
-        what = f"3 numeric columns {','.join(CSV_HEADER)}"
         if len(fields) != 3:
-            raise ProfileFileError(path, f"expected {what}, got {_printable(raw)!r}", line_no)
-        rows.append(_parse_numbers(path, fields, line_no, what, raw))
+            raise ProfileFileError(path, f"expected {_CSV_ROW}, got {printable(raw)!r}", line_no)
+        rows.append(parse_numbers(path, fields, line_no, _CSV_ROW, raw))
         row_lines.append(line_no)
+    return np.array(rows, dtype=float).reshape(-1, 3), np.array(row_lines, dtype=np.int64), comments
+
+
+def read_csv(path, name: str | None = None, window: tuple[float, float] | None = None):
+    """Read a ``x_m,left_m,right_m`` CSV file (module docstring) into a profile [m].
+
+    ``window`` = ``(x_from, x_to)`` [m] keeps only the samples that give the elevation and
+    slope over ``[x_from, x_to]`` exactly as the whole file does (those within it and
+    :data:`WINDOW_PAD` beyond each end): the file is read a block at a time
+    (:func:`vbisim.road.reading.text_blocks`), so memory follows the samples kept. Every
+    line is checked all the same. ``meta`` records the file's rows, first and last x and
+    steps (``file_rows``, ``file_x_m``, ``file_step_m``) and the window.
+    """
+    path = Path(path)
+    samples = Samples(path, window)
+    comments: list[str] = []
+    header_seen = False
+
+    def fast(lines):
+        return fast_rows(lines, 3, ",")
+
+    def slow(lines, first):
+        return _csv_lines(path, lines, first)
+
+    for first, lines in text_blocks(path):
+        start = 0
+        if not header_seen:
+            start = _csv_header(path, lines, first, comments)
+            if start is None:
+                continue
+            header_seen = True
+        for rows, row_lines, notes in pieces(lines[start:], first + start, fast, slow):
+            comments.extend(notes)
+            samples.add(rows[:, 0], rows[:, 1], rows[:, 2], row_lines)
     if not header_seen:
         raise ProfileFileError(path, f"empty file: no header line {','.join(CSV_HEADER)!r} found")
-    if not rows:
+    if samples.n == 0:
         raise ProfileFileError(path, "no data rows after the header")
-    data = np.array(rows)
     meta = {"source": str(path), "format": "csv", "comments": comments}
-    return _checked_profile(
-        path, data[:, 0], data[:, 1], data[:, 2], row_lines, name or path.stem, meta
-    )
+    return samples_profile(samples, name or path.stem, meta)
 
 
 def write_csv(
@@ -278,12 +252,115 @@ def _pick_channel(path, choice, names: list[str], nchan: int, side: str) -> int:
     )
 
 
+class _ErdHeader:
+    """The lines of an ERD file up to its ``END`` line, fed a block at a time, checked as
+    they come (identification, format line), then the channels (:meth:`channels`)."""
+
+    def __init__(self, path):
+        self.path = path
+        self.n_lines = 0
+        self.fields: list[str] = []
+        self.keywords: dict[str, str] = {}
+        self.keyword_lines: dict[str, int] = {}
+
+    def feed(self, lines: list[str], first: int) -> int | None:
+        """Index in ``lines`` of the line after ``END``, or None if the header goes on."""
+        path = self.path
+        for i, raw in enumerate(lines):
+            line_no = first + i
+            self.n_lines = line_no
+            if line_no == 1:
+                if not raw.strip():
+                    raise ProfileFileError(path, "empty file: no ERDFILEV2 identification line", 1)
+                if not raw.strip().upper().startswith("ERDFILEV2"):
+                    raise ProfileFileError(
+                        path,
+                        f"expected the ERD identification 'ERDFILEV2.00', got {printable(raw)!r}",
+                        1,
+                    )
+            elif line_no == 2:
+                self._format_line(raw)
+            elif raw.strip().upper() == "END":
+                return i + 1
+            elif raw.strip():
+                key, value = raw[:8].strip().upper(), raw[8:].strip()
+                self.keywords[key] = value
+                self.keyword_lines[key] = line_no
+        return None
+
+    def _format_line(self, raw: str) -> None:
+        path = self.path
+        fields = [f for f in (f.strip() for f in raw.split(",")) if f]
+        if len(fields) < 6:
+            raise ProfileFileError(
+                path,
+                "the format line needs at least 6 comma-separated numbers (channels, samples, "
+                f"3 storage codes, sample interval), got {printable(raw)!r}",
+                2,
+            )
+        fmt = parse_numbers(path, fields, 2, "numbers in the format line", raw)
+        self.fields = fields
+        self.nchan, self.npts, self.interval = int(fmt[0]), int(fmt[1]), fmt[5]
+        self.x_first = fmt[6] if len(fmt) > 6 else 0.0
+        if self.nchan < 1:
+            raise ProfileFileError(path, f"number of channels must be >= 1, got {fields[0]}", 2)
+        if not self.interval > 0:
+            raise ProfileFileError(path, f"sample interval must be > 0, got {fields[5]}", 2)
+
+    def unfinished(self) -> ProfileFileError:
+        """The error of a file that ends before its ``END`` line."""
+        if self.n_lines == 0:
+            return ProfileFileError(self.path, "empty file: no ERDFILEV2 identification line", 1)
+        if self.n_lines < 2:
+            return ProfileFileError(self.path, "missing the format line (line 2)", 2)
+        return ProfileFileError(self.path, "no END line closing the header", self.n_lines)
+
+    def channels(self, left_channel, right_channel):
+        """``(names, scales [m per unit], x_scale [m per unit], i_left, i_right)``."""
+        path, nchan, keywords, where = self.path, self.nchan, self.keywords, self.keyword_lines
+        names = keywords.get("SHORTNAM", "").split() or [f"ch{i + 1}" for i in range(nchan)]
+        if len(names) != nchan:
+            raise ProfileFileError(
+                path, f"SHORTNAM lists {len(names)} names for {nchan} channels", where["SHORTNAM"]
+            )
+        if "UNITSNAM" not in keywords:
+            raise ProfileFileError(path, "missing UNITSNAM line: elevation units unknown")
+        units = keywords["UNITSNAM"].split()
+        if len(units) != nchan:
+            raise ProfileFileError(
+                path, f"UNITSNAM lists {len(units)} units for {nchan} channels", where["UNITSNAM"]
+            )
+        if "XUNITS" not in keywords:
+            raise ProfileFileError(path, "missing XUNITS line: distance unit unknown")
+        x_scale = _unit_factor(path, keywords["XUNITS"], where["XUNITS"], "distance")
+        scales = [_unit_factor(path, u, where["UNITSNAM"], "elevation") for u in units]
+        i_left = _pick_channel(path, left_channel, names, nchan, "left")
+        i_right = _pick_channel(path, right_channel, names, nchan, "right")
+        return names, scales, x_scale, i_left, i_right
+
+
+def _erd_lines(path, lines: list[str], first: int, nchan: int):
+    """The data lines of an ERD block one by one: ``(rows, line numbers, ())``."""
+    rows, row_lines = [], []
+    what = f"{nchan} numeric value(s), one per channel"
+    for line_no, raw in enumerate(lines, start=first):
+        if not raw.strip():
+            continue
+        tokens = raw.replace(",", " ").split()
+        if len(tokens) != nchan:
+            raise ProfileFileError(path, f"expected {what}, got {printable(raw)!r}", line_no)
+        rows.append(parse_numbers(path, tokens, line_no, what, raw))
+        row_lines.append(line_no)
+    return np.array(rows, dtype=float).reshape(-1, nchan), np.array(row_lines, dtype=np.int64), ()
+
+
 def read_erd(
     path,
     *,
     left_channel: int | str | None = None,
     right_channel: int | str | None = None,
     name: str | None = None,
+    window: tuple[float, float] | None = None,
 ) -> RoadProfile:
     """Read a text ERD profile file (module docstring) into a profile [m].
 
@@ -291,96 +368,47 @@ def read_erd(
     SHORTNAM name. By default
     a channel whose name contains "left"/"right" is used, else channels 0 and 1 of a
     two-channel file; a one-channel file gives identical tracks (recorded in ``meta``).
+    ``window`` = ``(x_from, x_to)`` [m]: only the samples that part of the road needs are
+    kept, as in :func:`read_csv`.
     """
     path = Path(path)
-    lines = _read_lines(path)
-    if not lines or not lines[0].strip():
-        raise ProfileFileError(path, "empty file: no ERDFILEV2 identification line", 1)
-    if not lines[0].strip().upper().startswith("ERDFILEV2"):
-        raise ProfileFileError(
-            path, f"expected the ERD identification 'ERDFILEV2.00', got {_printable(lines[0])!r}", 1
-        )
-    if len(lines) < 2:
-        raise ProfileFileError(path, "missing the format line (line 2)", 2)
-    fields = [f.strip() for f in lines[1].split(",")]
-    fields = [f for f in fields if f]
-    if len(fields) < 6:
-        raise ProfileFileError(
-            path,
-            "the format line needs at least 6 comma-separated numbers (channels, samples, "
-            f"3 storage codes, sample interval), got {_printable(lines[1])!r}",
-            2,
-        )
-    fmt = _parse_numbers(path, fields, 2, "numbers in the format line", lines[1])
-    nchan, npts, interval = int(fmt[0]), int(fmt[1]), fmt[5]
-    x_first = fmt[6] if len(fmt) > 6 else 0.0
-    if nchan < 1:
-        raise ProfileFileError(path, f"number of channels must be >= 1, got {fields[0]}", 2)
-    if not interval > 0:
-        raise ProfileFileError(path, f"sample interval must be > 0, got {fields[5]}", 2)
+    head = _ErdHeader(path)
+    samples = None
+    n_rows = 0
+    for first, lines in text_blocks(path):
+        start = 0
+        if samples is None:
+            start = head.feed(lines, first)
+            if start is None:
+                continue
+            names, scales, x_scale, i_left, i_right = head.channels(left_channel, right_channel)
+            nchan = head.nchan
+            samples = Samples(path, window)
 
-    keywords: dict[str, str] = {}
-    keyword_lines: dict[str, int] = {}
-    end_line = None
-    for line_no, raw in enumerate(lines[2:], start=3):
-        if raw.strip().upper() == "END":
-            end_line = line_no
-            break
-        if not raw.strip():
-            continue
-        key, value = raw[:8].strip().upper(), raw[8:].strip()
-        keywords[key] = value
-        keyword_lines[key] = line_no
-    if end_line is None:
-        raise ProfileFileError(path, "no END line closing the header", len(lines))
+            def fast(block, nchan=nchan):
+                rows = fast_rows(block, nchan, None)
+                if rows is None and "," in block[0]:
+                    rows = fast_rows([ln.replace(",", " ") for ln in block], nchan, None)
+                return rows
 
-    names = keywords.get("SHORTNAM", "").split() or [f"ch{i + 1}" for i in range(nchan)]
-    if len(names) != nchan:
-        raise ProfileFileError(
-            path,
-            f"SHORTNAM lists {len(names)} names for {nchan} channels",
-            keyword_lines["SHORTNAM"],
-        )
-    if "UNITSNAM" not in keywords:
-        raise ProfileFileError(path, "missing UNITSNAM line: elevation units unknown")
-    units = keywords["UNITSNAM"].split()
-    if len(units) != nchan:
-        raise ProfileFileError(
-            path,
-            f"UNITSNAM lists {len(units)} units for {nchan} channels",
-            keyword_lines["UNITSNAM"],
-        )
-    if "XUNITS" not in keywords:
-        raise ProfileFileError(path, "missing XUNITS line: distance unit unknown")
-    x_scale = _unit_factor(path, keywords["XUNITS"], keyword_lines["XUNITS"], "distance")
-    scales = [_unit_factor(path, u, keyword_lines["UNITSNAM"], "elevation") for u in units]
+            def slow(block, first, nchan=nchan):
+                return _erd_lines(path, block, first, nchan)
 
-    i_left = _pick_channel(path, left_channel, names, nchan, "left")
-    i_right = _pick_channel(path, right_channel, names, nchan, "right")
-
-    rows: list[list[float]] = []
-    row_lines: list[int] = []
-    for line_no, raw in enumerate(lines[end_line:], start=end_line + 1):
-        if not raw.strip():
-            continue
-        row_lines.append(line_no)
-        tokens = raw.replace(",", " ").split()
-        what = f"{nchan} numeric value(s), one per channel"
-        if len(tokens) != nchan:
-            raise ProfileFileError(path, f"expected {what}, got {_printable(raw)!r}", line_no)
-        rows.append(_parse_numbers(path, tokens, line_no, what, raw))
-    if not rows:
+        for rows, row_lines, _ in pieces(lines[start:], first + start, fast, slow):
+            index = np.arange(n_rows, n_rows + len(rows))
+            n_rows += len(rows)
+            x = (head.x_first + head.interval * index) * x_scale
+            left = rows[:, i_left] * scales[i_left]
+            right = rows[:, i_right] * scales[i_right]
+            samples.add(x, left, right, row_lines)
+    if samples is None:
+        raise head.unfinished()
+    if n_rows == 0:
         raise ProfileFileError(path, "no data after the END line")
-    if npts > 0 and len(rows) != npts:
+    if head.npts > 0 and n_rows != head.npts:
         raise ProfileFileError(
-            path, f"the format line announces {npts} samples but {len(rows)} data rows follow"
+            path, f"the format line announces {head.npts} samples but {n_rows} data rows follow"
         )
-    data = np.array(rows)
-    x = (x_first + interval * np.arange(len(rows))) * x_scale
-    left = data[:, i_left] * scales[i_left]
-    right = data[:, i_right] * scales[i_right]
-    _check_elevations(path, left, row_lines, "left")
-    _check_elevations(path, right, row_lines, "right")
     meta = {
         "source": str(path),
         "format": "erd",
@@ -388,11 +416,10 @@ def read_erd(
         "left_channel": names[i_left],
         "right_channel": names[i_right],
         "single_track_duplicated": i_left == i_right,
-        "format_line": fields,
-        "keywords": keywords,
+        "format_line": head.fields,
+        "keywords": head.keywords,
     }
-    title = keywords.get("TITLE") or path.stem
-    return RoadProfile(x, left, right, name or title, meta)
+    return samples_profile(samples, name or head.keywords.get("TITLE") or path.stem, meta)
 
 
 def write_erd(
@@ -446,7 +473,8 @@ PROFILE_FORMATS = {".csv": "csv", ".erd": "erd"}
 def read_profile(path, format: str | None = None, **options) -> RoadProfile:
     """Read a profile file, CSV or ERD by extension (``.csv``/``.erd``) or ``format``.
 
-    ``options`` go to :func:`read_erd` (channel choice) or :func:`read_csv` (``name``).
+    ``options`` go to :func:`read_erd` (channel choice, ``name``, ``window``) or
+    :func:`read_csv` (``name``, ``window``).
     """
     path = Path(path)
     fmt = (format or PROFILE_FORMATS.get(path.suffix.lower(), "")).lower()
