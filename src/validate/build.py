@@ -7,7 +7,6 @@ import pickle
 from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from validate.errors import ConfigError
@@ -138,15 +137,9 @@ def _road(cfg: Mapping, x_from: float, x_to: float, vehicle: Vehicle) -> RoadPro
         # The coherence of the two wheel paths depends on their distance: the vehicle's track.
         params["track_width_m"] = vehicle_track_m(vehicle)
     if params.get("type") == "file":
-        path = params.get("path")
-        if not path:
-            raise ConfigError("road.path", path, "an existing CSV or ERD profile file")
-        p = Path(str(path)).expanduser()
-        if not p.is_file():
-            raise ConfigError(
-                "road.path", str(path), "an existing CSV or ERD profile file", "file not found"
-            )
-        params["path"] = str(p.resolve())
+        from validate.schema.files import check_road_path
+
+        params["path"] = str(check_road_path(params.get("path")).resolve())
     try:
         return make_profile(params, x_from, x_to)
     except ProfileFileError as exc:

@@ -134,10 +134,18 @@ def _unknown_key(cause, key: str):
     schema = getattr(cause, "object_type", None)
     if isinstance(schema, type) and dataclasses.is_dataclass(schema):
         return UnknownKeyError(key, [f.name for f in dataclasses.fields(schema)])
-    # A node without a schema (a case's settings, conf/case/*.yaml) in struct mode: its keys
-    # as composed are the allowed ones.
+    if "not in struct" not in str(cause):
+        return None
+    # A node without a schema in struct mode: the keys it takes (a case's settings, tracking,
+    # validate.schema.UNTYPED_KEYS), else its keys as composed (a mapping in a case, e.g. one
+    # run of case.runs).
+    from validate.schema import UNTYPED_KEYS
+
+    node = key.rsplit(".", 1)[0] if "." in key else ""
+    if node in UNTYPED_KEYS:
+        return UnknownKeyError(key, UNTYPED_KEYS[node])
     parent = getattr(cause, "parent_node", None)
-    if "not in struct" in str(cause) and hasattr(parent, "keys"):
+    if hasattr(parent, "keys"):
         return UnknownKeyError(key, [str(k) for k in parent.keys()])
     return None
 

@@ -10,10 +10,12 @@ line on stderr, no output directory, no sweep directory, no tracking record.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import pickle
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -63,6 +65,8 @@ def files(tmp_path_factory) -> dict[str, Path]:
     put("not_a_db.db", "hello, not sqlite\n")
     (d / "a_directory").mkdir()
     out["a_directory"] = d / "a_directory"
+    os.mkfifo(d / "a_fifo.csv")  # a check that opens it for reading would wait for ever
+    out["a_fifo.csv"] = d / "a_fifo.csv"
     return out
 
 
@@ -165,7 +169,12 @@ CASES = [
     # road files
     (["road=file"], "road.path"),
     (["road=file", "road.path=/nonexistent/profile.csv"], "road.path"),
-    (["road=file", f"road.path={F('a_directory')}"], "a_directory"),
+    (
+        ["road=file", f"road.path={F('a_directory')}"],
+        "a_directory' is not allowed; allowed: an existing regular CSV or ERD profile file (is "
+        "a directory, not a regular file)",
+    ),
+    (["road=file", "road.path=/dev/zero"], "(is a character device, not a regular file)"),
     (["road=file", f"road.path={F('binary.csv')}"], "binary.csv"),
     (["road=file", f"road.path={F('latin1.csv')}"], "latin1.csv"),
     (["road=file", f"road.path={F('huge.csv')}"], "huge.csv"),
@@ -218,6 +227,28 @@ CASES = [
     (["+case=tno", "+case.catalogue_dir=/nonexistent/items"], "case.catalogue_dir"),
     (["+case=tno", f"+case.catalogue_dir={F('latin1_dir')}"], "items.yaml"),
     (["+case=tno", "case.speeds_kmh=${oc.env:HOME}"], "case.speeds_kmh"),
+    (["+case=tno", "case.name=../../x"], "case.name='../../x' is not allowed; allowed: a plain"),
+    (["+case=tno", "case.name=a/b"], "case.name='a/b'"),
+    (["+case=tno", "case.name=a..b"], "no '..'"),
+    (["+case=tno", "case.name='x y'"], "case.name='x y'"),
+    (["+case=tno", "case.seeds=[]"], "case.seeds=[] is not allowed; allowed: a non-empty list"),
+    (
+        ["+case=tno", "case.speeds_kmh=[]"],
+        "case.speeds_kmh=[] is not allowed; allowed: a non-empty",
+    ),
+    (["+case=tno", "case.seeds=5"], "case.seeds=5 is not allowed"),
+    (
+        ["+case=tno", "case.seeds=[1,1]"],
+        "case.seeds=[1, 1] is not allowed; allowed: a non-empty "
+        "list of distinct integers >= 0 (1 given more than once would run the same simulations",
+    ),
+    (["+case=tno", "case.speeds_kmh=[60,60.0]"], "(60 given more than once"),
+    (["+case=tno", "case.speeds_kmh=[64.96,64.9600001]"], "would both be 'v64.96_s1'"),
+    (["+case=parametric", "case.runs.8.seeds=[]"], "case.runs.8SS-text.seeds=[] is not allowed"),
+    (["+case=parametric", "case.runs.8.seeds=[2,2]"], "case.runs.8SS-text.seeds=[2, 2]"),
+    (["+case=tno", "case.gates.allow_invalid=maybe"], "case.gates.allow_invalid"),
+    (["+case=tno", "case.gates.min_scored=abc"], "case.gates.min_scored"),
+    (["+case=tno", "case.gates.foo=1"], "case.gates.foo is not a config key"),
     # output
     (["output.record_before_m=-1"], "output.record_before_m"),
     (["+output.foo=1"], "output.foo"),
@@ -245,6 +276,81 @@ def test_refused_in_one_line_naming_the_key_or_file(overrides, names, files):
 def test_suite_size():
     """Must-show 1: at least 60 distinct bad inputs."""
     assert len({tuple(o) for o, _ in CASES}) == len(CASES) >= 60
+
+
+def test_a_fifo_is_refused_without_being_opened(files):
+    """A FIFO named as the road file is refused with its reason; the check must not open it
+    (a reader would wait for a writer for ever): run it in a thread, and if it is still
+    waiting after 20 s, open the FIFO for writing to release it and fail."""
+    done: dict = {}
+    fifo = files["a_fifo.csv"]
+    check = threading.Thread(
+        target=lambda: done.update(result=refusal(["road=file", f"road.path={fifo}"])),
+        daemon=True,
+    )
+    check.start()
+    check.join(20)
+    if check.is_alive():
+        with open(fifo, "w"):
+            pass
+        check.join(20)
+        pytest.fail("the road file check opened the FIFO and waited on it")
+    code, line = done["result"]
+    assert code == EXIT_BAD_INPUT
+    assert line == (
+        f"error: road.path={str(fifo)!r} is not allowed; allowed: an existing regular CSV or ERD "
+        "profile file (is a FIFO, not a regular file)"
+    )
+
+
+@pytest.mark.parametrize(
+    ("override", "node"),
+    [
+        ("case.gates.foo=1", "case.gates"),
+        ("+case.gates.foo=1", "case.gates"),
+        ("case.foo=1", "case"),
+        ("+case.foo=1", "case"),
+        ("tracking.foo=1", "tracking"),
+        ("scenario.foo=1", "scenario"),
+    ],
+)
+def test_an_unknown_key_message_lists_the_keys_the_node_takes(override, node):
+    """The allowed keys named are the node's real ones: all of them (not only those the case
+    file happens to set), and nothing else (no ``case.runs=''`` from a later check)."""
+    from validate.schema import UNTYPED_KEYS, ScenarioConfig
+    from validate.scoring.gates import GATE_KEYS
+
+    code, line = refusal(["+case=tno", override])
+    key = override.lstrip("+").split("=")[0]
+    assert code == EXIT_BAD_INPUT
+    assert line.startswith(f"error: {key} is not a config key; allowed: a key of {node}: "), line
+    listed = line.split(f"a key of {node}: ", 1)[1].split(", ")
+    real = UNTYPED_KEYS.get(node) or [f.name for f in dataclasses.fields(ScenarioConfig)]
+    assert listed == sorted(real)
+    assert UNTYPED_KEYS["case.gates"] == GATE_KEYS
+
+
+def test_the_gate_keys_the_readme_lists_are_taken_as_written_and_do_what_it_says():
+    """README: gates ``min_total``, ``hard``, ``min_scored``, ``allow_invalid`` in
+    ``case.gates``, overridable from the command line; ``allow_invalid`` (default false)
+    decides whether an invalid item fails the gates."""
+    from omegaconf import OmegaConf
+
+    from validate.scoring import ItemResult, Scorecard
+
+    readme = (Path(__file__).parents[2] / "README.md").read_text()
+    for key in ("min_total", "hard", "min_scored", "allow_invalid"):
+        assert f"`{key}" in readme  # the README still lists it
+    overrides = ["case.gates.allow_invalid=true", "case.gates.min_scored=1"]
+    for case in ("tno", "umeda", "verify", "parametric"):
+        assert refusal([f"+case={case}", *overrides, "case.gates.min_total=0.1"]) == (0, "accepted")
+    invalid = ItemResult("X.a", "MODEL", "validation", "scalar", "invalid", 0.0, 1.0, "1", "nan")
+    card = Scorecard([invalid])
+    for given, passed in (([], False), (["case.gates.allow_invalid=true"], True)):
+        cfg = compose(config_name="config", overrides=["+case=tno", *given])
+        gates = OmegaConf.to_container(cfg.case.gates)
+        gates.pop("hard"), gates.pop("min_total")
+        assert card.evaluate_gates(gates).passed is passed, gates
 
 
 def test_plus_and_plain_unknown_key_give_the_same_line():
@@ -285,6 +391,7 @@ def _nothing_left(project: Path) -> None:
 
 E2E = [
     ["+solver.dts=0.001"],  # refused by the preflight callback, before the run dir exists
+    ["+case=tno", "case.name=../../x"],  # names hydra.run.dir: refused before it is made
     ["road=file", "road.path={short_row.csv}"],  # refused while the job runs: dir removed
     ["+case=tno", "case.speeds_kmh=[64.96,-3]"],  # refused in the case's plan
     ["+hydra.callbacks.x._target_=os.system"],  # refused before Hydra instantiates it
@@ -302,6 +409,7 @@ def test_end_to_end_exit_2_one_line_nothing_left(tmp_path, overrides, files):
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
     _nothing_left(project)
+    assert [p.name for p in tmp_path.iterdir()] == ["project"]  # nor anything beside it
 
 
 def test_binary_profile_end_to_end_echoes_no_bytes(tmp_path, files):

@@ -145,7 +145,8 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     # and never changed, is shared (800 deep copies of it cost more than the rest).
     base = {k: v for k, v in cfg.items() if k not in ("hydra", "case")}
     presets = _Presets()
-    sims = []
+    sims: list[Simulation] = []
+    keys: set[str] = set()
     for variant in variants:
         for speed in variant["speeds"]:
             for seed in variant["seeds"]:
@@ -190,8 +191,15 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
                     # a run with rigid_twins: false keeps the bridge side of each pair only
                     pairs = _twins(key, c, labels, presets)[: 2 if variant["twins"] else 1]
                 for k, conf, lab in pairs:
-                    if any(s.key == k for s in sims):
-                        raise ConfigError("case.runs", name, "unique run names")
+                    if k in keys:
+                        raise ConfigError(
+                            "case.runs" if name else "case.speeds_kmh",
+                            name or variant["speeds"],
+                            "runs with names of their own, speeds and seeds that differ",
+                            f"two simulations would both be {k!r}; speeds are told apart to "
+                            "6 significant digits",
+                        )
+                    keys.add(k)
                     sims.append(Simulation(k, conf, lab))
     return sims
 

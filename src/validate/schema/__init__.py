@@ -24,6 +24,7 @@ from validate.schema.composition import (
     ENV_FREE,
     INSTANTIATION_KEYS,
     TRACKING_KEYS,
+    UNTYPED_KEYS,
     check_command_line,
     check_config,
     check_known_keys,
@@ -46,6 +47,7 @@ from validate.schema.ranges import (
     check_road_keys,
 )
 from validate.schema.schemas import (
+    GatesConfig,
     GirderBridgeConfig,
     MovingForceConfig,
     OutputConfig,
@@ -71,6 +73,8 @@ __all__ = [
     "MAX_TEXT_FILE_BYTES",
     "RULES",
     "TRACKING_KEYS",
+    "UNTYPED_KEYS",
+    "GatesConfig",
     "GirderBridgeConfig",
     "MovingForceConfig",
     "OutputConfig",

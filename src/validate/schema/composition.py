@@ -15,6 +15,7 @@ from validate.config_tools import plain_value
 from validate.errors import ConfigError, UnknownKeyError
 from validate.schema.files import check_files, check_text_file
 from validate.schema.ranges import _leaves, check_ranges
+from validate.schema.schemas import GatesConfig
 
 #: Hydra's instantiation keys: a config of this app is data and never names code to run.
 INSTANTIATION_KEYS = ("_target_", "_args_", "_recursive_", "_convert_", "_partial_")
@@ -47,6 +48,16 @@ CASE_KEYS = (
     "rigid_twins",
     "approach_s",
 )
+#: The keys of the nodes no dataclass types, by node: what an unknown-key message lists
+#: (``validate.errors``) and :func:`check_known_keys` allows. ``case.gates`` is typed by
+#: ``GatesConfig`` in the shipped cases; a case of one's own may leave it untyped. (Its keys
+#: are ``validate.scoring.gates.GATE_KEYS``, not imported here: the scoring package is heavy
+#: and the config checks run before anything else is imported.)
+UNTYPED_KEYS: dict[str, tuple[str, ...]] = {
+    "tracking": TRACKING_KEYS,
+    "case": CASE_KEYS,
+    "case.gates": tuple(f.name for f in dataclasses.fields(GatesConfig)),
+}
 #: Groups where an interpolation may not read the environment (``${oc.env:...}``): the model
 #: and the case must be reproducible from the logged config alone.
 ENV_FREE = ("speed_kmh", "vehicle", "bridge", "road", "solver", "scenario", "output", "case")
@@ -160,7 +171,7 @@ def check_command_line(args: list[str]) -> None:
 
 def check_known_keys(cfg: DictConfig) -> None:
     """Refuse keys no schema declares: typed nodes against their dataclass's fields, the
-    ``tracking`` and ``case`` groups against :data:`TRACKING_KEYS` and :data:`CASE_KEYS`.
+    untyped nodes (``tracking``, ``case``, ``case.gates``) against :data:`UNTYPED_KEYS`.
     Free-form mappings inside a schema (``vehicle.mass_kg``, the girder sections) are checked
     by the vbisim builders."""
 
@@ -180,8 +191,8 @@ def check_known_keys(cfg: DictConfig) -> None:
                     walk(node._get_node(f.name), f"{prefix}{f.name}.")
 
     walk(cfg, "")
-    for group, allowed in (("tracking", TRACKING_KEYS), ("case", CASE_KEYS)):
-        node = cfg.get(group) if isinstance(cfg, DictConfig) else None
+    for group, allowed in UNTYPED_KEYS.items():
+        node = OmegaConf.select(cfg, group) if isinstance(cfg, DictConfig) else None
         if isinstance(node, DictConfig):
             for key in node.keys():
                 if key not in allowed:

@@ -1,4 +1,4 @@
-"""Input files named by the config: present, UTF-8 text, not too large."""
+"""Input files named by the config: present, regular files, UTF-8 text, not too large."""
 
 from __future__ import annotations
 
@@ -7,20 +7,32 @@ from pathlib import Path
 
 from validate.errors import ConfigError
 
+#: What ``road.path`` must name.
+ROAD_FILE = "an existing regular CSV or ERD profile file"
+
+
+def check_road_path(path) -> Path:
+    """``road.path`` as a path, if it names a regular file; else :class:`ConfigError` with the
+    reason (missing, a directory, a FIFO, a device ...: ``vbisim.road.reading.file_problem``,
+    which never opens the file, so a FIFO does not block the check)."""
+    from vbisim.road.reading import file_problem
+
+    if not path:
+        raise ConfigError("road.path", path, ROAD_FILE)
+    p = Path(str(path)).expanduser()
+    problem = file_problem(p)
+    if problem is not None:
+        raise ConfigError("road.path", str(path), ROAD_FILE, problem)
+    return p
+
 
 def check_files(cfg: Mapping) -> None:
-    """Refuse input files that are missing, not UTF-8 text, or binary, naming the key and file
-    (the road profile of ``road=file``, the reference directories of a case)."""
+    """Refuse input files that are missing, not regular files, not UTF-8 text, or binary,
+    naming the key and file (the road profile of ``road=file``, the reference directories of
+    a case)."""
     road = cfg.get("road") or {}
     if road.get("type") == "file":
-        path = road.get("path")
-        if not path:
-            raise ConfigError("road.path", path, "an existing CSV or ERD profile file")
-        p = Path(str(path)).expanduser()
-        if not p.is_file():
-            why = "is a directory" if p.is_dir() else "file not found"
-            raise ConfigError("road.path", str(path), "an existing CSV or ERD profile file", why)
-        check_text_file("road.path", p)
+        check_text_file("road.path", check_road_path(road.get("path")))
     case = cfg.get("case") or {}
     if isinstance(case, Mapping):
         for key in ("catalogue_dir", "digitised_dir"):
@@ -44,9 +56,10 @@ MAX_TEXT_FILE_BYTES = 512 * 2**20
 
 
 def check_text_file(key: str, path: Path) -> None:
-    """Refuse ``path`` unless it is UTF-8 text (see ``vbisim.road.profile_io.decode_text``);
-    the message names the key and the file and never echoes its bytes."""
-    from vbisim.road.profile_io import ProfileFileError, decode_text
+    """Refuse ``path`` unless it is a regular file of UTF-8 text, read through a block at a
+    time (``vbisim.road.reading.check_text``: memory follows the block, not the file); the
+    message names the key and the file and never echoes its bytes."""
+    from vbisim.road.reading import ProfileFileError, check_text
 
     try:
         size = path.stat().st_size
@@ -57,8 +70,8 @@ def check_text_file(key: str, path: Path) -> None:
                 f"a text file <= {MAX_TEXT_FILE_BYTES / 2**20:g} MiB",
                 f"{size / 2**20:.1f} MiB",
             )
-        decode_text(path, path.read_bytes())
+        check_text(path)
     except ProfileFileError as exc:
-        raise ConfigError(key, str(path), "a UTF-8 text file", exc.problem) from None
+        raise ConfigError(key, str(path), "a regular UTF-8 text file", exc.problem) from None
     except OSError as exc:
         raise ConfigError(key, str(path), "a readable file", exc.strerror or str(exc)) from None

@@ -5,6 +5,8 @@ from __future__ import annotations
 import fnmatch
 import functools
 import math
+import re
+from collections import Counter
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -82,6 +84,7 @@ RULES: tuple[Rule, ...] = (
 #: Keys that take one of a few words: key -> the allowed values.
 CHOICES: dict[str, tuple[str, ...]] = {
     "output.timeseries_dtype": ("float64", "float32"),
+    "case.gates.allow_invalid": ("true", "false"),  # typed by GatesConfig: for the message
 }
 
 
@@ -149,18 +152,73 @@ def check_ranges(cfg: Mapping) -> None:
     check_limits(cfg)
 
 
+#: What ``case.name`` may be: a plain name, for it names the case's output folder
+#: (``outputs/<case.name>/...``) and its MLflow experiment.
+CASE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,99}")
+CASE_NAME_ALLOWED = (
+    "a plain name: letters, digits, '_', '.', '-', starting with a letter or digit, at most "
+    "100 characters, no '..'"
+)
+
+
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _is_speed(value) -> bool:
+    return _is_number(value) and 0 < value <= 300
+
+
+def _is_seed(value) -> bool:
+    return _is_int(value) and value >= 0
+
+
+def _check_sweep_list(key: str, values, ok, allowed: str) -> None:
+    """A list of speeds or seeds (``None``: not given): non-empty, every value ``ok``, no
+    value twice (it would run the same simulations twice)."""
+    if values is None:
+        return
+    if not isinstance(values, list | tuple) or not values:
+        raise ConfigError(key, values, f"a non-empty list of distinct {allowed}")
+    for value in values:
+        if not ok(value):
+            raise ConfigError(key, values, f"a non-empty list of distinct {allowed}")
+    repeated = sorted(v for v, n in Counter(values).items() if n > 1)
+    if repeated:
+        raise ConfigError(
+            key,
+            values,
+            f"a non-empty list of distinct {allowed}",
+            f"{', '.join(f'{v:g}' for v in repeated)} given more than once would run the same "
+            "simulations again",
+        )
+
+
 def _check_case_lists(case: Mapping) -> None:
-    """``case.speeds_kmh`` within the range of ``speed_kmh``; ``case.seeds`` integers >= 0;
-    ``case.n_jobs`` null, ``all`` or an integer; ``case.executor`` and ``case.resume`` one of
-    their values."""
-    speeds = case.get("speeds_kmh")
-    for value in speeds if isinstance(speeds, list | tuple) else []:
-        if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value <= 300:
-            raise ConfigError("case.speeds_kmh", speeds, "speeds 0 < v <= 300 [km/h]")
-    seeds = case.get("seeds")
-    for value in seeds if isinstance(seeds, list | tuple) else []:
-        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-            raise ConfigError("case.seeds", seeds, "integers >= 0")
+    """``case.name`` a plain name (:data:`CASE_NAME`); ``case.speeds_kmh`` and ``case.seeds``
+    (and those of each of ``case.runs``) non-empty lists of distinct speeds within the range
+    of ``speed_kmh`` and integers >= 0; the gates' types; ``case.n_jobs`` null, ``all`` or an
+    integer; ``case.executor`` and ``case.resume`` one of their values."""
+    name = case.get("name")
+    text = str(name) if _is_int(name) else name  # case.name=2024 comes as an integer
+    if name is not None and (
+        not isinstance(text, str) or not CASE_NAME.fullmatch(text) or ".." in text
+    ):
+        raise ConfigError("case.name", name, CASE_NAME_ALLOWED)
+    speeds, seeds = "speeds 0 < v <= 300 [km/h]", "integers >= 0"
+    _check_sweep_list("case.speeds_kmh", case.get("speeds_kmh"), _is_speed, speeds)
+    _check_sweep_list("case.seeds", case.get("seeds"), _is_seed, seeds)
+    runs = case.get("runs")
+    for i, run in enumerate(runs if isinstance(runs, list | tuple) else []):
+        if isinstance(run, Mapping):
+            where = f"case.runs.{run.get('name') or i}"
+            _check_sweep_list(f"{where}.speeds_kmh", run.get("speeds_kmh"), _is_speed, speeds)
+            _check_sweep_list(f"{where}.seeds", run.get("seeds"), _is_seed, seeds)
+    _check_gates(case.get("gates"))
     if case.get("executor", "local") not in (None, "local", "dask"):
         raise ConfigError("case.executor", case.get("executor"), "local | dask")
     if not isinstance(case.get("resume", True), bool):
@@ -172,6 +230,27 @@ def _check_case_lists(case: Mapping) -> None:
             n_jobs,
             "null, 0 or all (every core), n >= 1 workers, or -n (every core but n-1)",
         )
+
+
+def _check_gates(gates) -> None:
+    """The types of ``case.gates`` (``GatesConfig`` types them in the shipped cases; a case
+    of one's own may not use it)."""
+    if gates is None:
+        return
+    if not isinstance(gates, Mapping):
+        raise ConfigError("case.gates", gates, "a mapping of gates (min_total, hard, ...)")
+    if gates.get("min_total") is not None and not _is_number(gates["min_total"]):
+        raise ConfigError("case.gates.min_total", gates["min_total"], "a number, or null")
+    minimum = gates.get("min_scored")
+    if minimum is not None and not (_is_int(minimum) and minimum >= 0):
+        raise ConfigError("case.gates.min_scored", minimum, "an integer >= 0, or null")
+    if not isinstance(gates.get("allow_invalid", False), bool):
+        raise ConfigError("case.gates.allow_invalid", gates["allow_invalid"], "true | false")
+    hard = gates.get("hard")
+    if hard is not None and not (
+        isinstance(hard, Mapping) and all(_is_number(v) for v in hard.values())
+    ):
+        raise ConfigError("case.gates.hard", hard, "{item_id: min_score}")
 
 
 def check_road_keys(road: Mapping) -> None:

@@ -186,6 +186,18 @@ class OutputConfig:
 
 
 @dataclass
+class GatesConfig:
+    """A case's acceptance gates (``case.gates``; ``validate.scoring.gates``): every key is
+    there, so ``case.gates.allow_invalid=true`` overrides it as written. ``None``: no such
+    gate."""
+
+    min_total: float | None = None  # the weighted total must reach it
+    hard: dict[str, float] = field(default_factory=dict)  # {item_id: min_score}
+    min_scored: int | None = None  # at least this many items scored
+    allow_invalid: bool = False  # false: any invalid item fails the gate no_invalid
+
+
+@dataclass
 class RootConfig:
     speed_kmh: float = MISSING  # value in conf/config.yaml
     vehicle: Any = MISSING
@@ -212,3 +224,5 @@ def register() -> None:
     cs.store(group="bridge", name="girder_schema", node=GirderBridgeConfig)
     cs.store(group="solver", name="newmark_schema", node=SolverConfig)
     cs.store(group="scenario", name="scenario_schema", node=ScenarioConfig)
+    # a case lists it first in its defaults as ``gates_schema@case.gates``
+    cs.store(group="case", name="gates_schema", node=GatesConfig)

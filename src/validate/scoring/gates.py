@@ -1,9 +1,10 @@
 """Acceptance gates of a scorecard: what decides a case's exit code (docs/validation.md).
 
-Gates come as a plain mapping (from a case's Hydra config, ``case.gates``): ``min_total``
-(the weighted total must reach it), ``hard`` (``{item_id: min_score}``), ``min_scored`` (at
-least this many items scored), ``allow_invalid`` (default false: any ``invalid`` item fails
-the gate ``no_invalid``).
+Gates come as a plain mapping (from a case's Hydra config, ``case.gates``, typed by
+``validate.schema.GatesConfig``): ``min_total`` (the weighted total must reach it), ``hard``
+(``{item_id: min_score}``), ``min_scored`` (at least this many items scored),
+``allow_invalid`` (default false: any ``invalid`` item fails the gate ``no_invalid``). A key
+that is absent or ``None`` sets no gate.
 """
 
 from __future__ import annotations
@@ -52,7 +53,7 @@ def evaluate_gates(
     """Check ``gates`` against the item ``results`` and their weighted ``total`` (NaN when
     nothing is counted: the ``min_total`` gate then fails). Unknown keys raise ``ValueError``;
     an item named by ``hard`` that is absent or not scored fails its gate."""
-    gates = dict(gates or {})
+    gates = {k: v for k, v in dict(gates or {}).items() if v is not None}
     unknown = set(gates) - set(GATE_KEYS)
     if unknown:
         raise ValueError(f"unknown gate keys {sorted(unknown)}; known: {GATE_KEYS}")

@@ -9,6 +9,7 @@
 # (validate/cases/runner.py). Each run keeps its summary, config and PSDs (psd.npz), not its
 # time series: 800 parquet files would take ~2 GB here and in the tracking store.
 defaults:
+  - gates_schema@case.gates  # every gate key, typed (validate/schema/schemas.py)
   - override /vehicle: tno_7dof
   - override /road: scr
   - override /bridge: umeda_steel_40m

@@ -3,6 +3,7 @@
 # stand-in road at the measured speeds, running distance = short span ("7SS..-R" cases).
 # python -m validate +case=tno
 defaults:
+  - gates_schema@case.gates  # every gate key, typed (validate/schema/schemas.py)
   - override /vehicle: tno_7dof
   - override /road: scr
   - override /bridge: rigid

@@ -3,6 +3,7 @@
 # plate-girder bridge over the UER stand-in road at the measured speeds.
 # python -m validate +case=umeda
 defaults:
+  - gates_schema@case.gates  # every gate key, typed (validate/schema/schemas.py)
   - override /vehicle: dump_8dof
   - override /road: uer
   - override /bridge: umeda_steel_40m

@@ -2,6 +2,7 @@
 # Verification benchmarks of docs/architecture.md as a case: closed form and peers, not the paper.
 # python -m validate +case=verify
 defaults:
+  - gates_schema@case.gates  # every gate key, typed (validate/schema/schemas.py)
   - override /vehicle: moving_force
   - override /road: smooth
   - override /bridge: simple_beam
