@@ -8,7 +8,13 @@ import importlib
 
 import pytest
 
-MODULES = ("vbisim.signals", "vbisim.units", "validate.keys", "validate.config_tools")
+MODULES = (
+    "vbisim.signals",
+    "vbisim.units",
+    "validate.keys",
+    "validate.config_tools",
+    "validate.text",
+)
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -3,6 +3,7 @@ their numbers, names never cut in markdown and HTML, the console form wraps inst
 
 from __future__ import annotations
 
+import html
 import re
 import textwrap
 
@@ -223,3 +224,88 @@ def test_a_rule_that_raises_is_a_bug_not_an_invalid_item(items, monkeypatch):
 
     monkeypatch.setitem(scoring_items._RULES, "scalar", unscorable)
     assert _card(items)["V.daf"].status == "invalid"
+
+
+# ------------------------------------------------------------------- markup from the inputs
+
+HOSTILE = "x<script>alert(1)</script>*_[a](b)"
+
+
+@pytest.fixture()
+def hostile_card(tmp_path):
+    """A scorecard whose every text from the inputs is markup: the case's suite (the title;
+    a case name is a plain name), an item's unit and notes from a catalogue of one's own, an
+    invalid item's message, a hard gate on an item id that is not there."""
+    from validate.cases.report import card_title
+
+    path = tmp_path / "hostile.yaml"
+    path.write_text(
+        textwrap.dedent(
+            f"""\
+            part: hostile
+            defaults: {{role: validation, conditions: {{study: model}}}}
+            items:
+              - id: H.a_b
+                source: {{ref: "Section <b>7</b>", quote: "{HOSTILE}"}}
+                kind: MODEL
+                quantity: daf.mid
+                value: 1.0482
+                unit: "{HOSTILE}"
+                notes: "{HOSTILE}"
+                scoring: {{rule: scalar, tolerance: {{abs: 0.005, reason: "{HOSTILE}"}}}}
+              - id: H.nan
+                source: {{ref: Section 7, quote: "q"}}
+                kind: MODEL
+                quantity: ratio
+                value: 0.5
+                unit: "1"
+                scoring: {{rule: scalar, tolerance: {{rel: 0.1, reason: test}}}}
+            """
+        )
+    )
+    items = load_catalogue_file(path)
+    title = card_title({"name": "tno", "suite": HOSTILE + "\x07"})
+    card = Scorecard.build(items, {"H.a_b": 1.05, "H.nan": float("nan")}, title=title)
+    assert card["H.nan"].status == "invalid"
+    return card, card.evaluate_gates({"hard": {f"{HOSTILE} id": 1.0}})
+
+
+def _markdown_html(text: str) -> str:
+    """The HTML a CommonMark renderer with GitHub's tables and raw HTML on makes of it."""
+    from markdown_it import MarkdownIt
+
+    return MarkdownIt("commonmark", {"html": True}).enable(["table", "strikethrough"]).render(text)
+
+
+def test_markdown_shows_markup_from_the_inputs_as_text(hostile_card):
+    card, gates = hostile_card
+    rendered = _markdown_html(card.to_markdown(gates))
+    shown = html.escape(HOSTILE, quote=False)
+    assert f"<h2>vbisim validation: case tno ({shown}\x07)</h2>" in rendered, rendered
+    assert f"<td>1.0482 {shown}</td>" in rendered and f"<td>1.05 {shown}</td>" in rendered
+    assert f"[FAILED] hard.{shown} id: item not in the scorecard" in rendered
+    for tag in ("<script", "<a ", "<em>", "<strong>", "<img", "<del>"):
+        assert tag not in rendered, (tag, rendered)
+    rows = [ln for ln in card.to_markdown(gates).splitlines() if ln.startswith("| `")]
+    assert all(len(re.findall(r"(?<!\\)\|", row)) == 9 for row in rows)  # 8 cells each
+
+
+def test_junit_xml_holds_markup_from_the_inputs_as_text(hostile_card):
+    import xml.etree.ElementTree as ET
+
+    card, gates = hostile_card
+    text = card.to_junit_xml(gates)
+    assert "<script" not in text
+    suite = ET.fromstring(text).find("testsuite")  # parses: the BEL became U+FFFD
+    assert suite.get("name") == f"vbisim validation: case tno ({HOSTILE}\ufffd)"
+    names = [case.get("name") for case in suite.iter("testcase")]
+    assert f"hard.{HOSTILE} id" in names
+
+
+def test_html_tables_hold_markup_from_the_inputs_as_text(hostile_card):
+    from validate.scoring.formats import gates_html_table
+
+    card, gates = hostile_card
+    page = card.to_html_table() + gates_html_table(gates)
+    assert "<script" not in page and "<a>" not in page and "<b>" not in page
+    assert html.escape(HOSTILE, quote=False) in page

@@ -145,6 +145,12 @@ def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
     return files
 
 
+def card_title(case: Mapping) -> str:
+    """The scorecard's title: the case and its suite, as the config gives them (every report
+    form escapes it its own way)."""
+    return f"vbisim validation: case {case['name']} ({case.get('suite', case['name'])})"
+
+
 def write(cfg: Mapping, sweep: SweepResults, items, values, digitised, out_dir: Path):
     """Score, check gates, write reports (scorecard.{txt,md,csv}, junit.xml, report.html) and
     plots; return (scorecard, gates, files)."""
@@ -154,7 +160,7 @@ def write(cfg: Mapping, sweep: SweepResults, items, values, digitised, out_dir: 
         values,
         digitised=digitised,
         weights=case.get("weights") or None,
-        title=f"vbisim validation: case {case['name']} ({case.get('suite', case['name'])})",
+        title=card_title(case),
     )
     gates = card.evaluate_gates(case.get("gates") or {})
     out_dir.mkdir(parents=True, exist_ok=True)

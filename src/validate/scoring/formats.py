@@ -11,6 +11,7 @@ from __future__ import annotations
 import html
 import json
 import math
+import re
 import textwrap
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Mapping
@@ -130,27 +131,23 @@ def _wrap(text: str, width: int) -> list[str]:
 # ----------------------------------------------------------------------------- markdown
 
 
-def _md(text: str) -> str:
-    from validate.text import md_escape
-
-    return md_escape(text)
-
-
 def to_markdown(card: Scorecard, gates=None) -> str:
-    """A markdown table (job summaries, MLflow artifacts); full item ids and texts."""
+    """A markdown table (job summaries, MLflow artifacts); full item ids and texts. Every text
+    is escaped (``validate.text.md_literal``, ids as code spans ``md_code``): a case's name or
+    suite, an item's id, value or unit from a catalogue show as written, never as markup."""
+    from validate.text import md_code, md_literal
+
     report = _report(card, gates)
     out = [
-        f"## {card.title}",
+        f"## {md_literal(card.title)}",
         "",
         "| item | kind | role | status | score | paper | ours | tolerance |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for r in card.results:
-        out.append(
-            f"| `{r.item_id}` | {r.kind} | {r.role} | {r.status} | {_score(r)} | "
-            f"{_md(r.reference)} | {_md(r.simulated)} | {_md(r.tolerance)} |"
-        )
-    out += [""] + [f"- {line.strip()}" for line in summary_lines(card, report)]
+        cells = [r.kind, r.role, r.status, _score(r), r.reference, r.simulated, r.tolerance]
+        out.append(f"| {md_code(r.item_id)} | " + " | ".join(md_literal(c) for c in cells) + " |")
+    out += [""] + [f"- {md_literal(line.strip())}" for line in summary_lines(card, report)]
     return "\n".join(out) + "\n"
 
 
@@ -168,34 +165,48 @@ def json_detail(detail: Mapping[str, Any]) -> str:
     return json.dumps(detail, default=default, sort_keys=True)
 
 
+#: Characters XML 1.0 cannot hold at all (escaped or not): C0 controls but tab, LF and CR,
+#: lone surrogates, U+FFFE and U+FFFF.
+_NOT_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+
+
+def _xml(text: object) -> str:
+    """``text`` as XML 1.0 can hold it: ElementTree escapes markup (``<``, ``&``, quotes) but
+    writes control characters as they are, which no XML parser reads; they become U+FFFD."""
+    return _NOT_XML.sub("\ufffd", str(text))
+
+
 def to_junit_xml(card: Scorecard, gates=None) -> str:
     """JUnit XML: one testcase per item (skipped when not scored, failed when invalid) and
-    one per gate (failed when the gate fails)."""
+    one per gate (failed when the gate fails). Names and messages are escaped by ElementTree;
+    characters XML cannot hold are replaced (:func:`_xml`)."""
     report = _report(card, gates)
     gate_results = report.gates if report is not None else ()
-    suite = ET.Element("testsuite", name=card.title)
+    suite = ET.Element("testsuite", name=_xml(card.title))
     failures = skipped = 0
     for r in card.results:
         case = ET.SubElement(
-            suite, "testcase", classname="validation.items", name=r.item_id, time="0"
+            suite, "testcase", classname="validation.items", name=_xml(r.item_id), time="0"
         )
         if r.status == INVALID:
             failures += 1
-            ET.SubElement(case, "failure", message=r.message or "invalid", type="invalid")
+            ET.SubElement(case, "failure", message=_xml(r.message or "invalid"), type="invalid")
         elif not r.counted:
             skipped += 1
-            ET.SubElement(case, "skipped", message=r.status)
+            ET.SubElement(case, "skipped", message=_xml(r.status))
         else:
-            ET.SubElement(
-                case, "system-out"
-            ).text = f"score={r.score:.4f} weight={r.weight:g} {json_detail(r.detail)}"
+            ET.SubElement(case, "system-out").text = _xml(
+                f"score={r.score:.4f} weight={r.weight:g} {json_detail(r.detail)}"
+            )
     for g in gate_results:
-        case = ET.SubElement(suite, "testcase", classname="validation.gates", name=g.name, time="0")
+        case = ET.SubElement(
+            suite, "testcase", classname="validation.gates", name=_xml(g.name), time="0"
+        )
         if not g.passed:
             failures += 1
-            ET.SubElement(case, "failure", message=g.message, type="gate")
+            ET.SubElement(case, "failure", message=_xml(g.message), type="gate")
         else:
-            ET.SubElement(case, "system-out").text = g.message
+            ET.SubElement(case, "system-out").text = _xml(g.message)
     suite.set("tests", str(len(card.results) + len(gate_results)))
     suite.set("failures", str(failures))
     suite.set("errors", "0")

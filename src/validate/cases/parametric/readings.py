@@ -14,7 +14,7 @@ import math
 
 import pandas as pd
 
-from validate.text import markdown_table
+from validate.text import markdown_table, md_code
 
 #: reading name -> (the ambiguity, the adopted reading, this reading)
 READINGS = {
@@ -174,7 +174,7 @@ def readings_markdown(
         group = pairs[pairs["reading"] == verdict["reading"]]
         body = [
             [
-                f"`{r['item']}`" + (" *" if r["by_construction"] else ""),
+                md_code(r["item"]) + (" *" if r["by_construction"] else ""),
                 f"{r['paper_adopted'] or '-'}",
                 f"{r['ours_adopted'] or '-'}",
                 f"{_fmt(r['score_adopted'])} ({r['status_adopted'] or '-'})",
