@@ -91,7 +91,9 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     if run_id and tracking_glue.tracking.multirun_parent_id() is None:
         store = tracking_glue.tracking.resolve_store((cfg.get("tracking") or {}).get("uri"))
         experiment = tracking_glue.tracking.experiment_name(cfg)
-        for line in console.tracking_lines(store.tracking_uri, experiment, run_id):
+        for line in console.tracking_lines(
+            store.tracking_uri, experiment, run_id, experiment_id=None
+        ):
             log.info("%s", line)
     elif run_id:
         log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
@@ -108,7 +110,7 @@ def _point_at_runs_page(cfg: dict) -> None:
     log.info(
         "MLflow: the case's parent run and one child per simulation, experiment %r", experiment
     )
-    for line in console.experiment_lines(store.tracking_uri, experiment):
+    for line in console.experiment_lines(store.tracking_uri, experiment, experiment_id=None):
         log.info("%s", line)
 
 

@@ -11,8 +11,10 @@ error of bad input) and the run's ``app.log`` alike (``conf/hydra/job_logging/vb
 
 Summary: :func:`summary_lines` (wheel loads, DIF per girder, lift-off) and
 :func:`tracking_lines` (the MLflow run id, the ``mlflow ui`` command that opens the store and
-the experiment's runs page). No MLflow import here: the experiment id is read through the
-store's public REST API (a server) or MLflow's ``experiments`` table (a SQLite file).
+the experiment's runs page). No MLflow import here, and no reading of its store: the caller
+passes the experiment id the tracking layer already knows. Every command printed for a user
+to paste has its arguments shell-quoted (``shlex.quote``): a store path with a space or a
+``;`` pastes as one argument.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
+import shlex
 import threading
 import time
 from collections.abc import Iterator, Mapping
@@ -177,74 +180,47 @@ def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list
     return lines
 
 
-def experiment_id(tracking_uri: str, name: str, timeout_s: float = 2.0) -> str | None:
-    """The id of experiment ``name`` in the store, or None when it cannot be read cheaply.
-
-    A server: ``GET /api/2.0/mlflow/experiments/get-by-name`` (MLflow's public REST API). A
-    SQLite file: MLflow's ``experiments`` table, read-only (importing MLflow here would add
-    2-3 s to the end of every run). Anything else, or any failure: None.
-    """
-    if tracking_uri.startswith(("http://", "https://")):
-        import json
-        import urllib.parse
-        import urllib.request
-
-        url = (
-            tracking_uri.rstrip("/")
-            + "/api/2.0/mlflow/experiments/get-by-name?"
-            + urllib.parse.urlencode({"experiment_name": name})
-        )
-        try:
-            with urllib.request.urlopen(url, timeout=timeout_s) as response:  # noqa: S310
-                return str(json.load(response)["experiment"]["experiment_id"])
-        except Exception:  # noqa: BLE001 - the link is a convenience
-            return None
-    if tracking_uri.startswith("sqlite:///"):
-        import sqlite3
-
-        path = tracking_uri.removeprefix("sqlite:///").split("?", 1)[0]
-        try:
-            with contextlib.closing(
-                sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=timeout_s)
-            ) as db:
-                row = db.execute(
-                    "SELECT experiment_id FROM experiments WHERE name = ?", (name,)
-                ).fetchone()
-        except sqlite3.Error:
-            return None
-        return None if row is None else str(row[0])
-    return None
-
-
 def runs_page(experiment: str | None, base: str = f"http://{UI_HOST}:{UI_PORT}") -> str:
     """The MLflow UI's runs page of an experiment (``<base>/#/experiments/<id>/runs``)."""
     return f"{base}/#/experiments/{experiment if experiment is not None else '<id>'}/runs"
 
 
-def tracking_lines(tracking_uri: str, experiment: str, run_id: str | None) -> list[str]:
-    """Where the run went in MLflow and how to open it: run id, ``mlflow ui`` command, link."""
+def tracking_lines(
+    tracking_uri: str, experiment: str, run_id: str | None, experiment_id: str | None = None
+) -> list[str]:
+    """Where the run went in MLflow and how to open it: run id, ``mlflow ui`` command, link
+    (the run's own link only with ``experiment_id``)."""
     if not run_id:
         return []
     return [f"MLflow run {run_id} (experiment {experiment!r})"] + experiment_lines(
-        tracking_uri, experiment, run_id
+        tracking_uri, experiment, experiment_id, run_id
     )
 
 
-def experiment_lines(tracking_uri: str, experiment: str, run_id: str | None = None) -> list[str]:
-    """How to open an experiment's runs (and one run) in the MLflow UI."""
-    exp_id = experiment_id(tracking_uri, experiment)
+def ui_command(tracking_uri: str) -> str:
+    """The ``mlflow ui`` command that serves the store ``tracking_uri``, shell-quoted."""
+    words = ["mlflow", "ui", "--backend-store-uri", tracking_uri]
+    return shlex.join(words + ["--host", UI_HOST, "--port", str(UI_PORT)])
+
+
+def experiment_lines(
+    tracking_uri: str,
+    experiment: str,
+    experiment_id: str | None = None,
+    run_id: str | None = None,
+) -> list[str]:
+    """How to open an experiment's runs (and one run) in the MLflow UI: the ``mlflow ui``
+    command for a store that is not a server, the runs page (``<id>`` in it when
+    ``experiment_id`` is not known) and, with both ids, the run's page."""
     lines = []
     if tracking_uri.startswith(("http://", "https://")):
         base = tracking_uri.rstrip("/")
     else:
         base = f"http://{UI_HOST}:{UI_PORT}"
-        lines.append(
-            f"  open it: mlflow ui --backend-store-uri {tracking_uri} "
-            f"--host {UI_HOST} --port {UI_PORT}"
-        )
-    page = runs_page(exp_id, base)
+        lines.append(f"  open it: {ui_command(tracking_uri)}")
+    page = runs_page(experiment_id, base)
     lines.append(f"  runs page: {page}" + ("" if run_id else f" (experiment {experiment!r})"))
-    if exp_id is not None and run_id:
+    if experiment_id is not None and run_id:
         lines.append(f"  this run: {page}/{run_id}")
     lines.append('  (if MLflow opens its GenAI view, pick "Model training")')
     return lines

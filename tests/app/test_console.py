@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import re
+import shlex
 import subprocess
 import sys
 import time
@@ -110,7 +111,9 @@ def test_bridge_run_shows_progress_then_dif_per_girder_and_the_run_id(project):
     run_id = found.group(1)
     db = project / "mlruns" / "mlflow.db"
     assert f"mlflow ui --backend-store-uri sqlite:///{db}" in text
-    page = re.search(r"runs page: (http://127\.0\.0\.1:5000/#/experiments/(\w+)/runs)$", text, re.M)
+    page = re.search(
+        r"runs page: (http://127\.0\.0\.1:5000/#/experiments/(\w+|<id>)/runs)$", text, re.M
+    )
     assert page, text
     assert "Model training" in text
 
@@ -118,7 +121,8 @@ def test_bridge_run_shows_progress_then_dif_per_girder_and_the_run_id(project):
 
     client = MlflowClient(f"sqlite:///{db}")
     run = client.get_run(run_id)
-    assert run.info.experiment_id == page.group(2)  # the link opens this run's experiment
+    # the link opens this run's experiment, or shows <id> while the app passes no id
+    assert page.group(2) in (run.info.experiment_id, "<id>")
     names = sorted(e.name for e in client.search_experiments())
     assert names == ["Default"], names  # no look-alike "default" beside MLflow's own
     note = run.data.tags["mlflow.note.content"]
@@ -189,15 +193,48 @@ def test_summary_lines_of_a_bridge_and_of_a_rigid_run():
     assert any(line.startswith("no dynamic wheel load") for line in lines)
 
 
-def test_experiment_id_is_read_from_the_store(tmp_path):
-    from validate import tracking
+@pytest.mark.parametrize(
+    "uri",
+    [
+        "sqlite:////srv/mlflow/mlflow.db",
+        "sqlite:////tmp/my store;touch pwned/mlflow.db",
+        "postgresql://u:p@db:5432/mlflow?sslmode=require&x=$(id)",
+    ],
+)
+def test_the_mlflow_ui_command_pastes_as_one_argument(uri):
+    """The command printed for a user to paste: a store path with a space, ``;`` or ``$(...)``
+    stays one argument of ``mlflow ui`` when pasted into a shell."""
+    lines = console.experiment_lines(uri, "tno")
+    command = next(ln for ln in lines if ln.startswith("  open it: ")).removeprefix("  open it: ")
+    assert shlex.split(command) == [
+        "mlflow",
+        "ui",
+        "--backend-store-uri",
+        uri,
+        "--host",
+        console.UI_HOST,
+        "--port",
+        str(console.UI_PORT),
+    ]
 
-    store = tracking.resolve_store(f"sqlite:///{tmp_path / 'mlflow.db'}")
-    made = tracking.prepare(store, "tno")
-    assert console.experiment_id(store.tracking_uri, "tno") == made
-    assert console.experiment_id(store.tracking_uri, "Default") == "0"
-    assert console.experiment_id(store.tracking_uri, "absent") is None
-    assert console.experiment_id(f"sqlite:///{tmp_path / 'none.db'}", "tno") is None
+
+def test_the_runs_page_uses_the_experiment_id_it_is_given():
+    """The caller passes the experiment id it knows; the console never reads the store."""
+    known = console.tracking_lines("sqlite:////x/mlflow.db", "tno", "r" * 32, experiment_id="7")
+    assert "  runs page: http://127.0.0.1:5000/#/experiments/7/runs" in known
+    assert f"  this run: http://127.0.0.1:5000/#/experiments/7/runs/{'r' * 32}" in known
+    unknown = console.tracking_lines("sqlite:////x/mlflow.db", "tno", "r" * 32)
+    assert any("/#/experiments/<id>/runs" in ln for ln in unknown)
+    assert not any("this run" in ln for ln in unknown)  # no link that cannot open
+    server = console.experiment_lines("http://mlflow.example:5000/", "tno", experiment_id="3")
+    assert (
+        server[0]
+        == "  runs page: http://mlflow.example:5000/#/experiments/3/runs (experiment 'tno')"
+    )
+    assert not any("mlflow ui" in ln for ln in server)  # a server is opened, not served
+    source = Path(console.__file__).read_text()
+    assert "sqlite3" not in source and "urlopen" not in source
+    assert not hasattr(console, "experiment_id")
 
 
 def test_a_case_app_log_holds_what_its_console_showed(project):
