@@ -74,7 +74,9 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     if parent_id is not None:
         log.info("MLflow run %s (a child of the sweep's parent run)", run_id)
         return
-    for line in console.tracking_lines(session.store.tracking_uri, session.experiment, run_id):
+    for line in console.tracking_lines(
+        session.store.tracking_uri, session.experiment, run_id, session.experiment_id
+    ):
         log.info("%s", line)
 
 
@@ -109,20 +111,6 @@ def _simulate(cfg: dict, out_dir: Path, progress, multirun: bool):
         return out, []
     with progress.stage("drawing the plots"):
         return out, draw_run_plots(out, cfg.get("road"))
-
-
-def _point_at_runs_page(cfg: dict) -> None:
-    """After a tracked case: the experiment's runs page and the command that serves it."""
-    from validate import console, tracking
-
-    if not tracking.enabled(cfg):
-        return
-    experiment = tracking.experiment_name(cfg)
-    log.info(
-        "MLflow: the case's parent run and one child per simulation, experiment %r", experiment
-    )
-    for line in console.experiment_lines(tracking.store_of(cfg).tracking_uri, experiment):
-        log.info("%s", line)
 
 
 def _build_stage(cfg: dict) -> str:
@@ -163,7 +151,6 @@ def _main(cfg: DictConfig) -> None:
         from validate.cases import run_case
 
         code = run_case(plain, out_dir)
-        _point_at_runs_page(plain)
         if code:
             raise SystemExit(code)
     else:

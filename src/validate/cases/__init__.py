@@ -183,4 +183,21 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
             base_dir=out_dir,
             table=sweep.table,
         )
+        _point_at_runs_page(session)
     return EXIT_OK if gates.passed else EXIT_GATE_FAILED
+
+
+def _point_at_runs_page(session) -> None:
+    """After a tracked case: the experiment's runs page and the command that serves it."""
+    import logging
+
+    from validate import console
+
+    log = logging.getLogger("validate")
+    log.info(
+        "MLflow: the case's parent run and one child per simulation, experiment %r",
+        session.experiment,
+    )
+    uri, name, experiment_id = session.store.tracking_uri, session.experiment, session.experiment_id
+    for line in console.experiment_lines(uri, name, experiment_id):
+        log.info("%s", line)

@@ -63,10 +63,6 @@ class Store:
             return None
         return Path(self.tracking_uri.removeprefix("sqlite:///").split("?", 1)[0])
 
-    def ui_command(self) -> str:
-        """The shell command that serves this store's UI, quoted for pasting."""
-        return f"mlflow ui --backend-store-uri {shlex.quote(self.tracking_uri)}"
-
 
 def resolve_store(uri: str | None, root: Path | None = None) -> Store:
     """The :class:`Store` of ``tracking.uri``: None or "" is the embedded store of ``root``
