@@ -154,6 +154,17 @@ def test_the_key_follows_the_solver_not_the_reports(monkeypatch, tmp_path):
     assert key() != before
 
 
+def test_a_road_file_counts_by_its_contents(tmp_path):
+    """An edited road profile is a new simulation, though its path is the same."""
+    road = tmp_path / "road.csv"
+    road.write_text("x_m,left_m,right_m\n0,0,0\n100,0.001,0.001\n")
+    cfg = composed("road=file", f"road.path={road}", "tracking=off")
+    before = cache_module.simulation_hash(cfg)
+    assert cache_module.simulation_hash(cfg) == before
+    road.write_text("x_m,left_m,right_m\n0,0,0\n100,0.002,0.001\n")
+    assert cache_module.simulation_hash(cfg) != before
+
+
 def test_two_invocations_sharing_one_cache_both_succeed(tmp_path):
     """Two terminals (or CI jobs) start the same case into one new cache: both exit 0, and
     their scorecards are the same."""

@@ -66,9 +66,24 @@ def _canonical(value: Any) -> Any:
     return value
 
 
+@lru_cache(maxsize=64)
+def _file_digest(path: str, mtime_ns: int, size: int) -> str:
+    with open(path, "rb") as handle:
+        return hashlib.file_digest(handle, "sha256").hexdigest()
+
+
 def config_hash(cfg: Mapping, drop=NOT_HASHED) -> str:
-    """The key of a config (without the nodes ``drop``) and the solution code."""
+    """The key of a config (without the nodes ``drop``) and the solution code; a road read
+    from a file (``road.path``) counts by its contents, not its name alone."""
     payload = {k: v for k, v in cfg.items() if k not in drop}
+    road = payload.get("road")
+    if isinstance(road, Mapping) and road.get("path"):
+        try:
+            stat = os.stat(road["path"])
+            digest = _file_digest(str(road["path"]), stat.st_mtime_ns, stat.st_size)
+        except OSError:
+            digest = "unreadable"  # the input check refuses it before anything runs
+        payload["road"] = {**road, "path_sha256": digest}
     text = json.dumps(_canonical(payload), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(f"{code_hash()}\n{text}".encode()).hexdigest()[:24]
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from validate.text import md_literal
 from validate.tracking.runs import NOTE_TAG, status_for
 
 #: Tag holding the exception (type: message) that ended a run FAILED.
@@ -45,7 +46,7 @@ def case_note(cfg: Mapping, gate: bool | None = None, scores: Mapping | None = N
     bridge = (cfg.get("bridge") or {}).get("name") or (cfg.get("bridge") or {}).get("model")
     lines = [f"**Validation case `{case.get('name')}`** (suite {case.get('suite')})."]
     if case.get("description"):
-        lines.append(f"{case['description']}.")
+        lines.append(f"{md_literal(case['description'])}.")
     setup = f"Vehicle {(cfg.get('vehicle') or {}).get('name')}, road {road}, bridge {bridge}"
     if case.get("speeds_kmh"):
         setup += f"; speeds {', '.join(f'{float(v):g}' for v in case['speeds_kmh'])} km/h"
