@@ -28,11 +28,11 @@ its parent never reaps is missing there, so the sampled sum of every process's C
 (``/proc/<pid>/stat``, last sample before it ended) is printed beside it.
 
 ``--shared-store`` logs every run into one store that the warm-up run creates, so that the
-measured runs go into an existing store and experiment (no MLflow in the process:
-:mod:`validate.tracking_lite`), as every run after a project's first does.
+measured runs go into an existing store and experiment, as every run after a project's first
+does.
 
-The app's own process is the one Python starts; the case runner's workers fork from a server
-process and MLflow's tracking worker is spawned: all are descendants and are counted.
+The app's own process is the one Python starts; the case runner's workers fork from
+multiprocessing's fork server: all are descendants and are counted.
 """
 
 from __future__ import annotations
@@ -279,7 +279,7 @@ def main():
         action="store_true",
         help="log every run into one store (tracking.uri), which the warm-up run creates:\n"
         "the measured runs go into an existing store and experiment, as every run after a\n"
-        "project's first does (validate.tracking_lite); default: a new store per run",
+        "project's first does; default: a new store per run",
     )
     ap.add_argument("args", nargs="*", help="arguments of python -m validate")
     a = ap.parse_args()

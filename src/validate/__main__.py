@@ -19,6 +19,10 @@ def main(argv: list[str] | None = None) -> int:
     wants_traceback = os.environ.get("HYDRA_FULL_ERROR", "") == "1"
     # Hydra re-raises instead of printing its own multi-line report; one line is printed here
     os.environ["HYDRA_FULL_ERROR"] = "1"
+    # pyarrow's own allocator keeps the pages a long run's Parquet files used; the system
+    # allocator gives them back (+case=verify's process tree 895 -> 829 MB PSS). Read when
+    # pyarrow loads, here and in every worker; a value the user set is kept.
+    os.environ.setdefault("ARROW_DEFAULT_MEMORY_POOL", "system")
     from validate import interrupts
 
     interrupts.install()  # SIGINT/SIGTERM/SIGHUP: runs end KILLED, exit 130
