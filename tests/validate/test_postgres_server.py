@@ -1,6 +1,5 @@
 """The team setup: ``scripts/team_server.sh`` (``mlflow server`` on PostgreSQL with an artifact
-root) receives a case logged from two processes at once (issue 10, "Scale out on existing
-engines"; docs/tracking.md, "Team setup").
+root) receives a case logged from two processes at once (docs/tracking.md, "Team setup").
 
 Runs where Debian's PostgreSQL binaries are installed (``apt-get install postgresql``; `.ci/run`
 installs them), else it is skipped with the reason. The script creates the database cluster
@@ -156,6 +155,9 @@ def test_a_case_from_two_processes_lands_in_the_postgres_server(server_dir, tmp_
                 (float(c.data.params["speed_kmh"]), int(c.data.params["road.seed"])) for c in mine
             )
             assert combos == expected
+            # each child names its simulation once; the parent names the case
+            assert len({c.data.tags["sim_hash"] for c in mine}) == n_sims
+            assert parent.data.tags["case_key"]
             assert parent.data.tags["gate"] == "pass"
             # Artifacts go through the server into the folder's artifact root.
             listed = {f.path for f in client.list_artifacts(parent.info.run_id)}

@@ -1,54 +1,62 @@
-"""Many processes into one fresh tracking store (issue 10, "Store safety").
+"""Many processes into one fresh tracking store, and a store killed while it is first made.
 
-Twelve processes import MLflow, wait for a start signal and then, within about a millisecond of
-each other, each open a parent run with one child through :class:`validate.tracking.Tracker`,
-the same path every entry point of the app takes (single run, case, multirun callback). The
-store is created by none of them beforehand. Every run must end FINISHED, none may be lost or
-duplicated, and the store must stay usable (integrity check, one more run afterwards).
+Twelve processes import MLflow, wait for a start signal and then, within about a millisecond
+of each other, each log a parent run with one child through :class:`validate.tracking.Session`,
+the path single runs and cases take (the sweep callback opens the store with the same
+:func:`validate.tracking.open_experiment`). None of them finds the store made: they race to
+create it, which corrupts a SQLite database unless one process creates it under the lock.
+Every run must land FINISHED, none lost or duplicated, and the database must stay sound.
 """
 
 from __future__ import annotations
 
+import signal
 import sqlite3
 import subprocess
 import sys
 import textwrap
+import time
 from pathlib import Path
 
 import pytest
+from tracking_helpers import memory_tmp_fixture, runs_of
+
+from validate import tracking
+
+memory_tmp = memory_tmp_fixture()
 
 N_PROCESSES = 12
 
 RACER = textwrap.dedent(
     """
-    import sys, time
+    import sys, time, warnings
     from pathlib import Path
-    import warnings
     warnings.filterwarnings("ignore", category=DeprecationWarning)
     from validate import tracking
     import mlflow.store.tracking.sqlalchemy_store  # imported before the start signal
     store = tracking.resolve_store(sys.argv[1])
-    go = Path(sys.argv[2])
-    name = sys.argv[3]
+    go, name = Path(sys.argv[2]), sys.argv[3]
     print("READY", flush=True)
     while not go.exists():
         time.sleep(0.001)
-    tracker = tracking.Tracker(store, root=Path(sys.argv[4]))
-    parent = tracker.start_parent("race", name, tags={"case": "race"}, params={"who": name})
-    child = tracker.log_child(parent, name + "-child", metrics={"x": 1.0})
-    tracker.finish(parent, "FINISHED", metrics={"done": 1.0})
-    print("RUNS", parent, child, flush=True)
+    session = tracking.Session(store, "race")
+    session.ready()
+    session.start_parent(name, {"case": "race"}, params={"who": name}, case_key=name)
+    session.log_child(name + "-child", "hash-" + name, {"who": name}, {"x": 1.0}, {})
+    print("RUNS", session.finish("FINISHED", metrics={"done": 1.0}), flush=True)
     """
 )
 
 
-def _race(tmp_path: Path, n: int) -> tuple[str, list[tuple[str, str]]]:
-    uri = f"sqlite:///{(tmp_path / 'shared' / 'mlflow.db').as_posix()}"
-    script, go = tmp_path / "racer.py", tmp_path / "go"
+def race(folder: Path, n: int) -> tuple[tracking.Store, list[str]]:
+    """``n`` racers into the fresh store ``folder/shared/mlflow.db``: the store and the parent
+    run id each reported."""
+    store = tracking.resolve_store(f"sqlite:///{(folder / 'shared' / 'mlflow.db').as_posix()}")
+    script, go = folder / "racer.py", folder / "go"
     script.write_text(RACER)
     procs = [
         subprocess.Popen(
-            [sys.executable, str(script), uri, str(go), f"job{i}", str(tmp_path)],
+            [sys.executable, str(script), store.tracking_uri, str(go), f"job{i}"],
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
             text=True,
@@ -59,49 +67,64 @@ def _race(tmp_path: Path, n: int) -> tuple[str, list[tuple[str, str]]]:
         for proc in procs:
             line = proc.stdout.readline().strip()
             assert line == "READY", proc.stderr.read()[-2000:]
+        assert not store.sqlite_path.exists()
         go.touch()
         outputs = [p.communicate(timeout=300) for p in procs]
     finally:
         for proc in procs:
             if proc.poll() is None:
                 proc.kill()
+                proc.wait()
     for proc, (_, err) in zip(procs, outputs, strict=True):
         assert proc.returncode == 0, err[-3000:]
-    return uri, outputs
+    reported = [line.split()[1] for out, _ in outputs for line in out.splitlines()]
+    return store, reported
 
 
-def test_twelve_processes_into_one_fresh_store(tmp_path):
-    uri, outputs = _race(tmp_path, N_PROCESSES)
-    reported = [line.split()[1:] for out, _ in outputs for line in out.splitlines()]
-    assert len(reported) == N_PROCESSES
-
-    from mlflow import MlflowClient
-
-    client = MlflowClient(uri)
-    experiment = client.get_experiment_by_name("race")
-    runs = client.search_runs([experiment.experiment_id], max_results=1000)
-    parents = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
-    children = [r for r in runs if "mlflow.parentRunId" in r.data.tags]
-    # none lost, none duplicated, every one ended
-    assert sorted(r.info.run_name for r in parents) == sorted(f"job{i}" for i in range(12))
-    assert len(children) == N_PROCESSES
-    assert {r.info.status for r in runs} == {"FINISHED"}
-    assert {r.info.run_id for r in parents} == {p for p, _ in reported}
-    assert {c.data.tags["mlflow.parentRunId"] for c in children} == {p for p, _ in reported}
-    # one experiment of that name, one schema version, a sound database
-    db = tmp_path / "shared" / "mlflow.db"
+def assert_sound(db: Path) -> None:
+    """SQLite's integrity check passes, one schema version, one experiment ``race``, and no
+    scratch database of a creator left beside it."""
     with sqlite3.connect(db) as con:
         assert con.execute("PRAGMA integrity_check").fetchone() == ("ok",)
         assert con.execute("SELECT count(*) FROM alembic_version").fetchone() == (1,)
         names = [n for (n,) in con.execute("SELECT name FROM experiments")]
     assert names.count("race") == 1
-    # and the store is usable afterwards
-    from validate import tracking
+    assert not list(db.parent.glob(f"{db.name}.creating-*"))
 
-    tracker = tracking.Tracker(tracking.resolve_store(uri), root=tmp_path)
-    run = tracker.start_parent("race", "after")
-    tracker.finish(run, "FINISHED")
-    assert tracker.status(run) == "FINISHED"
+
+@pytest.mark.slow  # twelve interpreters importing MLflow on two cores: 15-30 s
+def test_twelve_processes_into_one_fresh_store(memory_tmp):
+    check_race(memory_tmp, N_PROCESSES)
+
+
+def test_three_processes_into_one_fresh_store(memory_tmp):
+    """The same race with fewer processes, in the default suite: without the lock three
+    creators already collide in MLflow's migrations (a process then finds no experiment or
+    a half-migrated schema)."""
+    check_race(memory_tmp, 3)
+
+
+def check_race(folder: Path, n: int) -> None:
+    store, reported = race(folder, n)
+    assert len(reported) == n
+    client = tracking.open_experiment(store, "race")[0]
+    parents, children = runs_of(client, "race")
+    # none lost, none duplicated, every one ended
+    assert sorted(r.info.run_name for r in parents) == sorted(f"job{i}" for i in range(n))
+    assert {r.info.run_id for r in parents} == set(reported)
+    assert len(children) == n
+    assert {c.data.tags["mlflow.parentRunId"] for c in children} == set(reported)
+    assert {r.info.status for r in parents + children} == {"FINISHED"}
+    for parent in parents:
+        assert parent.data.params == {"who": parent.info.run_name}
+        assert parent.data.metrics == {"done": 1.0}
+    assert_sound(store.sqlite_path)
+    # and the store is usable afterwards
+    session = tracking.Session(store, "race")
+    session.ready()
+    session.start_parent("after", {})
+    after = session.finish("FINISHED")
+    assert client.get_run(after).info.status == "FINISHED"
 
 
 @pytest.mark.slow
@@ -143,6 +166,9 @@ def test_twelve_cli_runs_into_one_fresh_store(tmp_path):
     assert len(runs) == N_PROCESSES
     assert {r.info.status for r in runs} == {"FINISHED"}
     assert sorted(float(r.data.params["speed_kmh"]) for r in runs) == [40.0 + i for i in range(12)]
+    assert {r.info.experiment_id for r in runs} == {
+        client.get_experiment_by_name(tracking.DEFAULT_EXPERIMENT).experiment_id
+    }
 
 
 CREATOR = textwrap.dedent(
@@ -150,13 +176,13 @@ CREATOR = textwrap.dedent(
     import sys, warnings
     warnings.filterwarnings("ignore", category=DeprecationWarning)
     from validate import tracking
-    tracking.prepare(tracking.resolve_store(sys.argv[1]), "first")
+    tracking.open_experiment(tracking.resolve_store(sys.argv[1]), "first")
     print("CREATED", flush=True)
     """
 )
 
 
-def _scratch_databases_with_content(folder):
+def _scratch_databases_with_content(folder: Path) -> list[Path]:
     """The scratch databases (not their journals, which SQLite creates and deletes around each
     transaction) that hold pages already. A file may vanish between listing and stat: the
     journal at a commit, the database at its rename."""
@@ -172,34 +198,38 @@ def _scratch_databases_with_content(folder):
     return found
 
 
-def test_a_store_killed_during_its_first_migration_is_not_left_half_made(tmp_path):
-    """SIGKILL while MLflow's first migrations run (several seconds): the database is made
-    beside its place and renamed in whole, so the next process finds no half-migrated
-    database (which MLflow could never open again) and creates it anew."""
-    import signal
-    import time
-
-    uri = f"sqlite:///{tmp_path / 'mlruns' / 'mlflow.db'}"
-    proc = subprocess.Popen([sys.executable, "-c", CREATOR, uri], stdout=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    scratch = []
-    while time.monotonic() < deadline and proc.poll() is None:
-        scratch = _scratch_databases_with_content(tmp_path / "mlruns")
-        if scratch:
-            break
-        time.sleep(0.005)
-    assert scratch, "the migration never started in a scratch file"
-    proc.send_signal(signal.SIGKILL)
-    proc.wait(timeout=30)
-    assert not (tmp_path / "mlruns" / "mlflow.db").exists()  # nothing half-made in place
-
-    again = subprocess.run(
-        [sys.executable, "-c", CREATOR, uri], capture_output=True, text=True, timeout=300
+def test_a_store_killed_during_its_first_migration_is_not_left_half_made(memory_tmp):
+    """SIGKILL while MLflow's first migrations run: the database is made beside its place and
+    renamed in whole, so the next process finds no half-migrated database (which MLflow could
+    never open again) and creates it anew, removing the killed creator's scratch file."""
+    store = tracking.resolve_store(None, memory_tmp)
+    folder = store.sqlite_path.parent
+    proc = subprocess.Popen(
+        [sys.executable, "-c", CREATOR, store.tracking_uri], stdout=subprocess.PIPE, text=True
     )
-    assert again.returncode == 0, again.stderr[-3000:]
-    assert "CREATED" in again.stdout
-    with sqlite3.connect(tmp_path / "mlruns" / "mlflow.db") as db:
+    try:
+        deadline = time.monotonic() + 120
+        scratch = []
+        while time.monotonic() < deadline and proc.poll() is None:
+            scratch = _scratch_databases_with_content(folder)
+            if scratch:
+                break
+            time.sleep(0.002)
+        assert scratch, "the migration never started in a scratch file"
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == -signal.SIGKILL  # killed before it had finished
+    assert not store.sqlite_path.exists()  # nothing half-made in place
+    assert any(folder.glob("mlflow.db.creating-*"))  # the killed one's scratch is still there
+
+    client, experiment_id = tracking.open_experiment(store, "first")  # the next process
+    assert client.get_experiment(experiment_id).name == "first"
+    with sqlite3.connect(store.sqlite_path) as db:
         assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
         names = {r[0] for r in db.execute("SELECT name FROM experiments")}
     assert names == {"Default", "first"}
-    assert not list((tmp_path / "mlruns").glob("mlflow.db.creating-*"))  # the killed one's too
+    assert not list(folder.glob("mlflow.db.creating-*"))  # the killed one's too

@@ -1,52 +1,71 @@
-"""Unit tests of the MLflow tracking layer (validate.tracking): store resolution, one-time
-creation, flattening, and the run lifecycle (FINISHED / FAILED / KILLED, never RUNNING)."""
+"""Unit tests of the MLflow tracking package (validate.tracking), in this process: where runs
+go (store resolution, experiment naming, the store and experiment made through MLflow, a
+deleted experiment refused), configs as params and metrics as finite numbers, the runs a
+:class:`Tracker` writes (params, metrics, tags, artifacts, batches within MLflow's limits,
+FINISHED / FAILED / KILLED), and a :class:`Session`: one invocation's runs, a case's
+interrupted parent continued with only the children it lacks."""
 
 from __future__ import annotations
 
 import json
 import math
-import sqlite3
+import os
+import re
+import shlex
 import subprocess
 import sys
-import textwrap
+import time
 from pathlib import Path
 
+import pandas as pd
 import pytest
 from omegaconf import OmegaConf
+from tracking_helpers import (
+    copied_store,
+    memory_folder,
+    memory_tmp_fixture,
+    migrated_db,
+    run_dir,
+    runs_of,
+)
 
 from validate import tracking
-from validate.callbacks import BASIC_SWEEPER, count_jobs
+from validate.errors import EXIT_BAD_INPUT, ConfigError, TrackingFailed, one_line
+from validate.tracking import runs as tracking_runs
+
+memory_tmp = memory_tmp_fixture()
 
 EXPERIMENT = "unit"
 
 
+def local(uri: str) -> Path:
+    """The folder of a local artifact URI (MLflow gives a plain path or a ``file://`` URI)."""
+    return Path(uri.removeprefix("file://"))
+
+
 @pytest.fixture(scope="module")
 def store(tmp_path_factory) -> tracking.Store:
-    """One embedded store for the lifecycle tests (its creation is the expensive part)."""
-    root = tmp_path_factory.mktemp("project")
-    made = tracking.resolve_store(None, root)
-    tracking.prepare(made, EXPERIMENT)
-    return made
+    """One embedded store for the module, its tables copied from the session's template."""
+    with memory_folder(tmp_path_factory.mktemp("project")) as root:
+        yield copied_store(migrated_db(tmp_path_factory), root)
 
 
 @pytest.fixture(scope="module")
 def tracker(store) -> tracking.Tracker:
-    return tracking.Tracker(store, root=store.artifact_root.parent)
+    return tracking.Tracker(*tracking.open_experiment(store, EXPERIMENT))
 
 
 @pytest.fixture
 def parent(tracker):
     """An open parent run, ended FINISHED after the test if the test left it open."""
-    run_id = tracker.start_parent(EXPERIMENT, "parent", tracking.standard_tags(case="unit"))
+    run_id = tracker.start_run("parent", tags={"case": "unit"})
     yield run_id
-    if tracker.status(run_id) == "RUNNING":
-        tracker.finish(run_id)
+    if tracker.client.get_run(run_id).info.status == "RUNNING":
+        tracker.end(run_id)
 
 
-def running_runs(tracker) -> list[str]:
-    experiment = tracker.client.get_experiment_by_name(EXPERIMENT)
-    runs = tracker.client.search_runs([experiment.experiment_id], "attributes.status = 'RUNNING'")
-    return [r.info.run_id for r in runs]
+def status(tracker, run_id: str) -> str:
+    return tracker.client.get_run(run_id).info.status
 
 
 # ----------------------------------------------------------------------- store resolution
@@ -57,35 +76,43 @@ def test_default_store_is_sqlite_under_mlruns(tmp_path):
     db = (tmp_path / "mlruns" / "mlflow.db").resolve()
     assert store.tracking_uri == f"sqlite:///{db}"
     assert store.tracking_uri.startswith("sqlite:////")  # four slashes: an absolute path
+    assert store.sqlite_path == db
     assert store.artifact_root == db.parent / "artifacts"
-    assert store.lock_path == db.parent / ".lock"
     assert tracking.resolve_store("", tmp_path) == store
+    assert tracking.resolve_store("  ", tmp_path) == store
 
 
 def test_given_uris_are_used_as_given(tmp_path, monkeypatch):
     absolute = tracking.resolve_store(f"sqlite:///{tmp_path}/other/x.db")
     assert absolute.tracking_uri == f"sqlite:///{tmp_path}/other/x.db"
     assert absolute.artifact_root == tmp_path / "other" / "artifacts"
+    with_query = tracking.resolve_store(f"sqlite:///{tmp_path}/q.db?timeout=30")
+    assert with_query.tracking_uri.endswith("/q.db?timeout=30")
+    assert with_query.sqlite_path == tmp_path / "q.db"
     server = tracking.resolve_store("http://127.0.0.1:5000")
     assert server == tracking.Store("http://127.0.0.1:5000", None)
-    assert server.lock_path is None
+    assert server.sqlite_path is None
+    database = tracking.resolve_store("postgresql://u@db.example:5432/mlflow")
+    assert database == tracking.Store("postgresql://u@db.example:5432/mlflow", None)
     # A relative SQLite path is pinned to the working directory so that every job agrees.
     monkeypatch.chdir(tmp_path)
     relative = tracking.resolve_store("sqlite:///rel/y.db")
     assert relative.sqlite_path == tmp_path.resolve() / "rel" / "y.db"
+    assert relative.artifact_root == tmp_path.resolve() / "rel" / "artifacts"
 
 
 @pytest.mark.parametrize(
-    "uri", ["./mlruns", "mlruns", "/abs/mlruns", "file:///abs/mlruns", "C:\\x"]
+    "uri", ["./mlruns", "mlruns", "/abs/mlruns", "file:///abs/mlruns", "C:\\x", "~/mlruns"]
 )
 def test_file_stores_are_refused_with_a_hint(uri):
     with pytest.raises(ValueError, match="sqlite:////abs/path/mlflow.db"):
         tracking.resolve_store(uri)
 
 
-def test_in_memory_sqlite_is_refused():
+@pytest.mark.parametrize("uri", ["sqlite://", "sqlite:///:memory:", "sqlite:///x?mode=memory"])
+def test_in_memory_sqlite_is_refused(uri):
     with pytest.raises(ValueError, match="in-memory"):
-        tracking.resolve_store("sqlite://")
+        tracking.resolve_store(uri)
 
 
 def test_project_root_from_env_pyproject_or_cwd(tmp_path, monkeypatch):
@@ -106,98 +133,116 @@ def test_project_root_from_env_pyproject_or_cwd(tmp_path, monkeypatch):
         assert tracking.project_root() == lone.resolve()
 
 
-def test_experiment_name_precedence():
-    assert (
-        tracking.experiment_name({"tracking": {"experiment": "x"}, "case": {"name": "tno"}}) == "x"
-    )
-    assert (
-        tracking.experiment_name({"tracking": {"experiment": None}, "case": {"name": "tno"}})
-        == "tno"
-    )
-    assert (
-        tracking.experiment_name(OmegaConf.create({"tracking": {"experiment": None}})) == "Default"
-    )
-
-
-# -------------------------------------------------------------------- one-time creation
-
-
-def test_prepare_is_idempotent(store, tracker):
-    first = tracking.prepare(store, EXPERIMENT)
-    assert tracking.prepare(store, EXPERIMENT) == first
-    names = [e.name for e in tracker.client.search_experiments()]
-    assert names.count(EXPERIMENT) == 1
-    location = tracker.client.get_experiment(first).artifact_location
-    assert Path(location.removeprefix("file://")).is_relative_to(store.artifact_root)
-    # MLflow's own Default experiment also points into the store, not the working directory.
-    default = tracker.client.get_experiment("0").artifact_location
-    assert Path(default.removeprefix("file://")).is_relative_to(store.artifact_root)
-
-
-def test_prepare_restores_a_deleted_experiment(store, tracker):
-    run_id = tracking.prepare(store, "deleted-once")
-    tracker.client.delete_experiment(run_id)
-    assert tracking.prepare(store, "deleted-once") == run_id
-    assert tracker.client.get_experiment(run_id).lifecycle_stage == "active"
-
-
-RACER = textwrap.dedent(
-    """
-    import sys, time
-    from pathlib import Path
-    from validate import tracking
-    tracking._mlflow()
-    import mlflow.store.tracking.sqlalchemy_store  # imported before the start signal
-    store = tracking.resolve_store(None, Path(sys.argv[1]))
-    go = Path(sys.argv[2])
-    print("READY", flush=True)
-    while not go.exists():
-        time.sleep(0.001)
-    print("EXPERIMENT", tracking.prepare(store, "tno"), flush=True)
-    """
+@pytest.mark.parametrize(
+    "cfg, expected",
+    [
+        ({"tracking": {"experiment": "x"}, "case": {"name": "tno"}}, "x"),
+        ({"tracking": {"experiment": None}, "case": {"name": "tno"}}, "tno"),
+        ({"tracking": {"experiment": ""}, "case": {"name": "umeda"}}, "umeda"),
+        ({"tracking": {"experiment": None}}, tracking.DEFAULT_EXPERIMENT),
+        ({}, tracking.DEFAULT_EXPERIMENT),
+    ],
 )
+def test_experiment_name_precedence(cfg, expected):
+    assert tracking.experiment_name(cfg) == expected
+    assert tracking.experiment_name(OmegaConf.create(cfg)) == expected
+    assert tracking.DEFAULT_EXPERIMENT != "Default"  # MLflow's own experiment is not used
 
 
-def test_concurrent_first_creation_does_not_corrupt(tmp_path):
-    """Two processes create the same fresh store at the same instant.
-
-    Both import MLflow, report READY and wait for a start file, then call ``prepare`` within
-    about a millisecond of each other. Without the file lock MLflow's first-time migrations
-    race ("duplicate column name", "table experiments already exists"); with it, both get the
-    one experiment and the database passes SQLite's integrity check.
-    """
-    script, go = tmp_path / "racer.py", tmp_path / "go"
-    script.write_text(RACER)
-    procs = [
-        subprocess.Popen(
-            [sys.executable, str(script), str(tmp_path), str(go)],
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            text=True,
-        )
-        for _ in range(2)
-    ]
-    try:
-        for proc in procs:
-            assert proc.stdout.readline().strip() == "READY"
-        go.touch()
-        outputs = [p.communicate(timeout=120) for p in procs]
-    finally:
-        for proc in procs:
-            if proc.poll() is None:
-                proc.kill()
-    for proc, (_, err) in zip(procs, outputs, strict=True):
-        assert proc.returncode == 0, err[-2000:]
-    ids = {line.split()[1] for out, _ in outputs for line in out.splitlines()}
-    assert len(ids) == 1, outputs
-    with sqlite3.connect(tmp_path / "mlruns" / "mlflow.db") as con:
-        assert con.execute("PRAGMA integrity_check").fetchone() == ("ok",)
-        assert con.execute("SELECT count(*) FROM alembic_version").fetchone() == (1,)
-        names = [n for (n,) in con.execute("SELECT name FROM experiments")]
-    assert names.count("tno") == 1
+# ------------------------------------------------------------------ the store's creation
 
 
-# ---------------------------------------------------------------------------- flattening
+def test_a_fresh_store_and_its_experiment_are_made_once(memory_tmp):
+    store = tracking.resolve_store(None, memory_tmp)
+    store.sqlite_path.parent.mkdir(parents=True)
+    stale = store.sqlite_path.with_name("mlflow.db.creating-999999")
+    stale.write_bytes(b"half a database")  # left by a creator killed before its rename
+    client, first = tracking.open_experiment(store, "tno")
+    assert store.sqlite_path.is_file()
+    assert not list(store.sqlite_path.parent.glob("mlflow.db.creating-*"))
+    assert tracking.open_experiment(store, "tno")[1] == first  # idempotent
+    assert [e.name for e in client.search_experiments()].count("tno") == 1
+    made = client.get_experiment(first)
+    assert local(made.artifact_location) == store.artifact_root / "tno"
+    assert made.tags["mlflow.experimentKind"] == "custom_model_development"
+    other = tracking.open_experiment(store, "umeda")[1]
+    assert other != first
+    assert local(client.get_experiment(other).artifact_location) == store.artifact_root / "umeda"
+
+
+@pytest.mark.parametrize("name", ["../../evil", "a/b c", "..", "tno: run (2)", "/abs"])
+def test_each_experiment_keeps_its_artifacts_in_a_folder_of_the_store(store, name):
+    client, experiment_id = tracking.open_experiment(store, name)
+    folder = local(client.get_experiment(experiment_id).artifact_location)
+    resolved = folder.resolve()
+    assert resolved.parent == store.artifact_root.resolve(), folder
+    assert client.get_experiment_by_name(name).experiment_id == experiment_id
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="MLflow's own 'Default' experiment (id 0) is made with the artifact location "
+    "<working directory at creation>/mlruns/0, outside the store; open_experiment uses it "
+    "as found",
+)
+def test_runs_in_mlflows_default_experiment_keep_their_artifacts_in_the_store(store):
+    client, experiment_id = tracking.open_experiment(store, "Default")
+    folder = local(client.get_experiment(experiment_id).artifact_location)
+    assert folder.resolve().is_relative_to(store.sqlite_path.parent), folder
+
+
+def test_a_deleted_experiment_is_refused_with_its_restore_command_and_not_restored(store):
+    from mlflow.entities import ViewType
+
+    client, experiment_id = tracking.open_experiment(store, "deleted once")
+    run_id = client.create_run(experiment_id).info.run_id
+    client.set_terminated(run_id)
+    client.delete_experiment(experiment_id)
+
+    with pytest.raises(ConfigError) as caught:
+        tracking.open_experiment(store, "deleted once")
+    error = caught.value
+    assert (error.key, error.value) == ("tracking.experiment", "deleted once")
+    code, line = one_line(error)
+    assert code == EXIT_BAD_INPUT and "\n" not in line
+    command = re.search(r"restore it with: (.*)\)$", str(error)).group(1)
+    assert shlex.split(command) == [
+        f"MLFLOW_TRACKING_URI={store.tracking_uri}",
+        "mlflow", "experiments", "restore", "--experiment-id", experiment_id,
+    ]  # fmt: skip
+    # nothing was restored, nor made anew under that name
+    assert client.get_experiment(experiment_id).lifecycle_stage == "deleted"
+    assert client.get_run(run_id).info.lifecycle_stage == "deleted"
+    named = client.search_experiments(ViewType.ALL, filter_string="name = 'deleted once'")
+    assert [e.experiment_id for e in named] == [experiment_id]
+    # once restored (as the command does) the same experiment is used again
+    client.restore_experiment(experiment_id)
+    assert tracking.open_experiment(store, "deleted once")[1] == experiment_id
+
+
+@pytest.mark.slow  # the mlflow command line starts in 3-8 s
+def test_the_printed_restore_command_restores_the_experiment(store):
+    client, experiment_id = tracking.open_experiment(store, "deleted then restored")
+    client.delete_experiment(experiment_id)
+    with pytest.raises(ConfigError) as caught:
+        tracking.open_experiment(store, "deleted then restored")
+    command = re.search(r"restore it with: (.*)\)$", str(caught.value)).group(1)
+    # as a user pastes it, with the environment's scripts (mlflow) on the PATH
+    path = f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"
+    done = subprocess.run(
+        command,
+        shell=True,
+        env={**os.environ, "PATH": path},
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert client.get_experiment(experiment_id).lifecycle_stage == "active"
+    assert tracking.open_experiment(store, "deleted then restored")[1] == experiment_id
+
+
+# ------------------------------------------------------------------- params and metrics
 
 
 def test_flatten_dotted_keys_lists_and_scalars():
@@ -222,6 +267,7 @@ def test_flatten_dotted_keys_lists_and_scalars():
         "road.extra": "{}",
     }
     assert tracking.flatten(flat) == flat  # flat input passes through
+    assert tracking.flatten({"solver": {"hydra": 1}}) == {"solver.hydra": "1"}  # only top level
 
 
 def test_flatten_resolves_omegaconf_interpolations():
@@ -229,219 +275,366 @@ def test_flatten_resolves_omegaconf_interpolations():
     assert tracking.flatten(cfg)["scenario.label"] == "v60.0"
 
 
-def test_flatten_truncates_and_sanitises_to_mlflow_limits():
+def test_flatten_cuts_and_cleans_to_what_mlflow_accepts(tracker, parent):
     from mlflow.utils import validation
 
-    assert tracking.MAX_PARAM_VALUE_LENGTH == validation.MAX_PARAM_VAL_LENGTH
-    assert tracking.MAX_TAG_VALUE_LENGTH == validation.MAX_TAG_VAL_LENGTH
-    assert tracking.MAX_KEY_LENGTH == validation.MAX_ENTITY_KEY_LENGTH
-    assert tracking.PARAMS_TAGS_PER_BATCH == validation.MAX_PARAMS_TAGS_PER_BATCH
-    assert tracking.METRICS_PER_BATCH == validation.MAX_METRICS_PER_BATCH
-    flat = tracking.flatten({"long": "x" * 10_000, "we!rd key": 1, "a/../b": 2, "k" * 300: 3})
+    assert tracking_runs.MAX_PARAM_VALUE_LENGTH == validation.MAX_PARAM_VAL_LENGTH
+    assert tracking_runs.MAX_TAG_VALUE_LENGTH == validation.MAX_TAG_VAL_LENGTH
+    assert tracking_runs.MAX_KEY_LENGTH == validation.MAX_ENTITY_KEY_LENGTH
+    assert tracking_runs.PARAMS_TAGS_PER_BATCH == validation.MAX_PARAMS_TAGS_PER_BATCH
+    assert tracking_runs.METRICS_PER_BATCH == validation.MAX_METRICS_PER_BATCH
+    cfg = {"long": "x" * 10_000, "we!rd key": 1, "a/../b": 2, "k" * 300: 3, "a!b": 4, "a?b": 5}
+    flat = tracking.flatten(cfg)
     assert len(flat["long"]) == validation.MAX_PARAM_VAL_LENGTH
-    assert flat["long"].endswith("[truncated]")
-    assert "we_rd key" in flat and "a/b" in flat and "k" * 250 in flat
-    for key in flat:  # MLflow's own validators accept every key
-        validation._validate_param_name(key)
+    assert flat["long"].endswith("...[truncated]") and flat["long"].startswith("x" * 5000)
+    assert flat["we_rd key"] == "1" and flat["a/b"] == "2" and flat["k" * 250] == "3"
+    assert sorted(v for k, v in flat.items() if k.startswith("a_b")) == ["4", "5"]  # both kept
+    # and MLflow takes every one of them as it is
+    run_id = tracker.start_run("odd keys", parent_id=parent, params=cfg)
+    assert tracker.client.get_run(run_id).data.params == flat
+    tracker.end(run_id)
 
 
-def test_flatten_keeps_keys_that_collide_after_sanitising():
-    flat = tracking.flatten({"a!b": 1, "a?b": 2})
-    assert sorted(flat.values()) == ["1", "2"]
-
-
-# ----------------------------------------------------------------------- run lifecycle
-
-
-def test_child_run_finished_with_params_metrics_tags(tracker, parent):
-    child = tracker.log_child(
-        parent,
-        "speed 75.68",
-        params={"speed_kmh": 75.68, "road": {"seed": 2}},
-        metrics={"rms_kN.FL": 1.25, "dif": {"G1": 1.1}},
-        tags=tracking.standard_tags(case="tno", suite="tno", gate=True),
+def test_split_metrics_flattens_and_sets_non_finite_values_apart():
+    finite, skipped = tracking.split_metrics(
+        {"rms_kN": {"FL": 1.25, "FR": 2}, "dif.G1": math.inf, "bad key!": math.nan, "n": True}
     )
-    run = tracker.client.get_run(child)
+    assert finite == {"rms_kN.FL": 1.25, "rms_kN.FR": 2.0, "n": 1.0}
+    assert skipped == {"dif.G1": "inf", "bad key_": "nan"}
+    with pytest.raises(TypeError, match="'rms_kN.FL' is not a number: 'high'"):
+        tracking.split_metrics({"rms_kN": {"FL": "high"}})
+
+
+def test_non_finite_metrics_are_skipped_and_listed_on_the_run(tracker, parent):
+    run_id = tracker.start_run("nan", parent_id=parent)
+    tracker.log(run_id, metrics={"rms_kN.FL": math.nan, "rms_kN.FR": 2.0, "dif.G1": math.inf})
+    tracker.log(run_id, metrics={"dif.G2": -math.inf, "n": 3})  # a second call adds to the list
+    tracker.end(run_id)
+    run = tracker.client.get_run(run_id)
     assert run.info.status == "FINISHED"
+    assert run.data.metrics == {"rms_kN.FR": 2.0, "n": 3.0}
+    assert run.data.tags["skipped_nonfinite_metrics"] == "dif.G1=inf, dif.G2=-inf, rms_kN.FL=nan"
+
+
+# -------------------------------------------------------------------------- the Tracker
+
+
+def test_child_run_has_its_params_metrics_and_tags(tracker, parent):
+    child = tracker.start_run(
+        "speed 75.68",
+        parent_id=parent,
+        tags={"case": "tno", "suite": "tno", "gate": True, "dt_s": 0.002, "none": None},
+        params={"speed_kmh": 75.68, "road": {"seed": 2}},
+    )
+    assert status(tracker, child) == "RUNNING"
+    tracker.log(child, metrics={"rms_kN.FL": 1.25, "dif": {"G1": 1.1}})
+    tracker.end(child)
+    run = tracker.client.get_run(child)
+    assert run.info.status == "FINISHED" and run.info.end_time >= run.info.start_time
     assert run.info.run_name == "speed 75.68"
     assert run.data.params == {"speed_kmh": "75.68", "road.seed": "2"}
     assert run.data.metrics == {"rms_kN.FL": 1.25, "dif.G1": 1.1}
     tags = run.data.tags
     assert tags["mlflow.parentRunId"] == parent
-    assert tags["mlflow.runName"] == "speed 75.68"
-    assert (tags["case"], tags["suite"], tags["gate"]) == ("tno", "tno", "pass")
-    assert tags["git_commit"] == tracking.source_commit(tracker.root)  # the running code's commit
+    assert (tags["case"], tags["suite"], tags["gate"], tags["dt_s"]) == ("tno", "tno", "true",
+                                                                        "0.002")  # fmt: skip
+    assert "none" not in tags  # a None tag is not written
+    assert (tags["host"], tags["pid"]) == (os.uname().nodename, str(os.getpid()))
+    import psutil
+
+    assert float(tags["pid_start"]) == pytest.approx(psutil.Process().create_time(), abs=0.01)
+    assert re.fullmatch(r"[0-9a-f]{40}|unknown", tags["git_commit"])
     assert [c.info.run_id for c in tracker.children(parent)] == [child]
+    assert "mlflow.parentRunId" not in tracker.client.get_run(parent).data.tags
 
 
-def test_child_with_more_params_than_one_batch_lands_whole(tracker, parent, tmp_path):
-    params = {"girder": {f"p{i:03d}": i for i in range(250)}, "speed_kmh": 60.0}
-    metrics = {f"m{i:04d}": float(i) for i in range(1200)}  # more than one batch holds, too
-    run_dir = tmp_path / "sim"
-    (run_dir / "plots").mkdir(parents=True)
-    (run_dir / "summary.json").write_text("{}")
-    (run_dir / "plots" / "a.png").write_bytes(b"png")
-    child = tracker.log_child(
-        parent,
-        "wide",
-        params=params,
-        metrics=metrics,
-        artifacts=[run_dir / "summary.json", run_dir / "plots"],
-        tags={"case": "unit"},
-        base_dir=run_dir,
-    )
-    run = tracker.client.get_run(child)
-    assert run.info.status == "FINISHED" and run.info.end_time >= run.info.start_time
-    assert run.data.params == tracking.flatten(params) and len(run.data.params) == 251
-    assert run.data.metrics == metrics
-    assert run.data.tags["case"] == "unit" and run.data.tags["mlflow.parentRunId"] == parent
-    listed = {f.path for f in tracker.client.list_artifacts(child)}
-    assert listed == {"summary.json", "plots"}
-    assert [f.path for f in tracker.client.list_artifacts(child, "plots")] == ["plots/a.png"]
-    assert child not in tracker._artifact_repos  # forgotten once the run ended
+def test_log_sends_batches_within_mlflows_limits_and_everything_lands(tracker, parent, monkeypatch):
+    """MLflow refuses a ``log_batch`` of more than 100 params and tags, 1000 metrics or
+    1000 entities; a wide run needs several, and every entity must land once."""
+    from mlflow.utils import validation
 
+    calls = []
+    real = tracker.client.log_batch
 
-def test_sqlite_store_runs_in_wal_mode(store, tracker):
-    from mlflow.store.tracking.sqlalchemy_store import SqlAlchemyStore
+    def spy(run_id, metrics=(), params=(), tags=(), **kwargs):
+        calls.append((len(metrics), len(params), len(tags)))
+        return real(run_id, metrics=metrics, params=params, tags=tags, **kwargs)
 
-    engine = SqlAlchemyStore._get_or_create_engine(store.tracking_uri)
-    with engine.connect() as conn:
-        assert conn.exec_driver_sql("PRAGMA journal_mode").scalar() == "wal"
-        assert conn.exec_driver_sql("PRAGMA synchronous").scalar() == 1  # NORMAL
-        assert conn.exec_driver_sql("PRAGMA busy_timeout").scalar() >= 20000
-    with sqlite3.connect(store.sqlite_path) as other:  # recorded in the file, for every process
-        assert other.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
-
-
-def test_git_commit_unknown_outside_a_repository(tmp_path):
-    assert tracking.git_commit(tmp_path) == "unknown"
-
-
-def test_nonfinite_metrics_are_skipped_and_listed(tracker, parent):
-    child = tracker.log_child(
-        parent,
-        "nan",
-        metrics={"rms_kN.FL": math.nan, "rms_kN.FR": 2.0, "dif.G1": math.inf, "n": 3},
-    )
-    run = tracker.client.get_run(child)
-    assert run.info.status == "FINISHED"
-    assert run.data.metrics == {"rms_kN.FR": 2.0, "n": 3.0}
-    assert run.data.tags[tracking.SKIPPED_METRICS_TAG] == "dif.G1=inf, rms_kN.FL=nan"
-
-
-def test_child_that_raises_is_failed_and_the_error_propagates(tracker, parent, tmp_path):
-    with pytest.raises(FileNotFoundError):
-        tracker.log_child(parent, "missing", metrics={"a": 1.0}, artifacts=[tmp_path / "nope"])
-    with pytest.raises(TypeError, match="not a number"):
-        tracker.log_child(parent, "text metric", metrics={"a": "high"})
-    statuses = {c.info.run_name: c.info.status for c in tracker.children(parent)}
-    assert statuses == {"missing": "FAILED", "text metric": "FAILED"}
-    assert running_runs(tracker) == [parent]
-
-
-def test_child_interrupted_is_killed(tracker, parent, monkeypatch):
-    """Through the client API (the SQL writer writes a child whole or not at all:
-    test_tracking_sql.py)."""
-
-    def interrupt(*args, **kwargs):
-        raise KeyboardInterrupt
-
-    monkeypatch.setattr(tracker, "_writer", False)
-    monkeypatch.setattr(tracker, "log_artifacts", interrupt)
-    with pytest.raises(KeyboardInterrupt):
-        tracker.log_child(parent, "interrupted", metrics={"a": 1.0})
+    params = {"speed_kmh": 60.0, "girder": {f"p{i:03d}": 0.5 * i for i in range(249)}}
+    tags = {f"t{i:03d}": i for i in range(150)}
+    metrics = {f"m{i:04d}": float(i) for i in range(2500)}
+    run_id = tracker.start_run("wide", parent_id=parent)
+    monkeypatch.setattr(tracker.client, "log_batch", spy)
+    tracker.log(run_id, metrics=metrics, params=params, tags=tags)
     monkeypatch.undo()
-    assert [c.info.status for c in tracker.children(parent)] == ["KILLED"]
+    tracker.end(run_id)
+    for n_metrics, n_params, n_tags in calls:
+        assert n_params + n_tags <= validation.MAX_PARAMS_TAGS_PER_BATCH
+        assert n_metrics <= validation.MAX_METRICS_PER_BATCH
+        assert n_metrics + n_params + n_tags <= validation.MAX_ENTITIES_PER_BATCH
+    assert len(calls) == 4  # 400 params and tags take four batches; the metrics fit beside
+    run = tracker.client.get_run(run_id)
+    assert run.data.params == tracking.flatten(params) and len(run.data.params) == 250
+    assert run.data.metrics == metrics
+    assert {k: run.data.tags[k] for k in tags} == {k: str(v) for k, v in tags.items()}
 
 
-def test_artifacts_land_under_the_store(tracker, parent, tmp_path, store):
-    run_dir = tmp_path / "run"
-    (run_dir / "plots").mkdir(parents=True)
-    (run_dir / "plots" / "wheel_loads.png").write_bytes(b"\x89PNG\r\n\x1a\n")
-    (run_dir / "summary.json").write_text(json.dumps({"rms_kN.FL": 1.0}))
-    (run_dir / ".hydra").mkdir()
-    (run_dir / ".hydra" / "config.yaml").write_text("speed_kmh: 60\n")
-    by_base = tracker.log_child(
-        parent,
-        "relative",
-        artifacts=[run_dir / "summary.json", run_dir / "plots" / "wheel_loads.png"],
-        base_dir=run_dir,
+def test_end_refuses_an_unknown_status(tracker, parent):
+    with pytest.raises(ValueError, match="status must be one of"):
+        tracker.end(parent, "DONE")
+    assert status(tracker, parent) == "RUNNING"
+    tracker.end(parent, "KILLED")
+    assert status(tracker, parent) == "KILLED"
+
+
+@pytest.mark.parametrize(
+    "exc, expected",
+    [
+        (KeyboardInterrupt(), "KILLED"),
+        (SystemExit(0), "FINISHED"),
+        (SystemExit(None), "FINISHED"),
+        (SystemExit(130), "FAILED"),
+        (RuntimeError("diverged"), "FAILED"),
+    ],
+)
+def test_status_for_an_exception(exc, expected):
+    assert tracking.status_for(exc) == expected
+
+
+def test_files_land_under_the_store_at_their_place(tracker, parent, tmp_path, store):
+    folder = run_dir(tmp_path)
+    outside = tmp_path / "outside.txt"
+    outside.write_text("o")
+    kept = tracker.start_run("relative", parent_id=parent)
+    tracker.log_files(
+        kept,
+        [folder / "summary.json", folder / "plots", folder / "extra" / "note.txt", outside],
+        base_dir=folder,
     )
-    by_name = tracker.log_child(
-        parent, "by name", artifacts=[run_dir / ".hydra", run_dir / "summary.json"]
-    )
+    by_name = tracker.start_run("by name", parent_id=parent)
+    tracker.log_files(by_name, [folder / "extra", folder / "psd.npz"])
 
     def listing(run_id):
-        uri = tracker.client.get_run(run_id).info.artifact_uri
-        root = Path(uri.removeprefix("file://"))
-        assert root.is_relative_to(store.artifact_root)
-        return sorted(p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file())
+        root = local(tracker.client.get_run(run_id).info.artifact_uri)
+        assert root.is_relative_to(store.artifact_root / EXPERIMENT)
+        return {
+            p.relative_to(root).as_posix(): p.read_bytes() for p in root.rglob("*") if p.is_file()
+        }
 
-    assert listing(by_base) == ["plots/wheel_loads.png", "summary.json"]
-    assert listing(by_name) == [".hydra/config.yaml", "summary.json"]
-
-
-def test_parent_run_context_ends_finished_failed_or_killed(tracker):
-    with tracker.parent_run(EXPERIMENT, "ok", tracking.standard_tags(case="unit")) as ok:
-        assert tracker.status(ok) == "RUNNING"
-    with pytest.raises(RuntimeError), tracker.parent_run(EXPERIMENT, "boom") as boom:
-        raise RuntimeError("simulation diverged")
-    with pytest.raises(KeyboardInterrupt), tracker.parent_run(EXPERIMENT, "ctrl-c") as ctrl_c:
-        raise KeyboardInterrupt
-    with tracker.parent_run(EXPERIMENT, "scored") as scored:
-        tracker.finish(scored, "FINISHED", metrics={"score.total": 0.75}, tags={"gate": False})
-    states = [tracker.status(r) for r in (ok, boom, ctrl_c, scored)]
-    assert states == ["FINISHED", "FAILED", "KILLED", "FINISHED"]
-    run = tracker.client.get_run(scored)
-    assert run.data.metrics["score.total"] == 0.75
-    assert run.data.tags["gate"] == "fail"
-    assert running_runs(tracker) == []
+    assert listing(kept) == {
+        "summary.json": (folder / "summary.json").read_bytes(),
+        "plots/a.png": (folder / "plots" / "a.png").read_bytes(),
+        "plots/deep/b.csv": (folder / "plots" / "deep" / "b.csv").read_bytes(),
+        "extra/note.txt": b"n",
+        "outside.txt": b"o",  # not inside the base: at the root
+    }
+    assert listing(by_name) == {
+        "extra/note.txt": b"n",
+        "psd.npz": (folder / "psd.npz").read_bytes(),
+    }
 
 
-def test_finish_refuses_an_unknown_status_and_a_failing_finish_fails(tracker, parent, tmp_path):
-    with pytest.raises(ValueError, match="status"):
-        tracker.finish(parent, "DONE")
-    assert tracker.status(parent) == "RUNNING"
-    with pytest.raises(FileNotFoundError):
-        tracker.finish(parent, "FINISHED", artifacts=[tmp_path / "absent.csv"])
-    assert tracker.status(parent) == "FAILED"
+# ------------------------------------------------------------------------- the Session
 
 
-def test_many_params_and_metrics_go_in_batches(tracker, parent):
-    params = {f"p{i:03d}": i for i in range(250)}
-    metrics = {f"m{i:04d}": float(i) for i in range(1200)}
-    child = tracker.log_child(parent, "big", params=params, metrics=metrics)
-    run = tracker.client.get_run(child)
-    assert len(run.data.params) == 250 and len(run.data.metrics) == 1200
+def case_session(store, experiment, case_key="KEY", params=None):
+    session = tracking.Session(store, experiment)
+    session.ready()
+    session.start_parent(
+        "case (5 simulations)",
+        {"case": experiment, "suite": experiment},
+        params=params if params is not None else {"speed_kmh": 60.0, "case": {"seeds": [1, 2]}},
+        case_key=case_key,
+    )
+    return session
 
 
-# ------------------------------------------------------------------------ multirun glue
+SIMS = [(f"sim{k}", f"hash{k}", 60.0 + k) for k in range(5)]
+
+
+def log_sims(session, sims, files=()):
+    for name, sim_hash, speed in sims:
+        session.log_child(
+            name,
+            sim_hash,
+            params={"speed_kmh": speed},
+            metrics={"rms_kN.FL": speed / 100, "dif": {"G1": 1.1}},
+            tags={"case": session.experiment},
+            files=files,
+            base_dir=Path(files[0]).parent if files else None,
+        )
+
+
+def wait_logged(session, n: int, timeout_s: float = 30.0) -> None:
+    """Wait until the session's thread has logged ``n`` children (an interrupt comes later)."""
+    deadline = time.monotonic() + timeout_s
+    while session.logged < n:
+        assert session.error is None, session.error
+        assert time.monotonic() < deadline, f"{session.logged} of {n} children logged"
+        time.sleep(0.01)
+
+
+@pytest.mark.filterwarnings("ignore:For backward compatibility, 'str' dtypes")  # MLflow's
+def test_a_session_logs_a_case_parent_and_its_children(store, tmp_path):
+    folder = run_dir(tmp_path)
+    session = case_session(store, "session", params={"speed_kmh": 60.0, "road": {"seed": 1}})
+    log_sims(session, SIMS[:2], files=[folder / "summary.json"])
+    table = pd.DataFrame({"key": ["sim0", "sim1"], "rms_kN.FL": [0.6, 0.61]})
+    parent_id = session.finish(
+        "FINISHED",
+        metrics={"score.total": 0.9, "corr.front": math.nan},
+        tags={"gate": "pass"},
+        files=[folder / "plots" / "a.png"],
+        base_dir=folder,
+        table=table,
+    )
+    assert session.parent_id == parent_id and session.logged == 2 and not session.resumed
+    client = session.tracker.client
+    parents, children = runs_of(client, "session")
+    assert [p.info.run_id for p in parents] == [parent_id]
+    parent = parents[0]
+    assert parent.info.status == "FINISHED"
+    assert parent.data.params == {"speed_kmh": "60.0", "road.seed": "1"}
+    assert parent.data.metrics == {"score.total": 0.9}
+    assert parent.data.tags["skipped_nonfinite_metrics"] == "corr.front=nan"
+    assert (parent.data.tags["case_key"], parent.data.tags["gate"]) == ("KEY", "pass")
+    listed = {f.path for f in client.list_artifacts(parent_id)}
+    assert listed == {"plots", "simulations.json"}
+    logged = json.loads((local(parent.info.artifact_uri) / "simulations.json").read_text())
+    assert logged["columns"] == ["key", "rms_kN.FL"] and len(logged["data"]) == 2
+    assert sorted(c.data.tags["sim_hash"] for c in children) == ["hash0", "hash1"]
+    for child in children:
+        assert child.info.status == "FINISHED"
+        assert child.data.tags["mlflow.parentRunId"] == parent_id
+        speed = float(child.data.params["speed_kmh"])
+        assert child.data.params == {"speed_kmh": str(speed)}  # only what it was given
+        assert child.data.metrics == {"rms_kN.FL": speed / 100, "dif.G1": 1.1}
+        assert [f.path for f in client.list_artifacts(child.info.run_id)] == ["summary.json"]
+
+
+@pytest.mark.parametrize("exc", [KeyboardInterrupt(), RuntimeError("diverged")])
+def test_an_aborted_session_ends_its_parent_killed_or_failed(store, exc):
+    experiment = f"abort-{type(exc).__name__}"
+    session = case_session(store, experiment)
+    log_sims(session, SIMS[:2])
+    wait_logged(session, 1)
+    session.abort(tracking.status_for(exc), tracking.failure_tags(exc, "case"))
+    parents, children = runs_of(session.tracker.client, experiment)
+    expected = "KILLED" if isinstance(exc, KeyboardInterrupt) else "FAILED"
+    assert [p.info.status for p in parents] == [expected]
+    assert parents[0].data.tags.get("error") == (
+        None if expected == "KILLED" else "RuntimeError: diverged"
+    )
+    assert {c.info.status for c in children} <= {"FINISHED"}  # none left RUNNING
+
+
+def test_a_session_refuses_a_deleted_experiment_when_ready(store):
+    client, experiment_id = tracking.open_experiment(store, "session deleted")
+    client.delete_experiment(experiment_id)
+    session = tracking.Session(store, "session deleted")
+    with pytest.raises(ConfigError, match="mlflow experiments restore"):
+        session.ready()
+    started = time.monotonic()
+    session.abort("FAILED")  # what the app does next: no run to end, and no wait
+    assert time.monotonic() - started < 2.0
+    assert client.get_experiment(experiment_id).lifecycle_stage == "deleted"
+
+
+def test_a_child_that_cannot_be_logged_is_failed_and_finish_reports_it(store, tmp_path):
+    session = case_session(store, "missing file")
+    log_sims(session, SIMS[:1], files=[tmp_path / "absent" / "summary.json"])
+    log_sims(session, SIMS[1:2])  # not logged after the error
+    with pytest.raises(TrackingFailed) as caught:
+        session.finish("FINISHED", metrics={"score.total": 1.0})
+    assert caught.value.store_uri == store.tracking_uri and store.tracking_uri in str(caught.value)
+    parents, children = runs_of(session.tracker.client, "missing file")
+    assert [p.info.status for p in parents] == ["FAILED"]
+    assert [(c.info.run_name, c.info.status) for c in children] == [("sim0", "FAILED")]
+
+
+@pytest.mark.parametrize("interrupted", ["KILLED", "FAILED"])
+def test_an_interrupted_parent_is_continued_with_only_the_missing_children(
+    store, interrupted, capsys
+):
+    """The first invocation logged three of five simulations and was inside the fourth when
+    it stopped (a RUNNING child); the next one with the same case key continues that parent:
+    one parent, FINISHED, and each simulation's child exactly once."""
+    experiment = f"resume-{interrupted}"
+    first = case_session(store, experiment)
+    log_sims(first, SIMS[:3])
+    wait_logged(first, 3)
+    exc = KeyboardInterrupt() if interrupted == "KILLED" else RuntimeError("diverged")
+    first.abort(tracking.status_for(exc), tracking.failure_tags(exc, "case"))
+    client, parent_id = first.tracker.client, first.parent_id
+    half_logged = first.tracker.start_run("sim3", parent_id=parent_id, tags={"sim_hash": "hash3"})
+    kept = {c.info.run_id for c in first.tracker.children(parent_id)} - {half_logged}
+    assert client.get_run(parent_id).info.status == interrupted and len(kept) == 3
+    capsys.readouterr()
+
+    second = case_session(store, experiment)
+    log_sims(second, SIMS)
+    assert second.finish("FINISHED", metrics={"score.total": 0.9}) == parent_id
+    assert second.resumed and second.logged == 2
+    assert f"continuing the interrupted MLflow run {parent_id} (3 simulations" in (
+        capsys.readouterr().err
+    )
+    parents, children = runs_of(client, experiment)
+    assert [(p.info.run_id, p.info.status) for p in parents] == [(parent_id, "FINISHED")]
+    assert parents[0].data.metrics == {"score.total": 0.9}
+    assert "error" not in parents[0].data.tags  # the interruption's error is gone
+    assert sorted(c.data.tags["sim_hash"] for c in children) == [h for _, h, _ in SIMS]
+    assert {c.info.status for c in children} == {"FINISHED"}
+    assert {c.data.tags["mlflow.parentRunId"] for c in children} == {parent_id}
+    assert kept <= {c.info.run_id for c in children}  # the finished ones were kept, not redone
+    assert client.get_run(half_logged).info.lifecycle_stage == "deleted"
+
+
+def test_a_finished_parent_or_another_case_key_gets_a_parent_of_its_own(store):
+    first = case_session(store, "no resume")
+    log_sims(first, SIMS[:2])
+    done = first.finish("FINISHED")
+    again = case_session(store, "no resume")  # the same case once more, after it finished
+    log_sims(again, SIMS[:2])
+    assert again.finish("FINISHED") != done and not again.resumed and again.logged == 2
+    killed = case_session(store, "no resume", case_key="OTHER")
+    log_sims(killed, SIMS[:1])
+    wait_logged(killed, 1)
+    killed.abort("KILLED")
+    changed = case_session(store, "no resume", case_key="CHANGED")  # e.g. another config
+    log_sims(changed, SIMS[:1])
+    assert changed.finish("FINISHED") != killed.parent_id and not changed.resumed
+    parents, children = runs_of(first.tracker.client, "no resume")
+    assert sorted(p.info.status for p in parents) == ["FINISHED", "FINISHED", "FINISHED", "KILLED"]
+    assert len(children) == 2 + 2 + 1 + 1
+
+
+def test_the_latest_parent_of_a_case_is_the_one_continued(store):
+    """A case finished once, then was interrupted on its next invocation: the third continues
+    the interrupted parent, not the finished one."""
+    finished = case_session(store, "latest")
+    log_sims(finished, SIMS[:2])
+    finished.finish("FINISHED")
+    time.sleep(0.01)  # start times are in milliseconds
+    interrupted = case_session(store, "latest")
+    log_sims(interrupted, SIMS[:1])
+    wait_logged(interrupted, 1)
+    interrupted.abort("KILLED")
+    third = case_session(store, "latest")
+    log_sims(third, SIMS[:2])
+    assert third.finish("FINISHED") == interrupted.parent_id
+    assert third.resumed and third.logged == 1
+    parents, children = runs_of(third.tracker.client, "latest")
+    assert {p.info.status for p in parents} == {"FINISHED"} and len(parents) == 2
+    assert len(children) == 4
+
+
+# ----------------------------------------------------------------------- multirun glue
 
 
 def test_current_parent_id_reads_the_sweep_file(tmp_path):
     assert tracking.current_parent_id(tmp_path) is None
     (tmp_path / tracking.PARENT_ID_FILE).write_text("abc123\n")
     assert tracking.current_parent_id(tmp_path) == "abc123"
+    (tmp_path / tracking.PARENT_ID_FILE).write_text("\n")
+    assert tracking.current_parent_id(tmp_path) is None
     assert tracking.multirun_parent_id() is None  # not inside a Hydra job
-
-
-@pytest.mark.parametrize(
-    "overrides, params, expected",
-    [
-        (["speed_kmh=60,70,80,90"], {}, 4),
-        (["speed_kmh=60,70", "road.seed=range(3)", "solver.dt_s=0.001"], {}, 6),
-        (["speed_kmh=60"], {"road.seed": "1,2,3"}, 3),
-        (["speed_kmh=60,70"], {"speed_kmh": "1,2,3"}, 2),  # the command line wins
-        (["road=glob(*)"], {}, None),  # needs the config loader: unknown
-    ],
-)
-def test_count_jobs_matches_the_basic_sweeper(overrides, params, expected):
-    cfg = OmegaConf.create(
-        {
-            "hydra": {
-                "overrides": {"task": overrides},
-                "sweeper": {"_target_": BASIC_SWEEPER, "params": params},
-            }
-        }
-    )
-    assert count_jobs(cfg) == expected

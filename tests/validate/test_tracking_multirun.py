@@ -1,9 +1,11 @@
 """Hydra multirun sweeps tracked by validate.callbacks.MlflowSweepCallback.
 
-A tiny Hydra app (written to tmp_path; it uses the project's ``tracking`` config group and
-registers the callback under ``hydra.callbacks``) runs in a subprocess with the basic and the
-joblib launcher. Each job writes its run directory first and then logs one child run under
-the sweep's parent, as the validate app does.
+A tiny Hydra app (written to a scratch folder; it uses the project's ``tracking`` config
+group and registers the callback under ``hydra.callbacks``) runs in a subprocess with the
+basic and the joblib launcher. Each job writes its run directory first and then logs its run
+through a :class:`validate.tracking.Session` as a child of the sweep's parent, as
+``validate.app.run_single`` does; the parent's status, aggregates and files are the
+callback's.
 """
 
 from __future__ import annotations
@@ -11,7 +13,6 @@ from __future__ import annotations
 import csv
 import math
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -20,8 +21,11 @@ import time
 from pathlib import Path
 
 import pytest
+from tracking_helpers import copied_store, memory_tmp_fixture, migrated_db, runs_of
 
 from validate import tracking
+
+memory_tmp = memory_tmp_fixture()
 
 APP = textwrap.dedent(
     """
@@ -34,30 +38,39 @@ APP = textwrap.dedent(
     from omegaconf import DictConfig
 
     from validate import tracking
+    from validate.config_tools import to_plain
 
 
-    @hydra.main(version_base="1.3", config_path="conf", config_name="sweep_app")
-    def main(cfg: DictConfig) -> None:
-        speed = float(cfg.speed_kmh)
+    def simulate(cfg: dict, out: Path) -> dict:
+        speed = float(cfg["speed_kmh"])
         if speed <= 0:
             raise ValueError(f"speed_kmh={speed} must be positive")
-        time.sleep(float(cfg.sleep_s))
-        out = Path(HydraConfig.get().runtime.output_dir)
+        time.sleep(float(cfg["sleep_s"]))
         metrics = {"rms_kN.FL": speed / 10.0, "rms_kN.FR": speed / 20.0, "other": 1.0}
         (out / "summary.json").write_text(json.dumps(metrics))
         (out / "plots").mkdir(exist_ok=True)
         (out / "plots" / "wheel_loads.png").write_bytes(b"\\x89PNG\\r\\n\\x1a\\n")
-        if not cfg.tracking.enabled:
+        return metrics
+
+
+    @hydra.main(version_base="1.3", config_path="conf", config_name="sweep_app")
+    def main(config: DictConfig) -> None:
+        cfg = to_plain(config)
+        out = Path(HydraConfig.get().runtime.output_dir)
+        session = tracking.start_session(cfg)  # as run_single: the store opens beside the job
+        try:
+            metrics = simulate(cfg, out)
+        except BaseException as exc:
+            if session is not None:
+                session.abort(tracking.status_for(exc))
+            raise
+        if session is None:
             return
-        tracker = tracking.Tracker(tracking.resolve_store(cfg.tracking.uri))
-        tracker.log_child(
-            tracking.multirun_parent_id(),
-            f"speed_kmh={speed}",
-            params=cfg,
-            metrics=metrics,
-            artifacts=[out / "summary.json", out / "plots"],
-            tags=tracking.standard_tags(case="toy", suite="toy"),
-            base_dir=out,
+        session.ready()
+        tags = {**tracking.case_tags(cfg), tracking.PARENT_TAG: tracking.multirun_parent_id()}
+        session.start_parent(f"speed_kmh={cfg['speed_kmh']}", tags, params=cfg)
+        session.finish(
+            "FINISHED", metrics=metrics, files=[out / "summary.json", out / "plots"], base_dir=out
         )
 
 
@@ -89,31 +102,21 @@ CONFIG = textwrap.dedent(
 )
 
 
-@pytest.fixture(scope="module")
-def migrated_db(tmp_path_factory) -> Path:
-    """A store database with MLflow's tables already created (about 3 s, paid once here)."""
-    root = tmp_path_factory.mktemp("template")
-    store = tracking.resolve_store(None, root)
-    tracking.prepare(store, "template")
-    return store.sqlite_path
-
-
 @pytest.fixture
-def fresh_toy(tmp_path):
-    """The toy app's folder; its default store ``tmp_path/mlruns`` does not exist yet."""
-    (tmp_path / "conf").mkdir()
-    (tmp_path / "app.py").write_text(APP)
-    (tmp_path / "conf" / "sweep_app.yaml").write_text(
-        CONFIG.format(sweep_dir=tmp_path / "multirun")
+def fresh_toy(memory_tmp):
+    """The toy app's folder; its default store ``<folder>/mlruns`` does not exist yet."""
+    (memory_tmp / "conf").mkdir()
+    (memory_tmp / "app.py").write_text(APP)
+    (memory_tmp / "conf" / "sweep_app.yaml").write_text(
+        CONFIG.format(sweep_dir=memory_tmp / "multirun")
     )
-    return tmp_path
+    return memory_tmp
 
 
 @pytest.fixture
-def toy(fresh_toy, migrated_db):
+def toy(fresh_toy, tmp_path_factory):
     """The toy app's folder with a store whose tables exist (the experiment does not)."""
-    (fresh_toy / "mlruns").mkdir()
-    shutil.copyfile(migrated_db, fresh_toy / "mlruns" / "mlflow.db")
+    copied_store(migrated_db(tmp_path_factory), fresh_toy)
     return fresh_toy
 
 
@@ -139,14 +142,11 @@ def sweep(toy: Path, *overrides: str) -> subprocess.CompletedProcess:
     return subprocess.CompletedProcess(proc.args, proc.returncode, out, err)
 
 
-def runs_of(toy: Path) -> tuple[tracking.Tracker, list, list]:
+def toy_runs(toy: Path) -> tuple[list, list]:
     """The toy experiment's parent runs and child runs."""
-    tracker = tracking.Tracker(tracking.resolve_store(None, toy), root=toy)
-    experiment = tracker.client.get_experiment_by_name("toy")
-    runs = tracker.client.search_runs([experiment.experiment_id], max_results=1000)
-    parents = [r for r in runs if "mlflow.parentRunId" not in r.data.tags]
-    children = [r for r in runs if "mlflow.parentRunId" in r.data.tags]
-    return tracker, parents, children
+    from mlflow import MlflowClient
+
+    return runs_of(MlflowClient(tracking.resolve_store(None, toy).tracking_uri), "toy")
 
 
 def check_complete_sweep(toy: Path, done: subprocess.CompletedProcess, speeds: list[float]):
@@ -156,7 +156,7 @@ def check_complete_sweep(toy: Path, done: subprocess.CompletedProcess, speeds: l
     assert sorted(line.split("]")[0] for line in progress) == [f"[{k}/{n}" for k in range(1, n + 1)]
     assert all(" done in " in line for line in progress)
 
-    tracker, parents, children = runs_of(toy)
+    parents, children = toy_runs(toy)
     assert len(parents) == 1
     parent = parents[0]
     assert parent.info.status == "FINISHED"
@@ -188,7 +188,7 @@ def check_complete_sweep(toy: Path, done: subprocess.CompletedProcess, speeds: l
 
 
 def no_run_left_running(toy: Path) -> list:
-    tracker, parents, children = runs_of(toy)
+    parents, children = toy_runs(toy)
     return [r.info.run_name for r in parents + children if r.info.status == "RUNNING"]
 
 
@@ -223,7 +223,7 @@ def test_failing_job_fails_the_parent_and_leaves_nothing_running(toy):
     assert any(
         line.startswith("[") and "FAILED (ValueError" in line for line in done.stderr.splitlines()
     )
-    tracker, parents, children = runs_of(toy)
+    parents, children = toy_runs(toy)
     assert [p.info.status for p in parents] == ["FAILED"]
     assert [c.info.status for c in children] == ["FINISHED"]  # the good job is kept
     assert parents[0].data.metrics["sweep.jobs_failed"] == 1
@@ -244,13 +244,13 @@ def test_unusable_sweep_override_leaves_nothing_running(toy):
     done = sweep(toy, "tracking=mlflow,no_such_option")
     assert done.returncode != 0
     assert "no_such_option" in done.stderr
-    tracker, parents, children = runs_of(toy)
+    parents, children = toy_runs(toy)
     assert [p.info.status for p in parents] == ["FAILED"] and children == []
 
 
-@pytest.mark.slow
 def test_interrupted_sweep_is_killed(toy):
-    """SIGINT during a job: the parent ends KILLED. Slow-marked (about 4 s)."""
+    """SIGINT during a job: the sweep's parent ends KILLED, and the job's session leaves no
+    run of its own behind."""
     proc = launch(toy, "speed_kmh=60,70,80", "sleep_s=30")
     try:
         deadline = time.time() + 60
@@ -265,8 +265,9 @@ def test_interrupted_sweep_is_killed(toy):
         if proc.poll() is None:
             proc.kill()
     assert proc.returncode != 0
-    tracker, parents, children = runs_of(toy)
+    parents, children = toy_runs(toy)
     assert [p.info.status for p in parents] == ["KILLED"], err[-3000:]
+    assert children == []  # the interrupted job had opened no run yet
     assert no_run_left_running(toy) == []
 
 

@@ -1,9 +1,81 @@
-"""What the tests of the SQL child writers share: a run directory with files and folders, a
-child run's content shaped like a case's, and a run's artifacts as MLflow lists them."""
+"""What the tracking tests share: scratch folders in memory, a store whose tables exist
+(MLflow's migrations run once per test session, then the database file is copied), a run
+directory with files and folders, the runs of an experiment as MLflow lists them, processes
+that die by SIGKILL, and a small tmpfs for a disk that fills up."""
 
 from __future__ import annotations
 
+import contextlib
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import textwrap
+from collections.abc import Iterator
 from pathlib import Path
+
+import pytest
+
+from validate import tracking
+
+TEMPLATE_EXPERIMENT = "template"
+
+
+#: Where scratch stores go when it exists: a tmpfs, on which SQLite's commits (MLflow's
+#: migrations make about fifty) do not each wait for the disk.
+MEMORY = Path("/dev/shm")
+
+
+@contextlib.contextmanager
+def memory_folder(fallback: Path) -> Iterator[Path]:
+    """A scratch folder on :data:`MEMORY` for the block (removed after it), else ``fallback``."""
+    try:
+        usable = MEMORY.is_dir() and shutil.disk_usage(MEMORY).free > 256 * 2**20
+        folder = Path(tempfile.mkdtemp(prefix="vbisim-test-", dir=MEMORY)) if usable else None
+    except OSError:
+        folder = None
+    if folder is None:
+        yield fallback
+        return
+    try:
+        yield folder
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def memory_tmp_fixture():
+    """The fixture ``memory_tmp``, :func:`memory_folder` for one test; a test module assigns
+    it (``memory_tmp = memory_tmp_fixture()``), pytest taking fixtures from the module."""
+
+    @pytest.fixture(name="memory_tmp")
+    def fixture(tmp_path) -> Iterator[Path]:
+        with memory_folder(tmp_path) as folder:
+            yield folder
+
+    return fixture
+
+
+def migrated_db(tmp_path_factory) -> Path:
+    """A SQLite database with MLflow's tables and one experiment, made by
+    :func:`tracking.open_experiment` once per test session and shared by every module."""
+    db = tmp_path_factory.getbasetemp() / "tracking-template" / "mlflow.db"
+    if not db.is_file():
+        db.parent.mkdir(exist_ok=True)
+        with memory_folder(db.parent) as root:
+            store = tracking.resolve_store(None, root)
+            tracking.open_experiment(store, TEMPLATE_EXPERIMENT)
+            shutil.copyfile(store.sqlite_path, db.with_suffix(".tmp"))
+        os.replace(db.with_suffix(".tmp"), db)
+    return db
+
+
+def copied_store(db: Path, root: Path) -> tracking.Store:
+    """The embedded store of ``root``, its database a copy of ``db`` (:func:`migrated_db`)."""
+    (root / "mlruns").mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(db, root / "mlruns" / "mlflow.db")
+    return tracking.resolve_store(None, root)
 
 
 def run_dir(tmp_path: Path, name: str = "run") -> Path:
@@ -19,33 +91,7 @@ def run_dir(tmp_path: Path, name: str = "run") -> Path:
     return folder
 
 
-def child(folder: Path, name: str) -> dict:
-    """A child's keyword arguments: nested params (127 once flattened, one value cut by
-    ``flatten``, more than one ``log_batch``), metrics with a NaN, artifacts of ``folder``."""
-    return dict(
-        run_name=name,
-        params={
-            "speed_kmh": 75.68,
-            "road": {"seed": 2, "class": "B"},
-            "speeds": [64.96, 75.68],
-            "long": "v" * 7000,  # cut by flatten, as for the API
-            "none": None,
-            "flag": True,
-            "girder": {f"p{i:03d}": 0.5 * i for i in range(120)},  # more than one log_batch
-        },
-        metrics={"rms_kN": {"FL": 1.25, "FR": 2}, "dif.G1": 1.1, "bad": float("nan")},
-        artifacts=[
-            folder / "summary.json",
-            folder / "psd.npz",
-            folder / "plots",  # a directory inside the base: kept at its relative place
-            folder / "extra" / "note.txt",  # a file in a sub-folder: artifact path "extra"
-        ],
-        tags={"case": "parametric", "suite": "parametric", "gate": True, "dt_s": 0.002},
-        base_dir=folder,
-    )
-
-
-def artifacts(client, run_id: str, path: str | None = None) -> list:
+def artifacts(client, run_id: str, path: str | None = None) -> list[tuple[str, bool, int]]:
     """``(path, is_dir, size)`` of every artifact of the run, folders walked."""
     out = []
     for f in client.list_artifacts(run_id, path):
@@ -55,38 +101,98 @@ def artifacts(client, run_id: str, path: str | None = None) -> list:
     return out
 
 
-def killed_inside(script: Path, text: str, tracking_uri: str, tmp_path: Path) -> str:
-    """Run the writer ``text`` (saved as ``script``; it prints a line ending in its parent's
-    id, then ``INSIDE`` once inside its transaction) and SIGKILL it there; the parent's id."""
-    import subprocess
-    import sys
+def runs_of(client, experiment: str) -> tuple[list, list]:
+    """The active parent runs and child runs of ``experiment`` (none if it does not exist)."""
+    found = client.get_experiment_by_name(experiment)
+    if found is None:
+        return [], []
+    runs = client.search_runs([found.experiment_id], max_results=1000)
+    parents = [r for r in runs if tracking.PARENT_TAG not in r.data.tags]
+    children = [r for r in runs if tracking.PARENT_TAG in r.data.tags]
+    return parents, children
 
-    script.write_text(text)
+
+def dead_pid() -> str:
+    """The id of a process of this host that has just been SIGKILLed and reaped."""
+    proc = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    proc.kill()
+    proc.wait(timeout=30)
+    return str(proc.pid)
+
+
+#: Run by :func:`killed_at`: the script's text is appended; it prints ``KILL ME`` where it
+#: wants to die, then waits for the signal.
+_PRELUDE = textwrap.dedent(
+    """
+    import sys, time, warnings
+    warnings.filterwarnings("ignore", category=DeprecationWarning)
+
+    def kill_me(*lines):
+        for line in lines:
+            print(line, flush=True)
+        print("KILL ME", flush=True)
+        time.sleep(120)
+        raise SystemExit("not killed")
+    """
+)
+
+
+def killed_at(script: Path, text: str, *args: str) -> list[str]:
+    """Run ``text`` (saved as ``script``, with ``kill_me(*lines)`` defined) until it calls
+    ``kill_me``, SIGKILL it there; the lines it printed before."""
+    script.write_text(_PRELUDE + textwrap.dedent(text))
     proc = subprocess.Popen(
-        [sys.executable, str(script), tracking_uri, str(tmp_path)],
+        [sys.executable, str(script), *args],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
     )
+    lines: list[str] = []
     try:
-        parent = proc.stdout.readline().split()[-1]
-        assert proc.stdout.readline().strip() == "INSIDE", proc.stderr.read()[-2000:]
-        proc.kill()  # SIGKILL
+        for line in proc.stdout:
+            if line.strip() == "KILL ME":
+                proc.send_signal(signal.SIGKILL)
+                break
+            lines.append(line.strip())
+        else:
+            pytest.fail(f"the script ended before kill_me: {proc.communicate()[1][-3000:]}")
         proc.wait(timeout=30)
     finally:
         if proc.poll() is None:
             proc.kill()
-    return parent
+            proc.wait(timeout=30)
+    assert proc.returncode == -signal.SIGKILL
+    return lines
 
 
-def assert_intact(db: Path, tables) -> None:
-    """SQLite's integrity check passes and no row of ``tables`` belongs to a missing run."""
-    import sqlite3
+@contextlib.contextmanager
+def small_tmpfs(folder: Path, size: str) -> Iterator[Path]:
+    """A tmpfs of ``size`` (``mount -o size=``, e.g. ``256k``) mounted on ``folder`` for the
+    block; the test is skipped where mounting is not allowed (not root, no CAP_SYS_ADMIN)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    if os.geteuid() != 0 or shutil.which("mount") is None:
+        pytest.skip("mounting a small tmpfs needs root")
+    done = subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", f"size={size},mode=0755", "tmpfs", str(folder)],
+        capture_output=True,
+        text=True,
+    )
+    if done.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here: {done.stderr.strip()}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", "-l", str(folder)], capture_output=True)
 
-    with sqlite3.connect(db) as con:
-        assert con.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
-        for table in tables:
-            orphans = con.execute(
-                f"SELECT count(*) FROM {table} WHERE run_uuid NOT IN (SELECT run_uuid FROM runs)"
-            ).fetchone()[0]
-            assert orphans == 0, table
+
+def fill_disk(folder: Path) -> None:
+    """Write a file into ``folder`` until its file system has no space left."""
+    block = b"\0" * 65536
+    with contextlib.suppress(OSError), open(folder / "filler", "wb") as handle:
+        while True:
+            handle.write(block)
+            handle.flush()
+    with contextlib.suppress(OSError), open(folder / "filler2", "wb") as handle:
+        while True:  # the last partial block
+            handle.write(b"\0" * 512)
+            handle.flush()
