@@ -11,8 +11,10 @@ from __future__ import annotations
 
 import contextlib
 import os
+import subprocess
 import tomllib
 from collections.abc import Mapping
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -93,3 +95,20 @@ def project_root() -> Path:
                 ):
                     return folder
     return cwd
+
+
+@lru_cache(maxsize=1)
+def git_commit() -> str:
+    """The commit of the code that runs (``git rev-parse HEAD`` beside this package), or
+    "unknown": the provenance the app's runs carry."""
+    try:
+        done = subprocess.run(
+            ["git", "rev-parse", "HEAD"],
+            cwd=Path(__file__).resolve().parent,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return done.stdout.strip() if done.returncode == 0 and done.stdout.strip() else "unknown"

@@ -179,16 +179,16 @@ def test_each_experiment_keeps_its_artifacts_in_a_folder_of_the_store(store, nam
     assert client.get_experiment_by_name(name).experiment_id == experiment_id
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="MLflow's own 'Default' experiment (id 0) is made with the artifact location "
-    "<working directory at creation>/mlruns/0, outside the store; open_experiment uses it "
-    "as found",
-)
-def test_runs_in_mlflows_default_experiment_keep_their_artifacts_in_the_store(store):
-    client, experiment_id = tracking.open_experiment(store, "Default")
-    folder = local(client.get_experiment(experiment_id).artifact_location)
-    assert folder.resolve().is_relative_to(store.sqlite_path.parent), folder
+def test_an_experiment_whose_artifacts_are_outside_the_store_is_refused(store):
+    """MLflow's own ``Default`` experiment (id 0) of a new SQLite store keeps its artifacts
+    under the working directory of the store's creation, outside the store: named as the
+    experiment, it is refused in one line rather than scattering artifacts."""
+    with pytest.raises(ConfigError) as caught:
+        tracking.open_experiment(store, "Default")
+    assert caught.value.key == "tracking.experiment"
+    assert str(store.artifact_root) in str(caught.value)
+    code, line = one_line(caught.value)
+    assert code == EXIT_BAD_INPUT and "\n" not in line
 
 
 def test_a_deleted_experiment_is_refused_with_its_restore_command_and_not_restored(store):

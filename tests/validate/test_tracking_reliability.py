@@ -203,11 +203,6 @@ def test_a_case_killed_by_sigkill_is_healed_and_continued_by_the_next_invocation
     assert client.get_run(half).info.lifecycle_stage == "deleted"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="Session._continue deletes the interruption's 'error' tag but not 'killed_by', so "
-    "a continued parent that ends FINISHED still says it was abandoned",
-)
 def test_a_continued_parent_that_finishes_no_longer_says_it_was_abandoned(store):
     client, experiment_id = tracking.open_experiment(store, "healed")
     tags = {"host": socket.gethostname(), "pid": dead_pid(), "case_key": "KEY"}

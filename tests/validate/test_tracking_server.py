@@ -107,12 +107,6 @@ def test_runs_read_back_and_written_through_the_rest_api(memory_tmp, tmp_path_fa
 
 
 @pytest.mark.slow  # a server's start, then the 10 s the session is allowed
-@pytest.mark.xfail(
-    strict=True,
-    reason="Session.finish joins its thread without a deadline, and MLflow's REST client "
-    "retries a server that stopped answering for minutes (about 8 min measured: the child and "
-    "then the parent's end each go through all of MLflow's HTTP retries)",
-)
 def test_a_server_that_stops_answering_ends_the_session_within_seconds(memory_tmp):
     store = tracking.resolve_store(None, memory_tmp)
     with serve(store.tracking_uri, store.artifact_root, memory_tmp / "server.log") as base:

@@ -1,10 +1,6 @@
-"""Runs through ``MlflowClient``'s public API: :class:`Tracker`, a config as params, metrics
-as finite numbers, and the runs a dead process left RUNNING.
-
-Every call names its run id (``create_run``, ``log_batch``, ``log_artifact(s)``,
-``set_terminated``, ``search_runs``, ``update_run``): no process-global active run, so
-parallel jobs and nested runs cannot collide. Non-finite metric values are not sent; the
-run's ``skipped_nonfinite_metrics`` tag lists them.
+"""Runs through ``MlflowClient``'s public API, each call naming its run id (no global active
+run, so parallel jobs and nested runs cannot collide): :class:`Tracker`, a config as params,
+finite metrics (the others listed in ``skipped_nonfinite_metrics``), runs of dead processes.
 """
 
 from __future__ import annotations
@@ -13,15 +9,13 @@ import json
 import math
 import os
 import socket
-import subprocess
 import sys
 import time
 from collections.abc import Iterator, Mapping, Sequence
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from validate.config_tools import to_plain
+from validate.config_tools import git_commit, to_plain
 from validate.keys import MAX_KEY_LENGTH, mlflow_key
 
 #: MLflow's limits: a param value, a tag value; entities per ``log_batch`` request.
@@ -56,13 +50,10 @@ def _text(value: Any) -> str:
 
 
 def flatten(cfg: Mapping) -> dict[str, str]:
-    """A config as MLflow params: dotted keys (sanitised, :func:`mlflow_key`) to text values.
-
-    A list of scalars is joined with ", ", a list holding mappings or lists becomes compact
-    JSON, an empty list "[]", an empty mapping "{}", None "null", booleans "true"/"false";
-    values are cut to MLflow's 6000 characters with a ``...[truncated]`` mark; a top-level
-    ``hydra`` key is left out. Flat input passes through: ``flatten(flatten(c)) == flatten(c)``.
-    """
+    """A config as MLflow params: dotted keys (:func:`mlflow_key`) to text: lists of scalars
+    joined with ", ", nested lists as JSON, ``[]``/``{}``/``null``/``true``; cut to MLflow's
+    6000 characters with a ``...[truncated]`` mark; a top-level ``hydra`` left out;
+    idempotent."""
     out: dict[str, str] = {}
 
     def walk(node: Any, prefix: str) -> None:
@@ -148,23 +139,6 @@ def process_alive(pid: str | None, start: str | None = None) -> bool:
         return False
     except (TypeError, ValueError, psutil.Error):
         return True
-
-
-@lru_cache(maxsize=1)
-def git_commit() -> str:
-    """The commit of the code that runs (``git rev-parse HEAD`` beside this package), or
-    "unknown"."""
-    try:
-        done = subprocess.run(
-            ["git", "rev-parse", "HEAD"],
-            cwd=Path(__file__).resolve().parent,
-            capture_output=True,
-            text=True,
-            timeout=10,
-        )
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return done.stdout.strip() if done.returncode == 0 and done.stdout.strip() else "unknown"
 
 
 def _chunks(items: list, size: int) -> Iterator[list]:

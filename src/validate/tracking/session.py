@@ -17,13 +17,14 @@ from __future__ import annotations
 import queue
 import sys
 import threading
+import time
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from validate.errors import ConfigError, TrackingFailed
 from validate.tracking.notes import ERROR_TAG
-from validate.tracking.runs import PARENT_TAG, Tracker, process_tags
+from validate.tracking.runs import KILLED_BY_TAG, PARENT_TAG, Tracker, process_tags
 from validate.tracking.store import Store, open_experiment
 
 CASE_KEY_TAG, SIM_TAG = "case_key", "sim_hash"
@@ -43,6 +44,7 @@ class Session:
         self.logged = 0  # children logged by this invocation
         self._known: set[tuple[str, str]] = set()
         self._stopping = False
+        self._failed_at: float | None = None
         self._opened = threading.Event()
         self._queue: queue.Queue = queue.Queue()
         self._thread = threading.Thread(target=self._serve, name="vbisim-tracking", daemon=True)
@@ -92,7 +94,10 @@ class Session:
         Raises :class:`TrackingFailed` if the store failed at any point."""
         self._queue.put((self._end_parent, (status, metrics, tags, files, base_dir, table)))
         self._queue.put(None)
-        self._thread.join()
+        while self._thread.is_alive():  # the backlog of children, however long; after a
+            self._thread.join(0.2)  # failure of the store, ABORT_TIMEOUT_S at most
+            if self._failed_at is not None and time.monotonic() - self._failed_at > ABORT_TIMEOUT_S:
+                break
         if self.error is not None:
             raise TrackingFailed(self.store.tracking_uri, self.error)
         return self.parent_id
@@ -124,7 +129,7 @@ class Session:
                 fn(*args)
             except BaseException as exc:  # noqa: BLE001 - reported by finish()
                 if self.error is None:
-                    self.error = exc
+                    self.error, self._failed_at = exc, time.monotonic()
             finally:
                 if fn == self._open:
                     self._opened.set()
@@ -153,8 +158,9 @@ class Session:
         tracker = self.tracker
         tracker.client.update_run(run_id, status="RUNNING")
         tracker.log(run_id, tags={**tags, **process_tags()})
-        if ERROR_TAG in tracker.client.get_run(run_id).data.tags:  # the interruption's error
-            tracker.client.delete_tag(run_id, ERROR_TAG)
+        for stale in (ERROR_TAG, KILLED_BY_TAG):  # the interruption's traces
+            if stale in tracker.client.get_run(run_id).data.tags:
+                tracker.client.delete_tag(run_id, stale)
         for child in tracker.children(run_id):
             sim_hash = child.data.tags.get(SIM_TAG)
             if child.info.status == "FINISHED" and sim_hash:

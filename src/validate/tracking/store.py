@@ -1,13 +1,8 @@
 """The tracking store: where runs go, whether a ``tracking.uri`` can be used, and the store's
-and experiment's creation through MLflow (docs/tracking.md).
+and experiment's creation through MLflow (docs/tracking.md, "The store").
 
-By default an embedded SQLite database ``<project root>/mlruns/mlflow.db`` with the artifacts
-under ``<project root>/mlruns/artifacts/<experiment>/``. ``tracking.uri`` names another store
-(``sqlite:////abs/path/mlflow.db``, a database URL, ``http://127.0.0.1:5000``); a bare
-directory (MLflow's old file store) is refused: MLflow 3 no longer accepts it.
-
-A new SQLite database is created once, under a file lock beside it (concurrent first-time
-migrations of one SQLite file corrupt it), by MLflow's own client on a scratch file that is
+Default: SQLite ``<project root>/mlruns/mlflow.db``, artifacts in ``mlruns/artifacts/``. A new
+SQLite database is made once, under a file lock, by MLflow's own client on a scratch file
 renamed into place when complete: an interrupt during the migration leaves no half-made store.
 """
 
@@ -42,6 +37,13 @@ _DB_PORTS = {"postgresql": 5432, "mysql": 3306, "mssql": 1433}
 DEFAULT_EXPERIMENT = "vbisim"
 #: Experiment tag telling MLflow 3's UI that the experiment holds runs, not GenAI traces.
 EXPERIMENT_KIND_TAG, EXPERIMENT_KIND = "mlflow.experimentKind", "custom_model_development"
+#: MLflow's HTTP settings for a tracking server, unless the user set them: a server that
+#: stops answering fails a request within some 9 s (MLflow's defaults retry for minutes).
+HTTP_DEFAULTS = {
+    "MLFLOW_HTTP_REQUEST_TIMEOUT": "4",
+    "MLFLOW_HTTP_REQUEST_MAX_RETRIES": "1",
+    "MLFLOW_HTTP_REQUEST_BACKOFF_FACTOR": "1",
+}
 #: Loggers whose INFO lines (MLflow's table creation, alembic's migration steps) are kept out
 #: of the console; their warnings still show.
 QUIET_LOGGERS = ("mlflow", "alembic", "sqlalchemy")
@@ -204,6 +206,8 @@ def client(store: Store):
     """``MlflowClient`` of the store, with MLflow's and alembic's INFO chatter (the table
     creation) kept off the console (:data:`QUIET_LOGGERS`)."""
     warnings.filterwarnings("ignore", category=DeprecationWarning, module="sqlalchemy")
+    for var, value in HTTP_DEFAULTS.items():
+        os.environ.setdefault(var, value)
     from mlflow import MlflowClient
 
     for name in QUIET_LOGGERS:
@@ -238,6 +242,15 @@ def open_experiment(store: Store, name: str) -> tuple[Any, str]:
             if exc.error_code != "RESOURCE_ALREADY_EXISTS":
                 raise
             found = mlflow_client.get_experiment_by_name(name)
+    location, root = found.artifact_location.removeprefix("file://"), store.artifact_root
+    outside = root is not None and "://" not in location and not Path(location).is_relative_to(root)
+    if outside and EXPERIMENT_KIND_TAG not in (found.tags or {}):  # MLflow's "Default", say
+        raise ConfigError(
+            "tracking.experiment",
+            name,
+            f"an experiment whose artifacts are in the store ({root}), or a new name",
+            f"its artifacts would go to {location}",
+        )
     if found.lifecycle_stage == "deleted":
         command = (
             f"MLFLOW_TRACKING_URI={shlex.quote(store.tracking_uri)} "
