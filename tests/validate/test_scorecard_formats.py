@@ -288,10 +288,12 @@ def test_junit_xml_holds_markup_from_the_inputs_as_text(hostile_card):
     assert f"hard.{HOSTILE} id" in names
 
 
-def test_html_tables_hold_markup_from_the_inputs_as_text(hostile_card):
-    from validate.scoring.formats import gates_html_table
+def test_report_html_holds_markup_from_the_inputs_as_text(hostile_card, tmp_path):
+    from validate.html_report import render
 
     card, gates = hostile_card
-    page = card.to_html_table() + gates_html_table(gates)
-    assert "<script" not in page and "<a>" not in page and "<b>" not in page
-    assert html.escape(HOSTILE, quote=False) in page
+    cfg = {"case": {"name": "tno", "suite": "tno", "description": HOSTILE}}
+    page = render(cfg, card, gates, [], tmp_path)
+    for raw in ("<script", "<b>7</b>", "[a](b)</"):  # the inputs' markup, never as markup
+        assert raw not in page, page[max(0, page.find(raw) - 300) : page.find(raw) + 100]
+    assert html.escape(HOSTILE) in page
