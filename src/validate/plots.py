@@ -12,10 +12,7 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.artist  # noqa: E402
-import matplotlib.lines  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
-import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 from validate.plot_ticks import plain_log_ticks  # noqa: E402
@@ -68,122 +65,11 @@ PANEL_MARGINS_IN = {"left": 0.95, "right": 0.15, "bottom": 0.55, "top": 0.6}
 PANEL_GAPS_IN = {"between_rows": 0.45, "between_columns": 1.0}
 
 
-class LogMinorTicks(matplotlib.artist.Artist):
-    """The minor ticks and minor grid lines of a log y axis, drawn as two lines.
-
-    matplotlib draws each minor tick as a ``Tick`` of five artists, made when the figure is
-    first drawn: on a log axis over 6 decades some 50 of them per panel, 40 % of a PSD
-    figure's drawing time. This artist draws the same marks and grid lines at the same
-    places (the axis' own minor locator, at draw time: the view's ticks, without those on
-    a major tick), in the same style (``ytick.minor.*``, ``grid.*`` and the grid's alpha),
-    with one ``Line2D`` for the marks and one for the grid lines; the axis' minor locator is
-    set to a ``NullLocator``. Only the default tick layout is handled (marks on the left,
-    pointing in or out): :meth:`replace` leaves any other axis to matplotlib.
-    """
-
-    zorder = 1.5  # the axes' axis artists with axisbelow "line", the default
-
-    def __init__(self, ax, locator, grid_alpha: float | None):
-        super().__init__()
-        rc = matplotlib.rcParams
-        self._ax, self._locator = ax, locator
-        self.zorder = ax.yaxis.get_zorder()
-        marker = {"out": matplotlib.lines.TICKLEFT, "in": matplotlib.lines.TICKRIGHT}
-        self._marks = matplotlib.lines.Line2D(
-            [],
-            [],
-            color=rc["ytick.color"],
-            linestyle="none",
-            marker=marker[rc["ytick.direction"]],
-            markeredgecolor=rc["ytick.color"],
-            markersize=rc["ytick.minor.size"],
-            markeredgewidth=rc["ytick.minor.width"],
-            transform=ax.get_yaxis_transform("tick1"),
-            clip_on=False,
-        )
-        self._grid = None
-        if grid_alpha is not None:
-            self._grid = matplotlib.lines.Line2D(
-                [],
-                [],
-                color=rc["grid.color"],
-                linestyle=rc["grid.linestyle"],
-                linewidth=rc["grid.linewidth"],
-                alpha=grid_alpha,
-                transform=ax.get_yaxis_transform("grid"),
-            )
-            self._grid.set_clip_path(ax.patch)
-        for line in (self._marks, self._grid):
-            if line is not None:
-                line.set_figure(ax.get_figure(root=False))
-
-    @classmethod
-    def replace(cls, ax, grid_alpha: float | None = None) -> LogMinorTicks | None:
-        """Draw ``ax``'s minor y ticks (and, with ``grid_alpha``, minor grid lines) with
-        this artist; None (matplotlib's own ticks kept) if the tick layout is not the
-        default one."""
-        rc = matplotlib.rcParams
-        default = (
-            ax.get_yscale() == "log"
-            and rc["ytick.direction"] in ("in", "out")
-            and rc["ytick.left"]
-            and rc["ytick.minor.left"]
-            and not rc["ytick.right"]
-            and ax.yaxis.get_label_position() == "left"
-        )
-        if not default:
-            return None
-        artist = cls(ax, ax.yaxis.get_minor_locator(), grid_alpha)
-        ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
-        ax.add_artist(artist)
-        return artist
-
-    def locations(self) -> np.ndarray:
-        """The minor ticks matplotlib would draw now [data units]: the locator's values in
-        the view (to 1e-10 of its span, in log units), without those on a major tick."""
-        axis = self._ax.yaxis
-        if axis.get_scale() != "log":  # the scale changed since: its own ticks are drawn
-            return np.empty(0)
-        transform = axis.get_transform()
-        minor = np.asarray(self._locator(), dtype=float)
-        major = np.asarray(axis.get_major_locator()(), dtype=float)
-        lo, hi = sorted(transform.transform(np.asarray(axis.get_view_interval(), dtype=float)))
-        if minor.size == 0 or not (np.isfinite(lo) and np.isfinite(hi)):
-            return np.empty(0)
-        t_minor = transform.transform(minor)
-        if axis.remove_overlapping_locs and major.size:
-            close = np.isclose(
-                t_minor[:, None], transform.transform(major)[None, :], atol=(hi - lo) * 1e-5, rtol=0
-            )
-            keep = ~close.any(axis=1)
-            minor, t_minor = minor[keep], t_minor[keep]
-        slack = (hi - lo) * 1e-10
-        return minor[(t_minor >= lo - slack) & (t_minor <= hi + slack)]
-
-    def draw(self, renderer):
-        if not self.get_visible():
-            return
-        locs = self.locations()
-        if locs.size:
-            if self._grid is not None:
-                ys = np.repeat(locs, 3)
-                ys[2::3] = np.nan
-                xs = np.tile([0.0, 1.0, np.nan], locs.size)
-                self._grid.set_data(xs, ys)
-                self._grid.draw(renderer)
-            self._marks.set_data(np.zeros(locs.size), locs)
-            self._marks.draw(renderer)
-        self.stale = False
-
-
 def panels(names: Sequence[str], draw, xlabel: str, title: str, height: float = 2.4):
     """One panel per channel in a two-column grid; ``draw(ax, index, name)`` fills each.
 
     The grid has fixed margins (:data:`PANEL_MARGINS_IN`): ``tight_layout`` would render
-    every figure once more to measure its labels, a third of a long run's plotting time.
-    Panel titles sit at their default height (``y=1``): matplotlib would otherwise lay out
-    every y axis once more to see whether its offset text reaches the title. The minor ticks
-    of a log y axis are drawn by :class:`LogMinorTicks`."""
+    every figure once more to measure its labels, a third of a long run's plotting time."""
     cols = 2 if len(names) > 1 else 1
     rows = int(np.ceil(len(names) / cols))
     width_in, height_in = 5.5 * cols, height * rows + 0.4
@@ -208,13 +94,12 @@ def panels(names: Sequence[str], draw, xlabel: str, title: str, height: float = 
     for i, name in enumerate(names):
         ax = axes.flat[i]
         draw(ax, i, name)
-        if ax.get_title():  # placed, not searched for (see the docstring)
+        if ax.get_title():  # at a fixed height: placing it would lay out the y axis again
             ax.set_title(ax.get_title(), fontsize=ax.title.get_fontsize(), y=1.0)
         if ax.get_yscale() == "linear":
             ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useOffset=False)
         ax.grid(alpha=0.3, which="both")
         if ax.get_yscale() == "log":
-            LogMinorTicks.replace(ax, grid_alpha=0.3)
             plain_log_ticks(ax, "y")
     for ax in axes[-1]:
         ax.set_xlabel(xlabel)
