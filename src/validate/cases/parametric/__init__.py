@@ -16,9 +16,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
-# Only light modules at import: the figure processes import this package for its plots and
-# need neither the scoring (scipy.stats) nor the simulation stack (numba).
-from validate.cases.parametric.rows import MEMO, QuantityError
+
+class QuantityError(ValueError):
+    """A quantity the sweep's table cannot form (or no rows match)."""
+
 
 #: Label of the runs made under another reading of the paper (``case.runs[].labels``): the
 #: study's own items, tables and figures never pool them; an item whose conditions name a
@@ -73,8 +74,7 @@ def sources(items) -> dict:
         try:
             if (spec.get("quantity") or item.quantity) == "road_gd_n0_m3":
                 return road_level(sweep, conditions)
-            reading = conditions.get(READING)  # the reading's rows, selected once (MEMO)
-            rows = MEMO.get(sweep, ("reading", reading), lambda: reading_rows(sweep.table, reading))
+            rows = reading_rows(sweep.table, conditions.get(READING))
             return item_value(item, rows, spec.get("quantity"), where)
         except QuantityError as exc:
             # The sweep cannot form it (e.g. a reduced case.speeds_kmh): reported by
@@ -101,111 +101,88 @@ def write_readings(card, table, out_dir: Path) -> tuple[list[Path], dict]:
     return files, readings.metrics(summary)
 
 
-def _warm_figure_process(app_pid: int, app_started: float) -> None:
-    """Initializer of a figure process: a case's worker (:func:`worker_init`), with the figure
-    code and matplotlib imported before any figure is asked for."""
+def _figure_process_init(app_pid: int, app_started: float) -> None:
+    """A case's worker (:func:`validate.cases.executors.worker_init`) with matplotlib and the
+    figure code imported before any figure is asked for."""
     from validate.cases.executors import worker_init
 
     worker_init(app_pid, app_started)
-    from matplotlib import figure  # noqa: F401
     from matplotlib.backends import backend_agg  # noqa: F401
 
     from validate.cases.parametric import plots  # noqa: F401
 
 
-def _ready() -> bool:
-    return True
+def _start() -> None:
+    """A task that makes the pool start one more process."""
 
 
 class FigurePool:
-    """The two processes that draw the study's figures (:data:`plots.PARTS`), started when
-    the case starts, so that their start and imports (about 1 s of CPU each) overlap the
-    case's planning instead of delaying its end. :meth:`stop` ends them (an interrupted
-    case); a :class:`PlotJob` that used them shuts them down when its figures are in."""
+    """The study's figures, drawn in one process per part of :data:`plots.PARTS` while the
+    case scores its items. The processes start with the case, so that their start and imports
+    (about 1 s of CPU each) are done when the figures are asked for; without them
+    (``background`` false, or no process can be started) :meth:`files` draws the figures."""
 
-    def __init__(self):
+    def __init__(self, background: bool = True):
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
         from validate.cases.executors import app_identity
-        from validate.cases.parametric import plots
+        from validate.cases.parametric.plots import PARTS
 
-        self.executor = ProcessPoolExecutor(
-            max_workers=len(plots.PARTS),
-            mp_context=mp.get_context("forkserver"),
-            initializer=_warm_figure_process,
-            initargs=app_identity(),
-        )
-        # one call per process: each is started (and warmed) now, not at the first figure
-        self._started = [self.executor.submit(_ready) for _ in plots.PARTS]
-
-    def stop(self) -> None:
-        """Drop the figures not yet started (an interrupted or failed case; the case then
-        ends every process it started, :func:`validate.cases.executors.end_children`)."""
-        self.executor.shutdown(wait=False, cancel_futures=True)
-
-
-def start_figure_pool(case: Mapping) -> FigurePool | None:
-    """The figure processes of a parametric case that draws its figures in the background
-    (``case.study_plots``, ``case.n_jobs`` not 1), else None."""
-    if not case.get("study_plots", True) or case.get("n_jobs") == 1:
-        return None
-    try:
-        return FigurePool()
-    except (OSError, AssertionError, ValueError, RuntimeError):
-        return None
-
-
-class PlotJob:
-    """The study's figures, drawn in two worker processes while the case scores its items
-    (:func:`start_plots`; the processes of ``pool``, else new ones); :meth:`files` waits for
-    them. Where no process can be started (``case.n_jobs: 1``, a daemonic process) they are
-    drawn by :meth:`files` itself."""
-
-    def __init__(
-        self,
-        table,
-        psd_files: dict,
-        plot_dir: Path,
-        background: bool = True,
-        pool: FigurePool | None = None,
-    ):
-        from validate.cases.parametric import plots
-
-        self._args = (table, psd_files, plot_dir)
-        self._executor, self._futures = None, []
+        self.executor, self.futures, self.args = None, [], ()
         if not background:
             return
         try:
-            if pool is None:
-                pool = FigurePool()
-            self._executor = pool.executor
-            self._futures = [
-                self._executor.submit(plots.study_plots, *self._args, (part,))
-                for part in plots.PARTS
-            ]
+            self.executor = ProcessPoolExecutor(
+                max_workers=len(PARTS),
+                mp_context=mp.get_context("forkserver"),
+                initializer=_figure_process_init,
+                initargs=app_identity(),
+            )
+            for _ in PARTS:
+                self.executor.submit(_start)
         except (OSError, AssertionError, ValueError, RuntimeError):
-            self._executor, self._futures = None, []
+            self.executor = None
+
+    def draw(self, table, psd_files: dict, plot_dir: Path) -> FigurePool:
+        """Start drawing the figures of ``table`` (:func:`plots.study_plots`)."""
+        from validate.cases.parametric.plots import PARTS, study_plots
+
+        self.args = (table, psd_files, plot_dir)
+        if self.executor is not None:
+            try:
+                self.futures = [self.executor.submit(study_plots, *self.args, (p,)) for p in PARTS]
+            except RuntimeError:  # a broken pool: drawn here
+                self.executor = None
+        return self
 
     def files(self) -> list[Path]:
         """The PNG files, in the order of :data:`plots.PARTS` (a drawing error is raised)."""
-        from validate.cases.parametric import plots
+        from validate.cases.parametric.plots import study_plots
 
-        if self._executor is None:
-            return plots.study_plots(*self._args)
+        if self.executor is None:
+            return study_plots(*self.args)
         try:
-            return [path for future in self._futures for path in future.result()]
+            return [path for future in self.futures for path in future.result()]
         finally:
-            self._executor.shutdown(wait=True, cancel_futures=True)
+            self.executor.shutdown(wait=True, cancel_futures=True)
+
+
+def start_figure_pool(case: Mapping) -> FigurePool | None:
+    """The figure processes of a case that draws the study's figures (``case.study_plots``);
+    with ``case.n_jobs: 1`` they are drawn in this process."""
+    if not case.get("study_plots", True):
+        return None
+    return FigurePool(background=case.get("n_jobs") != 1)
 
 
 def start_plots(
     cfg: Mapping, sweep, out_dir: Path, pool: FigurePool | None = None
-) -> PlotJob | None:
+) -> FigurePool | None:
     """Start drawing the study's figures (``case.study_plots``) into ``out_dir/plots``, in
     the processes of ``pool`` (:func:`start_figure_pool`) where given."""
-    case = cfg["case"]
-    if not case.get("study_plots", True):
+    pool = pool or start_figure_pool(cfg["case"])
+    if pool is None:
         return None
     table = reading_rows(sweep.table)
     keys = set(table["key"])
@@ -214,22 +191,19 @@ def start_plots(
         for s, o in zip(sweep.sims, sweep.outputs, strict=True)
         if s.key in keys
     }
-    return PlotJob(table, psd_files, out_dir / "plots", case.get("n_jobs") != 1, pool)
+    return pool.draw(table, psd_files, out_dir / "plots")
 
 
 def report(
-    cfg: Mapping, sweep, items, card, out_dir: Path, plots: PlotJob | None = None
+    cfg: Mapping, sweep, items, card, out_dir: Path, plots: FigurePool | None = None
 ) -> tuple[list[Path], dict]:
     """Tables, correlation metrics and figures of the study; return (files, metrics).
 
     ``plots``: the figures already started by :func:`start_plots` (else drawn here)."""
     from validate.cases.parametric.tables import write_tables
-
-    catalogue = {item.id: item for item in items}
     from validate.reference import load_catalogue
 
-    for item in load_catalogue():
-        catalogue.setdefault(item.id, item)
+    catalogue = {item.id: item for item in load_catalogue()} | {item.id: item for item in items}
     files, metrics = write_tables(catalogue, reading_rows(sweep.table), card, out_dir)
     files_r, metrics_r = write_readings(card, sweep.table, out_dir)
     files += files_r

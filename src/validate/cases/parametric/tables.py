@@ -14,13 +14,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from validate.cases.parametric.quantities import (
-    Channels,
-    QuantityError,
-    item_value,
-    quantity,
-    select,
-)
+from validate.cases.parametric import QuantityError
+from validate.cases.parametric.quantities import Channels, item_value, per_run, quantity, select
+from validate.reference import table4 as paper_table4
 from validate.scoring import Seeds
 from validate.text import markdown_table
 
@@ -43,22 +39,11 @@ TABLE3_ROWS = (
 #: The two readings of Table 3's scattered "mean of DIF" row (see the catalogue's
 #: 05_section5_2_rms_dif.yaml header): A is the catalogue's, B the printed order rotated by one.
 DIF_READINGS = {
-    "A": {
-        "scr": 1.060,
-        "uer": 1.202,
-        "7dof": 1.150,
-        "8dof": 1.108,
-        "short": 1.136,
-        "medium": 1.124,
-    },
-    "B": {
-        "scr": 1.060,
-        "uer": 1.202,
-        "7dof": 1.136,
-        "8dof": 1.124,
-        "short": 1.150,
-        "medium": 1.108,
-    },
+    name: dict(zip((stem for _, stem in TABLE3_COLUMNS), values, strict=True))
+    for name, values in (
+        ("A", (1.060, 1.202, 1.150, 1.108, 1.136, 1.124)),
+        ("B", (1.060, 1.202, 1.136, 1.124, 1.150, 1.108)),
+    )
 }
 #: Table 4: (motion label, DOF name) and the paper's values [Hz] per vehicle.
 TABLE4_MOTIONS = (
@@ -81,23 +66,16 @@ def _stats(value) -> tuple[float, float, float, int]:
     return float(np.mean(arr)), float(np.min(arr)), float(np.max(arr)), arr.size
 
 
-def _cell(value, digits: int = 3) -> str:
-    mean, lo, hi, n = _stats(value)
-    if n == 1:
-        return f"{mean:.{digits}f}"
-    return f"{mean:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
-
-
 def table3(catalogue: Mapping, table: pd.DataFrame, card) -> pd.DataFrame:
     """Table 3 (one row per column x quantity): the paper's value, ours, the item's score."""
     rows = []
+    scored = {r.item_id: r for r in card.results}
     for column, stem in TABLE3_COLUMNS:
         for label, suffix in TABLE3_ROWS:
             item_id = f"T3.{stem}.{suffix}"
             item = catalogue[item_id]
-            value = item_value(item, table)
-            mean, lo, hi, n = _stats(value)
-            result = card[item_id] if item_id in {r.item_id for r in card.results} else None
+            mean, lo, hi, n = _stats(item_value(item, table))
+            result = scored.get(item_id)
             row = {
                 "column": column,
                 "quantity": label,
@@ -199,7 +177,7 @@ def table4(table: pd.DataFrame) -> pd.DataFrame:
     interquartile range over every run of that vehicle) beside the paper's and beside the
     eigen-analysis (damped natural frequency of the mode of that name)."""
     rows = []
-    for vehicle, paper in _table4_paper().items():
+    for vehicle, paper in paper_table4().items():
         runs = table[table["vehicle"] == vehicle]
         if runs.empty:
             continue
@@ -267,7 +245,7 @@ def mass_reading_table() -> pd.DataFrame:
     from validate.presets import load_preset
     from vbisim.vehicle import build_vehicle, vehicle_modes
 
-    table4 = _table4_paper()["dump_8dof"]
+    table4 = paper_table4()["dump_8dof"]
     rows = []
     for reading, preset in MASS_READINGS.items():
         vehicle = build_vehicle(load_preset("vehicle", preset))
@@ -397,12 +375,11 @@ def correlations(catalogue: Mapping, table: pd.DataFrame, frame3: pd.DataFrame) 
             pass
     bridge = table[table["surface"] == "bridge"]
     if not bridge.empty:
-        from validate.cases.parametric.quantities import row_dif_mean, row_rms_all
         from vbisim.signals import pearson
 
         out["corr.dif_vs_rms.all_bridge_runs"] = pearson(
-            row_rms_all(bridge, Channels()).to_numpy(float),
-            row_dif_mean(bridge, Channels()).to_numpy(float),
+            per_run("rms_kN.mean_all_wheels", bridge, Channels()),
+            per_run("dif.mean", bridge, Channels()),
         )
     return out
 
@@ -436,10 +413,3 @@ def write_tables(catalogue, table, card, out_dir: Path) -> tuple[list[Path], dic
         metrics[key] = float(r["ours_mean_kN"])
     metrics.update(correlations(catalogue, table, f3))
     return files, metrics
-
-
-def _table4_paper() -> dict[str, dict[str, float]]:
-    """The paper's Table 4 [Hz] per vehicle preset and motion, from the catalogue's T4 items."""
-    from validate.reference import table4
-
-    return table4()
