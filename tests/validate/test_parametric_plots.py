@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from validate.cases.parametric import plots
+from validate.cases.parametric import plot_common, plot_psd, plots
 
 WHEELS = {
     "tno_7dof": ("FL", "FR", "RL", "RR"),
@@ -147,24 +147,24 @@ def test_missing_label_column_is_named(tmp_path):
 
 def test_pairs_join_each_bridge_run_with_its_own_rigid_twin(tmp_path):
     table, _ = synthetic_study(tmp_path)
-    joined = plots._pairs(table)
+    joined = plot_common.pairs(table)
     assert len(joined) == (table["surface"] == "bridge").sum()
     assert (joined["key_b"].str[:-2] == joined["key_r"].str[:-2]).all()
 
 
 def test_axle_sides_of_the_tandem():
-    sides = plots._axle_sides(WHEELS["dump_8dof"])
+    sides = plots.axle_sides(WHEELS["dump_8dof"])
     assert sides == {
         ("front", "left"): ["FL"],
         ("front", "right"): ["FR"],
         ("rear", "left"): ["RFL", "RRL"],
         ("rear", "right"): ["RFR", "RRR"],
     }
-    assert plots._axle_sides(WHEELS["tno_7dof"])[("rear", "right")] == ["RR"]
+    assert plots.axle_sides(WHEELS["tno_7dof"])[("rear", "right")] == ["RR"]
 
 
 def test_by_speed_mean_and_seed_range():
-    v, mean, lo, hi = plots._by_speed([30, 30, 50, 50, 50], [1.0, 3.0, 2.0, 4.0, np.nan])
+    v, mean, lo, hi = plot_common.by_speed([30, 30, 50, 50, 50], [1.0, 3.0, 2.0, 4.0, np.nan])
     np.testing.assert_array_equal(v, [30, 50])
     np.testing.assert_allclose(mean, [2.0, 3.0])
     np.testing.assert_allclose(lo, [1.0, 2.0])
@@ -184,13 +184,15 @@ def test_mean_psd_over_channels_then_seeds(tmp_path):
     )
     g = np.linspace(0.0, 30.0, 97)  # another grid: interpolated onto the first run's
     _save_psds(b, {"P_FL": (g, 5.0 + g), "P_FR": (g, 7.0 + g)})
-    freq, mean, lo, hi, n_ch, n_runs = plots._mean_psd(["a", "b", "absent"], {"a": a, "b": b}, "P_")
-    assert freq.max() <= plots.PSD_FMAX_HZ and freq.max() > plots.PSD_FMAX_HZ - 0.2
+    psds = plot_psd.mean_psds(["a", "b", "absent"], {"a": a, "b": b})
+    freq, mean, lo, hi, n_ch, n_runs = psds["P_"]
+    assert freq.max() <= plot_common.PSD_FMAX_HZ and freq.max() > plot_common.PSD_FMAX_HZ - 0.2
     np.testing.assert_allclose(lo, 2.0)
     np.testing.assert_allclose(hi, 6.0 + freq, rtol=1e-6)
     np.testing.assert_allclose(mean, 4.0 + freq / 2, rtol=1e-6)
     assert (n_ch, n_runs) == (2, 2)
-    assert plots._mean_psd(["b"], {"b": b}, "w_") is None
+    assert psds["w_"][4:] == (1, 1)  # the girder channel of run a only
+    assert plot_psd.mean_psds(["b"], {"b": b})["w_"] is None
 
 
 def test_psd_panel_shows_six_decades_below_the_top(tmp_path):
@@ -199,7 +201,7 @@ def test_psd_panel_shows_six_decades_below_the_top(tmp_path):
     f = np.linspace(0.0, 30.0, 301)
     psd = 1e2 * np.exp(-f)  # spans 13 decades
     ax = Figure().subplots()
-    plots._psd_panel(ax, (f, psd, psd, 2 * psd, 1, 1), "C0", "PSD", "wheels", [])
+    plot_psd.psd_panel(ax, (f, psd, psd, 2 * psd, 1, 1), "C0", "PSD", "wheels", [])
     top = 2 * psd[1]  # highest plotted value above 0 Hz (the band's upper edge)
     assert ax.get_ylim() == pytest.approx((top * 1e-6, top * 2.0))
-    assert ax.get_xlim() == (0.0, plots.PSD_FMAX_HZ)
+    assert ax.get_xlim() == (0.0, plot_common.PSD_FMAX_HZ)

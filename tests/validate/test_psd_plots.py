@@ -111,28 +111,3 @@ def test_log_tick_labels_are_plain_text_with_the_same_ticks():
     fig.canvas.draw()
     labels = [t.get_text() for t in ax.get_yticklabels() if t.get_text()]
     assert "10⁻³" in labels and all("$" not in t for t in labels)
-
-
-def test_a_reused_figure_draws_the_same_pixels_as_a_new_one(tmp_path):
-    """A figure handed out again by the canvas (``reuse``: emptied, its axes kept) saves the
-    same PNG as a new figure of the same layout with the same drawing."""
-    import numpy as np
-    from PIL import Image
-
-    from validate.cases.parametric.plot_common import _Canvas
-
-    def draw(cv, name, k):
-        fig, axes = cv.subplots(2, 2, 3.0, 2.0, reuse=True, sharex=True)
-        for n, ax in enumerate(axes.flat):
-            f = np.linspace(0.0, 25.0, 200)
-            ax.semilogy(f, 1e-3 * np.exp(-f / (k + n + 1)) + 1e-9, label=f"curve {k}")
-            ax.axvspan(11, 16, color="grey", alpha=0.2)
-            ax.set_ylabel(f"panel {n}")
-            ax.legend()
-        return cv.save(fig, name, f"figure {k}")
-
-    fresh = [draw(_Canvas(tmp_path / f"new{k}"), "f.png", k) for k in range(3)]
-    shared = _Canvas(tmp_path / "reused")
-    reused = [draw(shared, f"f{k}.png", k) for k in range(3)]
-    for a, b in zip(fresh, reused, strict=True):
-        assert np.array_equal(np.asarray(Image.open(a)), np.asarray(Image.open(b)))

@@ -25,6 +25,8 @@ class QuantityError(ValueError):
 #: study's own items, tables and figures never pool them; an item whose conditions name a
 #: reading (``reading: tonne-force``) is formed from that reading's runs only.
 READING = "reading"
+#: Keys of a row that identify the pair of a bridge run and its rigid twin.
+PAIR_KEYS = ("vehicle", "road", "span", "speed_kmh", "seed")
 
 
 def reading_rows(table, reading: str | None = None):

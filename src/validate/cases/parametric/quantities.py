@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from validate.cases.parametric import QuantityError
+from validate.cases.parametric import PAIR_KEYS, QuantityError
 from validate.reference import Curve
 from validate.scoring import Seeds
 from vbisim.signals import pearson
@@ -35,8 +35,6 @@ CONDITION_COLUMNS = ("vehicle", "road", "bridge", "run_m")
 #: Left/right wheel pairs of each axle (both trucks).
 LR_PAIRS = (("FL", "FR"), ("RL", "RR"), ("RFL", "RFR"), ("RRL", "RRR"))
 WHEELS = frozenset(w for pair in LR_PAIRS for w in pair)
-#: Keys of a row that identify the pair of a bridge run and its rigid twin.
-PAIR_KEYS = ("vehicle", "road", "span", "speed_kmh", "seed")
 
 
 # -------------------------------------------------------------------------------- selection
