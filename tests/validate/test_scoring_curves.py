@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from validate.scoring import (
+from validate.scoring.curves import (
     common_grid,
+    dtw_align,
     iso18571,
     iso18571_uniform,
     log_spectral_error,
     pointwise,
     sprague_geers,
 )
-from validate.scoring.curves import dtw_align
 
 
 def _chirp(n: int, extra: int = 0) -> np.ndarray:

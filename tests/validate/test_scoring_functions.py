@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from validate.scoring import (
+from validate.scoring.functions import (
     comparison_score,
     decay,
     range_score,

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from validate.scoring import iso18571, iso18571_uniform
+from validate.scoring.curves import iso18571, iso18571_uniform
 
 # (corridor, phase, magnitude, slope, overall, shift [samples]) from objective-rating-metrics 1.3
 PACKAGE_RESULTS = {

@@ -44,10 +44,6 @@ def decay(error_ratio: float, zero_at: float = 3.0) -> float:
     return float(max(0.0, (zero_at - error_ratio) / (zero_at - 1.0)))
 
 
-def _distance_to_interval(value: float, lo: float, hi: float) -> float:
-    return max(0.0, lo - value, value - hi)
-
-
 def _interval_gap(a_lo: float, a_hi: float, b_lo: float, b_hi: float) -> float:
     """Distance between intervals [a_lo, a_hi] and [b_lo, b_hi] (0 when they overlap)."""
     return max(0.0, b_lo - a_hi, a_lo - b_hi)
@@ -94,20 +90,16 @@ def seed_spread_score(
     reference = _finite(reference, "reference value")
     tolerance = _finite(tolerance, "tolerance")
     lo, hi = seed_interval(values, central)
-    gap = _distance_to_interval(reference, lo, hi)
+    gap = _interval_gap(reference, reference, lo, hi)
     if tolerance == 0.0:
         return 1.0 if gap == 0.0 else 0.0
     return decay(gap / tolerance, zero_at)
 
 
-def _scaled(value: float | None, log: bool) -> float:
-    if value is None:
-        return math.nan
-    if log:
-        if value <= 0:
-            return -math.inf
-        return math.log10(value)
-    return value
+def _scaled(value: float, log: bool) -> float:
+    if not log:
+        return value
+    return math.log10(value) if value > 0 else -math.inf
 
 
 def range_score(

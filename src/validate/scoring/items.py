@@ -55,7 +55,6 @@ from validate.scoring.results import (
     ItemResult,
     Seeds,
     describe_value,
-    reference_text,
     tolerance_text,
     unit_label,
 )
@@ -217,19 +216,28 @@ def _score_scalar_value(item: ReferenceItem, reference: float, value: Any) -> tu
     return score, {"reference": reference, "tolerance": tolerance, "relative_error": relative}
 
 
+def _over_channels(item, value, digitised, score_one, unnamed: str):
+    """A figure item: ``score_one(reference curve, simulated value)`` of each digitised
+    dataset against its simulated channel, and their mean (detail per channel, or under
+    ``unnamed`` for a single unnamed pairing)."""
+    references = _reference_channels(item, _figure_file(item, digitised))
+    pairs, missing = _match_channels(references, value)
+    scores, detail = [], ({"missing_channels": missing} if missing else {})
+    for channel, reference, simulated in pairs:
+        score, sub = score_one(reference, simulated)
+        scores.append(score)
+        detail[str(channel) if channel is not None else unnamed] = {"score": score, **sub}
+    return float(np.mean(scores)), detail
+
+
 def _score_scalar(item, value, digitised):
     if item.figure_data is None:
         return _score_scalar_value(item, item.value, value)
-    file = _figure_file(item, digitised)
-    references = _reference_channels(item, file)
-    pairs, missing = _match_channels(references, value)
-    scores, detail = [], {"missing_channels": missing} if missing else {}
-    for channel, curve, simulated in pairs:
-        reference = reduce_curve(item.figure_data.reducer, curve)
-        score, sub = _score_scalar_value(item, reference, simulated)
-        scores.append(score)
-        detail[str(channel) if channel is not None else "value"] = {"score": score, **sub}
-    return float(np.mean(scores)), detail
+
+    def one(curve, simulated):
+        return _score_scalar_value(item, reduce_curve(item.figure_data.reducer, curve), simulated)
+
+    return _over_channels(item, value, digitised, one, "value")
 
 
 def _range_params(item):
@@ -261,16 +269,10 @@ def _score_range_set(item, value, digitised):
         array = np.ravel(np.asarray(value, dtype=float))
     if array.size == 0 or not np.all(np.isfinite(array)):
         raise _Unscorable("the set of simulated values is empty or not finite")
-    inside = float(
-        np.mean(
-            (array >= (lo if lo is not None else -np.inf))
-            & (array <= (hi if hi is not None else np.inf))
-        )
-    )
-    return range_set_score(array, lo, hi, **kwargs), {
-        "n_values": int(array.size),
-        "fraction_in_range": inside,
-    }
+    lo_, hi_ = -np.inf if lo is None else lo, np.inf if hi is None else hi
+    inside = float(np.mean((array >= lo_) & (array <= hi_)))
+    score = range_set_score(array, lo, hi, **kwargs)
+    return score, {"n_values": int(array.size), "fraction_in_range": inside}
 
 
 def _score_trend(item, value, digitised):
@@ -374,17 +376,10 @@ def _curve_score(item: ReferenceItem, reference: Curve, simulated: Any) -> tuple
 
 
 def _score_curve(item, value, digitised):
-    file = _figure_file(item, digitised)
-    references = _reference_channels(item, file)
-    pairs, missing = _match_channels(references, value)
-    scores, detail = [], ({"missing_channels": missing} if missing else {})
-    for channel, reference, simulated in pairs:
-        score, sub = _mean_over_seeds(
-            simulated, lambda v, ref=reference: _curve_score(item, ref, v)
-        )
-        scores.append(score)
-        detail[str(channel) if channel is not None else "curve"] = {"score": score, **sub}
-    return float(np.mean(scores)), detail
+    def one(reference, simulated):
+        return _mean_over_seeds(simulated, lambda v: _curve_score(item, reference, v))
+
+    return _over_channels(item, value, digitised, one, "curve")
 
 
 _RULES = {
@@ -411,7 +406,7 @@ def score_item(
         "role": item.role,
         "rule": item.scoring.rule,
         "weight": weight,
-        "reference": reference_text(item),
+        "reference": item.reference_text(),
         "source": item.source_ref,
         "quantity": item.quantity,
         "unit": unit_label(item.unit),
@@ -448,22 +443,15 @@ def score_item(
     if item.role == "calibration":
         message = "calibration target: the inputs were fitted to it, so it is not counted"
         return result(CALIBRATION, float(score), detail, message)
-    if _inconclusive(detail):
-        return result(INCONCLUSIVE, float(score), detail, _inconclusive(detail))
-    return result(SCORED, float(score), detail)
+    why = _inconclusive(detail)
+    return result(INCONCLUSIVE if why else SCORED, float(score), detail, why)
 
 
 def _inconclusive(detail: Mapping[str, Any]) -> str:
-    """The reason a (possibly per-channel) seed-spread score is inconclusive, or ''."""
-    if not isinstance(detail, Mapping):
-        return ""
+    """The reason a seed-spread score is inconclusive (a figure item's: when every channel's
+    is), or ''."""
     if isinstance(detail.get("inconclusive"), str):
         return detail["inconclusive"]
-    subs = [v for v in detail.values() if isinstance(v, Mapping) and v.get("inconclusive")]
-    return (
-        subs[0]["inconclusive"]
-        if subs
-        and len(subs)
-        == len([v for v in detail.values() if isinstance(v, Mapping) and "score" in v])
-        else ""
-    )
+    channels = [v for v in detail.values() if isinstance(v, Mapping) and "score" in v]
+    reasons = [v["inconclusive"] for v in channels if v.get("inconclusive")]
+    return reasons[0] if reasons and len(reasons) == len(channels) else ""

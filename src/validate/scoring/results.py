@@ -17,7 +17,7 @@ import numpy as np
 
 from validate.keys import mlflow_key
 from validate.reference import Curve, ReferenceItem
-from vbisim.units import DIMENSIONLESS, unit_label  # noqa: F401 - re-exported
+from vbisim.units import unit_label
 
 SCORED = "scored"
 INVALID = "invalid"
@@ -88,44 +88,19 @@ def with_unit(text: str, unit: str | None) -> str:
 
 
 def _g(x: float | None, digits: int = 4) -> str:
-    if x is None:
-        return "?"
-    x = float(x)
-    if np.isnan(x):
-        return "nan"
-    return f"{x:.{digits}g}"
-
-
-def reference_text(item: ReferenceItem) -> str:
-    """The paper's value with its unit: value, range, expected trend or figure file."""
-    if item.value is not None:
-        return with_unit(f"{item.value:g}", item.unit)
-    if item.range is not None:
-        lo, hi = item.range
-        lo_text = "-inf" if lo is None else f"{lo:g}"
-        hi_text = "inf" if hi is None else f"{hi:g}"
-        return with_unit(f"[{lo_text}, {hi_text}]", item.unit)
-    if item.expected is not None:
-        return item.expected
-    if item.figure_data is not None:
-        return f"figure ({item.figure_data.file})"
-    return ""
+    return "?" if x is None else f"{float(x):.{digits}g}"
 
 
 def tolerance_text(item: ReferenceItem, detail: Mapping[str, Any] | None = None) -> str:
     """The acceptance band as text (``+-0.05 Hz``, ``+-10 %``), or ``""`` when the rule has
     none. The absolute band the score used (``detail["tolerance"]``) wins when present."""
-    detail = detail or {}
-    tol = item.scoring.tolerance
-    if isinstance(detail.get("tolerance"), int | float):
-        if detail["tolerance"] == 0:
-            return "exact"
-        return with_unit(f"+-{_g(detail['tolerance'], 3)}", item.unit)
+    used = (detail or {}).get("tolerance")
+    if isinstance(used, int | float):
+        return "exact" if used == 0 else with_unit(f"+-{_g(used, 3)}", item.unit)
+    tol, params = item.scoring.tolerance, item.scoring.params
     if tol is None:
-        params = item.scoring.params
-        if item.scoring.rule == "comparison" and "margin" in params:
-            return f"margin {params['margin']:g}"
-        return ""
+        margin = item.scoring.rule == "comparison" and "margin" in params
+        return f"margin {params['margin']:g}" if margin else ""
     parts = []
     if tol.abs is not None:
         parts.append(with_unit(f"+-{tol.abs:g}", item.unit))
@@ -141,15 +116,30 @@ def _array_text(array: np.ndarray, unit: str, n_seeds: int | None = None) -> str
     return with_unit(f"[{_g(array.min(), 3)}, {_g(array.max(), 3)}]", unit) + over
 
 
-def _curve_text(x, y, unit: str) -> str:
+def _extent(y: np.ndarray, unit: str) -> str:
+    return with_unit(f"[{_g(np.nanmin(y), 3)}, {_g(np.nanmax(y), 3)}]", unit)
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, int | float | np.floating | np.integer)
+
+
+def _is_xy(value) -> bool:
+    return isinstance(value, tuple | list) and len(value) == 2 and np.ndim(value[0]) == 1
+
+
+def _curve_y(value) -> np.ndarray:
+    """The y values of a curve (a Curve or an (x, y) pair); TypeError for anything else."""
+    if isinstance(value, Curve):
+        return value.y
+    if _is_xy(value):
+        return np.asarray(value[1], dtype=float)
+    raise TypeError("not a curve")
+
+
+def _curve_text(y, unit: str) -> str:
     y = np.asarray(y, dtype=float)
-    if y.size == 0:
-        return "curve (0 points)"
-    return (
-        f"curve ({y.size} points, y in "
-        + with_unit(f"[{_g(np.nanmin(y), 3)}, {_g(np.nanmax(y), 3)}]", unit)
-        + ")"
-    )
+    return f"curve ({y.size} points, y in {_extent(y, unit)})" if y.size else "curve (0 points)"
 
 
 def describe_value(value: Any, unit: str | None = "", detail: Mapping | None = None) -> str:
@@ -172,11 +162,10 @@ def _describe(value: Any, unit: str, detail: Mapping) -> str:
     if isinstance(value, Seeds):
         return _describe_seeds(value, unit, detail)
     if isinstance(value, Curve):
-        return _curve_text(value.x, value.y, unit)
+        return _curve_text(value.y, unit)
     if isinstance(value, Mapping):
-        parts = [f"{k}: {_describe(v, unit, {})}" for k, v in value.items()]
-        return "; ".join(parts)
-    if isinstance(value, int | float | np.floating | np.integer):
+        return "; ".join(f"{k}: {_describe(v, unit, {})}" for k, v in value.items())
+    if _is_number(value):
         return with_unit(_g(value), unit)
     if (
         isinstance(value, tuple)
@@ -184,8 +173,8 @@ def _describe(value: Any, unit: str, detail: Mapping) -> str:
         and all(isinstance(v, Seeds) or np.ndim(v) == 0 for v in value)
     ):
         return f"a = {_describe(value[0], unit, {})}, b = {_describe(value[1], unit, {})}"
-    if isinstance(value, tuple | list) and len(value) == 2 and np.ndim(value[0]) == 1:
-        return _curve_text(value[0], value[1], unit)
+    if _is_xy(value):
+        return _curve_text(value[1], unit)
     array = np.ravel(np.asarray(value, dtype=float))
     return _array_text(array, unit) if array.size else "0 values"
 
@@ -196,15 +185,13 @@ def _describe_seeds(value: Seeds, unit: str, detail: Mapping) -> str:
         lo, hi = detail["seed_interval"]
         return with_unit(f"[{_g(lo, 3)}, {_g(hi, 3)}]", unit) + f" (central interval of {n} seeds)"
     first = value.values[0]
-    if all(isinstance(v, int | float | np.floating | np.integer) for v in value.values):
+    if all(_is_number(v) for v in value.values):
         array = np.asarray(value.values, dtype=float)
         return (
             with_unit(f"{_g(array.mean())} +- {_g(array.std(ddof=0), 2)}", unit)
             + f" ({n} seeds, range [{_g(array.min(), 3)}, {_g(array.max(), 3)}])"
         )
-    if isinstance(first, Curve) or (
-        isinstance(first, tuple | list) and len(first) == 2 and np.ndim(first[0]) == 1
-    ):
+    if isinstance(first, Curve) or _is_xy(first):
         return f"{n} seeds of " + _describe(first, unit, {}) + " (first seed)"
     if isinstance(first, tuple) and len(first) == 2:
         a = Seeds([v[0] for v in value.values])
@@ -213,13 +200,11 @@ def _describe_seeds(value: Seeds, unit: str, detail: Mapping) -> str:
     if isinstance(first, Mapping):
         channels = ", ".join(map(str, first))
         try:  # curves per channel: their pooled extent over seeds and channels
-            ys = [_xy(c)[1] for v in value.values for c in v.values()]
+            ys = [_curve_y(c) for v in value.values for c in v.values()]
             points = {y.size for y in ys}
-            y = np.concatenate(ys)
             size = f"{points.pop()} points" if len(points) == 1 else "curves"
-            return f"{n} seeds x {len(first)} channels ({channels}), {size}, y in " + with_unit(
-                f"[{_g(np.nanmin(y), 3)}, {_g(np.nanmax(y), 3)}]", unit
-            )
+            extent = _extent(np.concatenate(ys), unit)
+            return f"{n} seeds x {len(first)} channels ({channels}), {size}, y in {extent}"
         except (TypeError, ValueError, IndexError):
             return f"{n} seeds of {{{channels}}}"
     array = np.concatenate([np.ravel(np.asarray(v, dtype=float)) for v in value.values])
@@ -227,11 +212,3 @@ def _describe_seeds(value: Seeds, unit: str, detail: Mapping) -> str:
     if isinstance(detail.get("fraction_in_range"), float):
         text += f" ({array.size} values, {100 * detail['fraction_in_range']:.0f} % inside)"
     return text
-
-
-def _xy(value) -> tuple[np.ndarray, np.ndarray]:
-    if isinstance(value, Curve):
-        return value.x, value.y
-    if isinstance(value, tuple | list) and len(value) == 2 and np.ndim(value[0]) == 1:
-        return np.asarray(value[0], dtype=float), np.asarray(value[1], dtype=float)
-    raise TypeError("not a curve")

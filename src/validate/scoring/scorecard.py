@@ -10,6 +10,7 @@ per rule and the statuses are described in :mod:`validate.scoring.items`, the ga
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Iterable, Mapping
 from typing import Any
 
@@ -19,6 +20,10 @@ from validate.scoring import formats
 from validate.scoring.gates import GateReport, evaluate_gates
 from validate.scoring.items import score_item
 from validate.scoring.results import ItemResult
+
+#: The columns of ``scorecard.csv``, in order (``id``: the item id; ``detail``: as JSON).
+COLUMNS = ("id", "kind", "role", "rule", "status", "score", "weight", "reference", "simulated",
+           "quantity", "source", "message", "unit", "tolerance", "detail")  # fmt: skip
 
 
 class Scorecard:
@@ -80,19 +85,11 @@ class Scorecard:
         return float(sum(r.weight * r.score for r in self.counted) / weight)
 
     def status_counts(self) -> dict[str, int]:
-        counts: dict[str, int] = {}
-        for r in self.results:
-            counts[r.status] = counts.get(r.status, 0) + 1
-        return counts
+        return dict(Counter(r.status for r in self.results))
 
     def evaluate_gates(self, gates: Mapping[str, Any] | None) -> GateReport:
-        """Check acceptance gates given as a plain mapping, e.g. from a Hydra config.
-
-        Keys: ``min_total`` (the total must reach it; no scored item fails it), ``hard``
-        (``{item_id: min_score}``; an item not scored fails its gate), ``min_scored`` (at least
-        this many items scored), ``allow_invalid`` (default false: any ``invalid`` item - NaN,
-        Inf, unusable data - fails the gate ``no_invalid``). Unknown keys raise ``ValueError``.
-        """
+        """Check acceptance gates given as a plain mapping, e.g. from a Hydra config
+        (:func:`validate.scoring.gates.evaluate_gates`)."""
         return evaluate_gates(self.results, self.total, gates)
 
     # ------------------------------------------------------------------ outputs
@@ -109,24 +106,10 @@ class Scorecard:
         return metrics
 
     def rows(self) -> list[dict[str, Any]]:
+        """One dict per item, the columns of ``scorecard.csv`` (:data:`COLUMNS`)."""
         return [
-            {
-                "id": r.item_id,
-                "kind": r.kind,
-                "role": r.role,
-                "rule": r.rule,
-                "status": r.status,
-                "score": r.score,
-                "weight": r.weight,
-                "reference": r.reference,
-                "simulated": r.simulated,
-                "quantity": r.quantity,
-                "source": r.source,
-                "message": r.message,
-                "unit": r.unit,
-                "tolerance": r.tolerance,
-                "detail": formats.json_detail(r.detail),
-            }
+            {"id": r.item_id, **{c: getattr(r, c) for c in COLUMNS[1:-1]}}
+            | {"detail": formats.json_detail(r.detail)}
             for r in self.results
         ]
 
