@@ -19,26 +19,12 @@ from vbisim.units import unit_label
 
 KINDS = ("EXP", "ANAL", "MODEL", "CLAIM")
 ROLES = ("calibration", "validation")
-RULES = (
-    "scalar",
-    "range",
-    "range_set",
-    "trend",
-    "comparison",
-    "curve_iso18571",
-    "curve_sprague_geers",
-    "curve_log_error",
-    "pointwise",
-)
 CURVE_RULES = ("curve_iso18571", "curve_sprague_geers", "curve_log_error", "pointwise")
-REDUCERS = (
-    "mean_x",
-    "mean_y",
-    "rms_y",
-    "pearson_xy",
-    "mean_abs_rel_diff_xy",
-    "weighted_mean_x",
-    "argmax_x",
+RULES = ("scalar", "range", "range_set", "trend", "comparison", *CURVE_RULES)
+#: How a figure item scored as a scalar reads its reference from the curves
+#: (validate.scoring.items.reduce_curve).
+REDUCERS = tuple(
+    "mean_x mean_y rms_y pearson_xy mean_abs_rel_diff_xy weighted_mean_x argmax_x".split()
 )
 TOLERANCE_KEYS = ("abs", "rel", "resolution_multiple")
 
@@ -183,17 +169,14 @@ class ReferenceItem:
         An item condition that is a list matches any of its members; a requested value that
         is a list matches when any of its members does. A key the item lacks never matches.
         """
-        for key, wanted in conditions.items():
-            if key not in self.conditions:
-                return False
-            have = self.conditions[key]
-            have_set = set(map(str, have)) if isinstance(have, list | tuple) else {str(have)}
-            wanted_set = (
-                set(map(str, wanted)) if isinstance(wanted, list | tuple) else {str(wanted)}
-            )
-            if not have_set & wanted_set:
-                return False
-        return True
+        return all(
+            key in self.conditions and _as_set(self.conditions[key]) & _as_set(wanted)
+            for key, wanted in conditions.items()
+        )
+
+
+def _as_set(value) -> set[str]:
+    return set(map(str, value)) if isinstance(value, list | tuple) else {str(value)}
 
 
 class Catalogue:
@@ -243,30 +226,24 @@ class Catalogue:
         are conditions (see :meth:`ReferenceItem.matches`), e.g. ``study="tno_test"``,
         ``vehicle="tno_7dof"``, ``bridge="rigid"``.
         """
-        kinds = {kind} if isinstance(kind, str) else (set(kind) if kind is not None else None)
-        patterns = list(ids) if ids is not None else None
-        any_tags = set(tags_any) if tags_any is not None else None
-        no_tags = set(tags_none) if tags_none is not None else set()
-        chosen = []
-        for item in self._items:
-            if patterns is not None and not any(fnmatch.fnmatchcase(item.id, p) for p in patterns):
-                continue
-            if kinds is not None and item.kind not in kinds:
-                continue
-            if role is not None and item.role != role:
-                continue
-            if quantity is not None and not fnmatch.fnmatchcase(item.quantity, quantity):
-                continue
-            if any_tags is not None and not any_tags & set(item.tags):
-                continue
-            if no_tags & set(item.tags):
-                continue
-            if figure is not None and item.is_figure_item != figure:
-                continue
-            if conditions and not item.matches(**conditions):
-                continue
-            chosen.append(item)
-        return Catalogue(chosen)
+        patterns = None if ids is None else list(ids)
+        kinds = None if kind is None else ({kind} if isinstance(kind, str) else set(kind))
+        any_tags, no_tags = set(tags_any or ()), set(tags_none or ())
+
+        def keep(item: ReferenceItem) -> bool:
+            tags = set(item.tags)
+            return (
+                (patterns is None or any(fnmatch.fnmatchcase(item.id, p) for p in patterns))
+                and (kinds is None or item.kind in kinds)
+                and (role is None or item.role == role)
+                and (quantity is None or fnmatch.fnmatchcase(item.quantity, quantity))
+                and (tags_any is None or bool(any_tags & tags))
+                and not no_tags & tags
+                and (figure is None or item.is_figure_item == figure)
+                and item.matches(**conditions)
+            )
+
+        return Catalogue(item for item in self._items if keep(item))
 
     def counts(self, by: str) -> dict[str, int]:
         """Number of items per value of ``by`` (``kind``, ``role``, ``source_group``, ``rule``)."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import fields
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -80,29 +81,9 @@ def _merge(defaults: Mapping[str, Any], raw: Mapping[str, Any]) -> dict[str, Any
     return merged
 
 
-_ITEM_KEYS = {
-    "id",
-    "source",
-    "kind",
-    "conditions",
-    "quantity",
-    "unit",
-    "scoring",
-    "role",
-    "notes",
-    "value",
-    "range",
-    "resolution",
-    "x_quantity",
-    "x_unit",
-    "expected",
-    "operands",
-    "figure_data",
-    "calibrates",
-    "maps_to",
-    "tags",
-    "weight",
-}
+#: The fields an item may have in YAML: ReferenceItem's, its source as ``source: {ref, quote}``.
+_NOT_YAML = {"source_ref", "source_quote", "file"}
+_ITEM_KEYS = {f.name for f in fields(ReferenceItem)} - _NOT_YAML | {"source"}
 
 
 def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
@@ -240,23 +221,9 @@ def _check_rule_fields(item: ReferenceItem, where: str) -> None:
         raise CatalogueError(f"{where}: scoring needs a reason (why this tolerance/rule)")
 
 
-#: Items of each catalogue file already read, by (path, mtime, size): the items are frozen, and
-#: a case reads the catalogue several times (its items, its tables, Table 4).
-_FILE_CACHE: dict[tuple[str, int, int], list[ReferenceItem]] = {}
-
-
 def load_catalogue_file(path: str | Path) -> list[ReferenceItem]:
-    """Items of one catalogue YAML file (``part``, optional ``defaults``, ``items``); a file
-    already read and unchanged since (same modification time and size) is not parsed again."""
+    """Items of one catalogue YAML file (``part``, optional ``defaults``, ``items``)."""
     path = Path(path)
-    stat = path.stat()
-    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
-    if key not in _FILE_CACHE:
-        _FILE_CACHE[key] = _read_catalogue_file(path)
-    return list(_FILE_CACHE[key])
-
-
-def _read_catalogue_file(path: Path) -> list[ReferenceItem]:
     with path.open(encoding="utf-8") as handle:
         data = yaml.load(handle, Loader=_YAML_LOADER)
     if not isinstance(data, Mapping) or "items" not in data:
