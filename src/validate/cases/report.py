@@ -30,16 +30,6 @@ def aggregate_metrics(sweep: SweepResults) -> dict[str, float]:
     return out
 
 
-def _first_seed_runs(sweep: SweepResults):
-    seeds = [s.labels.get("seed") for s in sweep.sims]
-    first = seeds[0]
-    return [
-        (s, o)
-        for s, o in zip(sweep.sims, sweep.outputs, strict=True)
-        if s.labels.get("seed") == first
-    ]
-
-
 def psd_plot(cfg: Mapping, sweep: SweepResults, where: str):
     """Wheel-load PSDs per speed: the mean over the seeds with their range shaded, and the
     road's band limit at each speed (from the road config) marked."""
@@ -49,7 +39,6 @@ def psd_plot(cfg: Mapping, sweep: SweepResults, where: str):
     for sim, out in zip(sweep.sims, sweep.outputs, strict=True):
         by_speed.setdefault(float(sim.labels["speed_kmh"]), []).append(out.result)
     speeds = sorted(by_speed)
-    road = cfg.get("road") or {}
     nseeds = max(len(g) for g in by_speed.values())
     seeds = f" over {nseeds} seeds" if nseeds > 1 else ""
     where = where.rsplit(", seed", 1)[0]  # all seeds are drawn
@@ -57,91 +46,59 @@ def psd_plot(cfg: Mapping, sweep: SweepResults, where: str):
         [by_speed[v] for v in speeds],
         [f"{v:g} km/h" for v in speeds],
         f"{cfg['case']['name']}: PSD of dynamic wheel loads{seeds}, {where}",
-        band_limits_hz=[plots.road_band_limit_hz(road, v) for v in speeds],
+        band_limits_hz=[plots.road_band_limit_hz(cfg.get("road") or {}, v) for v in speeds],
     )
 
 
 def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
     """Wheel loads per speed (first seed), their PSDs (every seed), RMS / dominant frequency /
-    DIF vs speed."""
+    DIF vs speed; on a bridge its response, the vehicle's accelerations and the first modes."""
     from validate import plots  # matplotlib only when a case draws its figures
 
-    case = cfg["case"]
-    runs = _first_seed_runs(sweep)
+    files = []
+
+    def save(stem: str, fig) -> None:
+        files.append(plots.save(fig, plot_dir / f"{stem}.png"))
+
+    name, seed = cfg["case"]["name"], sweep.sims[0].labels.get("seed")
+    runs = list(zip(sweep.sims, sweep.outputs, strict=True))
+    runs = [(s, o) for s, o in runs if s.labels.get("seed") == seed]
     results = [o.result for _, o in runs]
     labels = [f"{s.labels['speed_kmh']:g} km/h" for s, _ in runs]
-    seed = runs[0][0].labels.get("seed")
     where = f"{cfg['vehicle']['name']} on {cfg['road'].get('name') or cfg['road']['type']}"
     where += f", {cfg['bridge'].get('name', 'rigid')}" + (
         f", seed {seed}" if seed is not None else ""
     )
-    files = [
-        plots.save(
-            plots.wheel_loads(results, labels, f"{case['name']}: dynamic wheel loads, {where}"),
-            plot_dir / "wheel_loads.png",
-        ),
-        plots.save(psd_plot(cfg, sweep, where), plot_dir / "wheel_load_psd.png"),
-    ]
+    save("wheel_loads", plots.wheel_loads(results, labels, f"{name}: dynamic wheel loads, {where}"))
+    save("wheel_load_psd", psd_plot(cfg, sweep, where))
     table = sweep.table
     nseeds = table["seed"].nunique() if "seed" in table else 1
     band = f" (line: mean of {nseeds} seeds, band: their range)" if nseeds > 1 else ""
-    files.append(
-        plots.save(
-            plots.metric_vs_speed(
-                table,
-                "rms_kN",
-                "RMS of P - P_static [kN]",
-                f"{case['name']}: RMS of dynamic wheel loads{band}",
-            ),
-            plot_dir / "rms_vs_speed.png",
-        )
+    rms_title = f"{name}: RMS of dynamic wheel loads{band}"
+    save(
+        "rms_vs_speed",
+        plots.metric_vs_speed(table, "rms_kN", "RMS of P - P_static [kN]", rms_title),
     )
     wheel_cols = {f"domfreq_hz.{w}" for w in results[0].wheel_ids}
-    files.append(
-        plots.save(
-            plots.metric_vs_speed(
-                table[
-                    [c for c in table.columns if c in wheel_cols or not c.startswith("domfreq_hz.")]
-                ],
-                "domfreq_hz",
-                "dominant frequency [Hz]",
-                f"{case['name']}: dominant frequency of wheel loads{band}",
-            ),
-            plot_dir / "domfreq_vs_speed.png",
-        )
+    wheels = table[[c for c in table if c in wheel_cols or not c.startswith("domfreq_hz.")]]
+    f_title = f"{name}: dominant frequency of wheel loads{band}"
+    save(
+        "domfreq_vs_speed",
+        plots.metric_vs_speed(wheels, "domfreq_hz", "dominant frequency [Hz]", f_title),
     )
-    if results[0].response_w_m is not None and any(c.startswith("dif.") for c in table.columns):
-        files.append(
-            plots.save(
-                plots.metric_vs_speed(
-                    table,
-                    "dif",
-                    "DIF [-]",
-                    f"{case['name']}: DIF of girder midspan deflection{band}",
-                ),
-                plot_dir / "dif_vs_speed.png",
-            )
-        )
-        files.append(
-            plots.save(
-                plots.bridge_response(results, labels, f"{case['name']}: {where}"),
-                plot_dir / "bridge_response.png",
-            )
-        )
-        files.append(
-            plots.save(
-                plots.vehicle_accelerations(results, labels, f"{case['name']}: {where}"),
-                plot_dir / "vehicle_accelerations.png",
-            )
-        )
-        bridge = sweep.outputs[0].models.bridge
-        if hasattr(bridge, "mode_table"):  # a finite-element bridge: its first modes
-            from vbisim.bridge.plots import plot_mode_shapes
+    if results[0].response_w_m is None or not any(c.startswith("dif.") for c in table):
+        return files
+    dif_title = f"{name}: DIF of girder midspan deflection{band}"
+    save("dif_vs_speed", plots.metric_vs_speed(table, "dif", "DIF [-]", dif_title))
+    save("bridge_response", plots.bridge_response(results, labels, f"{name}: {where}"))
+    save("vehicle_accelerations", plots.vehicle_accelerations(results, labels, f"{name}: {where}"))
+    bridge = sweep.outputs[0].models.bridge
+    if hasattr(bridge, "mode_table"):  # a finite-element bridge: its first modes
+        from vbisim.bridge.plots import plot_mode_shapes
 
-            fig = plot_mode_shapes(bridge, modes=min(6, bridge.n_modes))
-            path = plot_dir / "bridge_modes.png"
-            fig.savefig(path, dpi=110)
-            files.append(path)
+        fig = plot_mode_shapes(bridge, modes=min(6, bridge.n_modes))
+        fig.savefig(plot_dir / "bridge_modes.png", dpi=110)
+        files.append(plot_dir / "bridge_modes.png")
     return files
 
 
