@@ -39,13 +39,7 @@ from validate.cases.sweep import SweepResults
 from validate.reference import Curve
 from validate.scoring import Seeds
 
-REDUCERS = {
-    "mean": np.mean,
-    "median": np.median,
-    "std": np.std,
-    "max": np.max,
-    "min": np.min,
-}
+REDUCERS = {"mean": np.mean, "median": np.median, "std": np.std, "max": np.max, "min": np.min}
 
 
 def _channels(spec: Mapping, result) -> list[str]:

@@ -86,6 +86,12 @@ _NOT_YAML = {"source_ref", "source_quote", "file"}
 _ITEM_KEYS = {f.name for f in fields(ReferenceItem)} - _NOT_YAML | {"source"}
 
 
+def _one_of(value, allowed: tuple, what: str, where: str):
+    if value not in allowed:
+        raise CatalogueError(f"{where}: {what} {value!r} not in {allowed}")
+    return value
+
+
 def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
     item_id = raw.get("id")
     where = f"{file}: item {item_id!r}"
@@ -99,18 +105,12 @@ def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
     source = raw.get("source") or {}
     if not source.get("ref") or not source.get("quote"):
         raise CatalogueError(f"{where}: source needs 'ref' and 'quote'")
-    kind = raw.get("kind")
-    if kind not in KINDS:
-        raise CatalogueError(f"{where}: kind {kind!r} not in {KINDS}")
-    role = raw.get("role")
-    if role not in ROLES:
-        raise CatalogueError(f"{where}: role {role!r} not in {ROLES}")
+    kind = _one_of(raw.get("kind"), KINDS, "kind", where)
+    role = _one_of(raw.get("role"), ROLES, "role", where)
     if role == "calibration" and not raw.get("calibrates"):
         raise CatalogueError(f"{where}: a calibration item must say what it calibrates")
     scoring_raw = raw.get("scoring") or {}
-    rule = scoring_raw.get("rule")
-    if rule not in RULES:
-        raise CatalogueError(f"{where}: scoring rule {rule!r} not in {RULES}")
+    rule = _one_of(scoring_raw.get("rule"), RULES, "scoring rule", where)
     params = {
         k: v for k, v in scoring_raw.items() if k not in {"rule", "tolerance", "zero_at", "reason"}
     }
@@ -140,8 +140,8 @@ def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
         if not figure_raw.get("file", "").endswith(".csv"):
             raise CatalogueError(f"{where}: figure_data.file must name a .csv file")
         reducer = figure_raw.get("reducer")
-        if reducer is not None and reducer not in REDUCERS:
-            raise CatalogueError(f"{where}: reducer {reducer!r} not in {REDUCERS}")
+        if reducer is not None:
+            _one_of(reducer, REDUCERS, "reducer", where)
         figure = FigureData(
             file=figure_raw["file"],
             datasets=tuple(figure_raw.get("datasets") or ()),
@@ -162,12 +162,8 @@ def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
         value=_number(raw.get("value"), f"{where}.value"),
         range=value_range,
         resolution=_number(raw.get("resolution"), f"{where}.resolution"),
-        x_quantity=raw.get("x_quantity"),
-        x_unit=raw.get("x_unit"),
-        expected=raw.get("expected"),
-        operands=raw.get("operands"),
+        **{k: raw.get(k) for k in ("x_quantity", "x_unit", "expected", "operands", "calibrates")},
         figure_data=figure,
-        calibrates=raw.get("calibrates"),
         maps_to=tuple([maps_to] if isinstance(maps_to, str) else maps_to),
         tags=tuple(raw.get("tags") or ()),
         weight=float(raw.get("weight", 1.0)),

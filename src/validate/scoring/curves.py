@@ -1,53 +1,32 @@
 """Curve comparisons: ISO/TS 18571 rating, Sprague-Geers errors, log-spectral and pointwise.
 
-ISO/TS 18571 (:func:`iso18571_uniform`, :func:`iso18571`)
------------------------------------------------------------
-A numpy implementation of the objective rating of ISO/TS 18571:2014 for non-ambiguous
-signals, following the reference implementation of TU Graz (PyPI package
-objective-rating-metrics 1.3) step for step, so that both give the same numbers on the same
-samples (tests/validate/test_scoring_iso18571.py checks it against that package's published
-examples):
+ISO/TS 18571:2014 (:func:`iso18571`) for non-ambiguous signals, step for step as the
+reference implementation of TU Graz (PyPI objective-rating-metrics 1.3), so that both give the
+same numbers on the same samples (tests/validate/test_scoring_iso18571.py checks that
+package's published examples). Overall R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S of:
 
-- corridor rating Z: inner / outer corridor half-widths a0 T_norm, b0 T_norm around the
-  reference (a0 = 0.05, b0 = 0.5, T_norm = max |reference|); a point inside the inner corridor
-  scores 1, outside the outer 0, in between ((b0 T_norm - |C - T|) / ((b0 - a0) T_norm))^kz,
-  kz = 2; Z is the mean over the points, computed on the unshifted curves;
-- phase rating E_P: the comparison curve is shifted left and right by up to eps_p N samples
-  (eps_p = 0.2) and truncated; the shift n_eps with the largest Pearson correlation of the
-  overlapping parts wins (on ties the smaller shift, and left before right);
-  E_P = ((eps_p N - n_eps) / (eps_p N))^kp, kp = 1, and 1 for no shift;
-- magnitude rating E_M: the shifted, truncated curves are aligned by dynamic time warping
-  (squared-difference cost; steps (-1,0), (0,-1), (-1,-1) of weight 1; Sakoe-Chiba band
-  |i - j| <= ceil(0.1 n) - 1; on ties the backtrack prefers the comparison index, then the
-  reference index, then the diagonal); e_M = ||C_w - T_w||_1 / ||T_w||_1 and
-  E_M = ((eps_m - e_M) / eps_m)^km, eps_m = 0.5, km = 1;
-- slope rating E_S: central-difference derivatives of the shifted curves, smoothed by a 9-point
-  moving average (1, 3, 5, 7 points at the ends); e_S = ||C' - T'||_1 / ||T'||_1 and
-  E_S = (eps_s - e_S) / eps_s, eps_s = 2;
-- overall R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S.
+- corridor Z on the unshifted curves: inner / outer half-widths a0, b0 x max |reference|
+  (0.05, 0.5), a point scoring ((b0 T - |C - T|) / ((b0 - a0) T))^2 in between;
+- phase E_P: the comparison shifted by up to 20 % of the samples, the shift of largest Pearson
+  correlation winning (on ties the smaller, left before right), E_P = 1 - shift / (0.2 N);
+- magnitude E_M: the shifted curves aligned by dynamic time warping (squared-difference cost,
+  Sakoe-Chiba band ceil(0.1 n) - 1, ties as the reference implementation),
+  E_M = 1 - ||C_w - T_w||_1 / ||T_w||_1 / 0.5;
+- slope E_S: central differences smoothed by a 9-point moving average (1, 3, 5, 7 points at
+  the ends), E_S = 1 - ||C' - T'||_1 / ||T'||_1 / 2.
 
-Deviations from the standard, all in the sampling:
+Deviation from the standard, in the sampling only: it asks for both signals at 10 kHz; our
+records are seconds long (10 kHz would make the DTW band hundreds of MB) and many x axes are
+not time, so :func:`common_grid` resamples both curves linearly onto ``n_samples`` uniform
+points (default 2000) over their overlap. Z and E_P converge quickly with n, E_M at first
+order; measured on a 3-s pair with 2.4 and 12 Hz content (docs/validation.md): overall 0.607 /
+0.624 / 0.632 / 0.631 at n = 500 / 1000 / 2000 / 4000. Curves already on one common uniform
+grid are used as they are (how the 10 kHz cross-check runs). The DTW fills only its band
+(memory n x 0.2 n), the same cells as a full n x n matrix.
 
-- The standard asks for both signals at 10 kHz over a common interval. :func:`iso18571`
-  resamples both curves linearly onto ``n_samples`` uniform points (default 2000) over the
-  overlap of their x ranges, because our records are seconds long (10 kHz would make the DTW
-  band hundreds of MB) and many x axes are not time (speed, frequency). Z and E_P converge
-  quickly with n; E_M converges at first order (the DTW warps in whole samples) and E_S's
-  9-point smoothing spans 9/n of the interval instead of 0.9 ms. Measured on a 3-s pair with
-  2.4 and 12 Hz content (docs/validation.md): overall 0.607 / 0.624 / 0.632 / 0.631 at
-  n = 500 / 1000 / 2000 / 4000, magnitude 0.548 / 0.615 / 0.649 / 0.666. Pass ``n_samples``
-  to change it; curves already on one common uniform grid are used as they are (that is how
-  the 10 kHz cross-check runs).
-- The DTW is computed in a band of width 2 ceil(0.1 n) - 1 (memory n x 0.2 n doubles, 6.4 MB at
-  n = 2000) instead of a full n x n cost matrix: the same cells, since the band excludes the
-  rest.
-
-Sprague-Geers (:func:`sprague_geers`)
--------------------------------------
-Magnitude M = sqrt(I_cc / I_mm) - 1, phase P = arccos(I_mc / sqrt(I_mm I_cc)) / pi,
-comprehensive C = sqrt(M^2 + P^2), with I_ab the trapezoidal integral of a(x) b(x) over the
-common grid (m = reference/measured, c = computed). A copy scaled by s gives M = s - 1, P = 0;
-a sine shifted by phi over whole periods gives M = 0, P = phi / pi.
+Sprague-Geers (:func:`sprague_geers`): M = sqrt(I_cc / I_mm) - 1, P = arccos(I_mc /
+sqrt(I_mm I_cc)) / pi, C = sqrt(M^2 + P^2), I_ab the trapezoidal integral of a b (m =
+reference, c = computed): a copy scaled by s gives M = s - 1, P = 0.
 """
 
 from __future__ import annotations
@@ -117,6 +96,17 @@ def normalise_peak(y: np.ndarray) -> np.ndarray:
     return y / peak
 
 
+def _on_common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples, normalise):
+    """:func:`common_grid`, then each curve divided by its own peak |y| for
+    ``normalise="peak"`` (shape-only comparison)."""
+    x, ref, cmp = common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples)
+    if normalise == "peak":
+        return x, normalise_peak(ref), normalise_peak(cmp)
+    if normalise is not None:
+        raise ValueError(f"unknown normalise {normalise!r}")
+    return x, ref, cmp
+
+
 # ----------------------------------------------------------------------------- ISO/TS 18571
 
 
@@ -158,13 +148,9 @@ class Iso18571Rating:
     n: int
 
     def as_dict(self) -> dict[str, float]:
-        return {
-            "iso_corridor": self.corridor,
-            "iso_phase": self.phase,
-            "iso_magnitude": self.magnitude,
-            "iso_slope": self.slope,
-            "iso_overall": self.overall,
-            "iso_shift_samples": float(self.shift),
+        ratings = ("corridor", "phase", "magnitude", "slope", "overall")
+        return {f"iso_{k}": getattr(self, k) for k in ratings} | {
+            "iso_shift_samples": float(self.shift)
         }
 
 
@@ -204,6 +190,10 @@ def _phase_rating(shift: int, n: int, p: Iso18571Parameters) -> float:
     if abs(shift) >= threshold:
         return 0.0
     return float(((threshold - abs(shift)) / threshold) ** p.k_p)
+
+
+#: The DTW steps back, in the order the backtrack prefers on ties: (i-1, j), (i, j-1), diagonal.
+_DTW_STEPS = ((1, 0), (0, 1), (1, 1))
 
 
 def dtw_align(x: np.ndarray, y: np.ndarray, band: int) -> tuple[np.ndarray, np.ndarray]:
@@ -246,14 +236,8 @@ def dtw_align(x: np.ndarray, y: np.ndarray, band: int) -> tuple[np.ndarray, np.n
         candidates = (value(i - 1, j), value(i, j - 1), value(i - 1, j - 1))
         if all(math.isinf(c) for c in candidates):
             break
-        step = int(np.argmin(candidates))
-        if step == 0:
-            i -= 1
-        elif step == 1:
-            j -= 1
-        else:
-            i -= 1
-            j -= 1
+        di, dj = _DTW_STEPS[int(np.argmin(candidates))]
+        i, j = i - di, j - dj
         path_i.append(i)
         path_j.append(j)
     return np.array(path_i[::-1]), np.array(path_j[::-1])
@@ -336,17 +320,9 @@ def iso18571(
     normalise: str | None = None,
     params: Iso18571Parameters | None = None,
 ) -> Iso18571Rating:
-    """ISO/TS 18571 rating of a comparison (simulated) curve against a reference curve.
-
-    The curves are put on one uniform grid by :func:`common_grid` (see the module docstring
-    for this deviation from the standard's 10 kHz); ``normalise="peak"`` divides each by its
-    own peak |y| first (shape-only comparison).
-    """
-    x, ref, cmp = common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples)
-    if normalise == "peak":
-        ref, cmp = normalise_peak(ref), normalise_peak(cmp)
-    elif normalise is not None:
-        raise ValueError(f"unknown normalise {normalise!r}")
+    """ISO/TS 18571 rating of a comparison (simulated) curve against a reference curve, on
+    one uniform grid (:func:`_on_common_grid`; the module docstring says why not 10 kHz)."""
+    x, ref, cmp = _on_common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples, normalise)
     return iso18571_uniform(ref, cmp, dx=float(x[1] - x[0]), params=params)
 
 
@@ -362,20 +338,15 @@ class SpragueGeers:
     comprehensive: float
 
     def as_dict(self) -> dict[str, float]:
-        return {
-            "sg_magnitude": self.magnitude,
-            "sg_phase": self.phase,
-            "sg_comprehensive": self.comprehensive,
-        }
+        return {f"sg_{k}": getattr(self, k) for k in ("magnitude", "phase", "comprehensive")}
 
 
-def sprague_geers_uniform(reference, comparison, x) -> SpragueGeers:
-    """Sprague-Geers errors of ``comparison`` against ``reference`` sampled at ``x``."""
-    m = np.asarray(reference, dtype=float)
-    c = np.asarray(comparison, dtype=float)
-    x = np.asarray(x, dtype=float)
-    if not (np.all(np.isfinite(m)) and np.all(np.isfinite(c))):
-        raise ValueError("curve contains NaN or Inf")
+def sprague_geers(
+    ref_x, ref_y, cmp_x, cmp_y, *, n_samples: int | None = None, normalise: str | None = None
+) -> SpragueGeers:
+    """Sprague-Geers errors of the comparison curve against the reference on one grid
+    (:func:`_on_common_grid`)."""
+    x, m, c = _on_common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples, normalise)
     i_mm = np.trapezoid(m * m, x)
     i_cc = np.trapezoid(c * c, x)
     i_mc = np.trapezoid(m * c, x)
@@ -385,16 +356,6 @@ def sprague_geers_uniform(reference, comparison, x) -> SpragueGeers:
     cosine = min(1.0, max(-1.0, i_mc / math.sqrt(i_mm * i_cc)))
     phase = math.acos(cosine) / math.pi
     return SpragueGeers(magnitude, phase, math.hypot(magnitude, phase))
-
-
-def sprague_geers(
-    ref_x, ref_y, cmp_x, cmp_y, *, n_samples: int | None = None, normalise: str | None = None
-) -> SpragueGeers:
-    """Sprague-Geers errors after :func:`common_grid` (and optional peak normalisation)."""
-    x, ref, cmp = common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples)
-    if normalise == "peak":
-        ref, cmp = normalise_peak(ref), normalise_peak(cmp)
-    return sprague_geers_uniform(ref, cmp, x)
 
 
 # ----------------------------------------------------------------------------- spectra, points

@@ -47,7 +47,7 @@ def reading_pairs(card: pd.DataFrame) -> pd.DataFrame:
         if MARK not in item_id:
             continue
         base_id, name = item_id.split(MARK, 1)
-        base = by_id.get(base_id)
+        base = by_id.get(base_id, {})
         ambiguity, adopted, label = READINGS.get(name, (name, "adopted", name))
         rows.append(
             {
@@ -55,10 +55,10 @@ def reading_pairs(card: pd.DataFrame) -> pd.DataFrame:
                 "reading": name,
                 "item": base_id,
                 "adopted": adopted,
-                "paper_adopted": None if base is None else base["reference"],
-                "ours_adopted": None if base is None else base["simulated"],
-                "status_adopted": None if base is None else base["status"],
-                "score_adopted": math.nan if base is None else _score(base["score"]),
+                "paper_adopted": base.get("reference"),
+                "ours_adopted": base.get("simulated"),
+                "status_adopted": base.get("status"),
+                "score_adopted": _score(base.get("score")),
                 "alternative": label,
                 "paper_alternative": alt["reference"],
                 "ours_alternative": alt["simulated"],
@@ -83,16 +83,17 @@ def verdicts(pairs: pd.DataFrame) -> pd.DataFrame:
         ]
         a = float(both["score_adopted"].mean()) if len(both) else math.nan
         b = float(both["score_alternative"].mean()) if len(both) else math.nan
+        first = group.iloc[0]
         if not len(both) or abs(a - b) < TIE:
             supported = "undecided"
         else:
-            supported = group["adopted"].iloc[0] if a > b else group["alternative"].iloc[0]
+            supported = first["adopted"] if a > b else first["alternative"]
         out.append(
             {
                 "reading": name,
-                "ambiguity": group["ambiguity"].iloc[0],
-                "adopted": group["adopted"].iloc[0],
-                "alternative": group["alternative"].iloc[0],
+                "ambiguity": first["ambiguity"],
+                "adopted": first["adopted"],
+                "alternative": first["alternative"],
                 "pairs_scored": len(both),
                 "mean_score_adopted": a,
                 "mean_score_alternative": b,
@@ -199,15 +200,8 @@ def readings_markdown(
             f"{head}# {verdict['ambiguity']}: {adopted} or {alternative}",
             "",
             markdown_table(
-                [
-                    "item",
-                    f"paper ({adopted})",
-                    "ours",
-                    "score",
-                    f"paper ({alternative})",
-                    "ours",
-                    "score",
-                ],
+                ["item", f"paper ({adopted})", "ours", "score"]
+                + [f"paper ({alternative})", "ours", "score"],
                 body,
             ),
             "",
