@@ -148,14 +148,6 @@ def road_band_limit_hz(road: Mapping | None, speed_kmh: float) -> float | None:
     return None
 
 
-def psd_ylim(ax, tops: Sequence[float], decades: float = PSD_DECADES) -> None:
-    """Limit a log PSD axis to ``decades`` below the highest of ``tops`` (0 Hz excluded)."""
-    tops = [t for t in tops if np.isfinite(t) and t > 0]
-    if tops:
-        top = max(tops)
-        ax.set_ylim(top * 10.0**-decades, top * 2.0)
-
-
 def _mark_band_limits(ax, limits, colours, fmax_hz: float) -> None:
     for limit, colour in zip(limits, colours, strict=True):
         if limit is None or not np.isfinite(limit):
@@ -219,7 +211,9 @@ def wheel_load_psds(
                     f, np.maximum(lo, 1e-300), hi, color=colour, alpha=0.18, lw=0, label=shade
                 )
             tops.append(np.nanmax(hi[f > 0]) if np.any(f > 0) else np.nanmax(hi))
-        psd_ylim(ax, tops)
+        tops = [t for t in tops if np.isfinite(t) and t > 0]
+        if tops:  # PSD_DECADES below the highest value (0 Hz excluded)
+            ax.set_ylim(max(tops) * 10.0**-PSD_DECADES, max(tops) * 2.0)
         if w == 0:
             _mark_band_limits(ax, limits, colours, fmax_hz)
         ax.set_xlim(0.0, fmax_hz)
@@ -229,30 +223,17 @@ def wheel_load_psds(
     return panels(first.wheel_ids, draw, "frequency [Hz]", title or "PSD of dynamic wheel loads")
 
 
-def metric_vs_speed(
-    table,
-    metric_prefix: str,
-    ylabel: str,
-    title: str,
-    reference: Mapping[str, tuple[float, float]] | None = None,
-):
-    """Mean and seed range of ``<metric_prefix>.<wheel>`` against speed (as Figs. 12, 15-20).
-
-    ``table`` is a DataFrame with a ``speed_kmh`` column and one column per metric, one row
-    per simulation; ``reference`` optionally shades a band (lo, hi) per label.
-    """
+def metric_vs_speed(table, metric_prefix: str, ylabel: str, title: str):
+    """Mean and seed range of ``<metric_prefix>.<wheel>`` against speed (as Figs. 12, 15-20);
+    ``table``: one row per simulation, a ``speed_kmh`` column and one column per metric."""
     cols = [c for c in table.columns if c.startswith(metric_prefix + ".")]
     fig, ax = plt.subplots(figsize=(6.5, 3.8))
-    grouped = table.groupby("speed_kmh")
-    speeds = np.array(sorted(grouped.groups))
+    stats = table.groupby("speed_kmh")[cols].agg(["mean", "min", "max"])
+    speeds = stats.index.to_numpy()
     for c in cols:
-        mean = grouped[c].mean().reindex(speeds).to_numpy()
-        lo = grouped[c].min().reindex(speeds).to_numpy()
-        hi = grouped[c].max().reindex(speeds).to_numpy()
+        mean, lo, hi = (stats[c, s].to_numpy() for s in ("mean", "min", "max"))
         line = ax.plot(speeds, mean, marker="o", lw=1.2, label=c.split(".", 1)[1])[0]
         ax.fill_between(speeds, lo, hi, color=line.get_color(), alpha=0.15)
-    for label, (lo, hi) in (reference or {}).items():
-        ax.axhspan(lo, hi, color="grey", alpha=0.15, label=label)
     ax.set_xlabel("speed [km/h]")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)

@@ -124,20 +124,11 @@ def read_wpd_csv(path: str | Path, default_name: str | None = None) -> Digitised
     first = rows[0]
     second = rows[1] if len(rows) > 1 else []
     first_numeric = all(_is_number(c) for c in first[:2] if c)
-    second_is_xy = (
-        bool(second)
-        and all(c.upper() in ("X", "Y") for c in second if c)
-        and any(c for c in second)
-    )
+    second_is_xy = any(second) and all(c.upper() in ("X", "Y") for c in second if c)
+    names, body = [name], rows[0 if first_numeric else 1 :]
     if not first_numeric and second_is_xy:
         names = [first[i] or f"dataset{i // 2 + 1}" for i in range(0, len(second), 2)]
         body = rows[2:]
-    elif not first_numeric:
-        names = [name]
-        body = rows[1:]
-    else:
-        names = [name]
-        body = rows
     points: dict[str, tuple[list[float], list[float]]] = {n: ([], []) for n in names}
     for line_no, row in enumerate(body, start=len(rows) - len(body) + 1):
         for index, dataset in enumerate(names):
@@ -148,14 +139,12 @@ def read_wpd_csv(path: str | Path, default_name: str | None = None) -> Digitised
                 raise ValueError(f"{path.name} line {line_no}: non-numeric pair {pair}")
             points[dataset][0].append(float(pair[0]))
             points[dataset][1].append(float(pair[1]))
-    datasets = {}
-    for dataset, (xs, ys) in points.items():
-        if not xs:
-            continue
-        curve = Curve(np.array(xs), np.array(ys))
+    datasets = {
+        n: Curve(np.array(xs), np.array(ys)).sorted() for n, (xs, ys) in points.items() if xs
+    }
+    for dataset, curve in datasets.items():
         if not (np.all(np.isfinite(curve.x)) and np.all(np.isfinite(curve.y))):
             raise ValueError(f"{path.name}: dataset {dataset!r} has non-finite values")
-        datasets[dataset] = curve.sorted()
     if not datasets:
         raise ValueError(f"{path.name}: no data points")
     meta: dict[str, Any] = {}

@@ -1,27 +1,13 @@
 """Figures of the parametric study, one family per figure of the paper's Section 5.
 
 Kawatani & Kim (2001) lost their figures' curves; these are the same plots drawn from our
-sweep table (one row per simulation) and the runs' PSD files, so a reader of the paper can
-put them side by side with its captions:
-
-- Fig. 14: RMS of the dynamic wheel loads on the rigid surface against the bridge, per truck,
-  every pair of a bridge run and its rigid twin and every wheel, with Pearson r; and the
-  dominant frequencies of the wheel loads the same way (Section 5.1).
-- Figs. 15-18 (7 DOF SCR, 7 DOF UER, 8 DOF SCR, 8 DOF UER): front- and rear-axle RMS against
-  speed, left and right wheels, bridge and rigid surface; DIF of the external and internal
-  girders against speed; one column per span (Section 5.2).
-- Figs. 19-20: dominant frequency of the wheel loads against speed per truck, SCR and UER;
-  Fig. 21: dominant frequency of the girders' midspan deflection against speed with each
-  span's first two natural frequencies (Section 5.3).
-- Figs. 22-23 (SCR, UER): histograms of the dominant frequencies of the wheel loads, of the
-  bounce motion and of the girders (Section 5.4).
-- Figs. 24-29 (:mod:`.plot_psd`): PSDs of the dynamic wheel load and of the girder deflection
-  at 30, 50 and 70 km/h for the 7-DOF truck on SCR and UER; the same for the 8-DOF truck
-  (which the paper omits) as extra files (Section 5.4).
-
-Lines are means over the roughness seeds and shaded bands the seed range (min to max), so a
-trend is only read where it is wider than the band. Figures are built on the Agg canvas
-without pyplot, so no global figure state is left behind.
+sweep table (one row per simulation) and the runs' PSD files, each family under the paper's
+caption: Fig. 14 (rigid surface against bridge, Section 5.1), Figs. 15-18 (RMS and DIF
+against speed, Section 5.2), Figs. 19-21 (dominant frequencies against speed, Section 5.3),
+Figs. 22-23 (their histograms) and Figs. 24-29 (PSDs, :mod:`.plot_psd`; the 8-DOF truck's,
+which the paper omits, as extra files) (Section 5.4). Lines are means over the roughness
+seeds and shaded bands the seed range (min to max), so a trend is only read where it is wider
+than the band. Figures are built on the Agg canvas without pyplot: no global figure state.
 """
 
 from __future__ import annotations
@@ -396,15 +382,13 @@ def fig22_23(cv: Canvas, table) -> None:
                 beyond = np.concatenate([d[d > bins[-1]] for d in data])
                 if beyond.size:
                     text = f"{beyond.size} more from {beyond.min():.1f} to {beyond.max():.1f} Hz"
-                    ax.text(
-                        0.99,
-                        0.03,
-                        text + " (off axis)",
-                        ha="right",
-                        va="bottom",
-                        fontsize=7,
-                        transform=ax.transAxes,
-                    )
+                    corner = {
+                        "ha": "right",
+                        "va": "bottom",
+                        "fontsize": 7,
+                        "transform": ax.transAxes,
+                    }
+                    ax.text(0.99, 0.03, text + " (off axis)", **corner)
                 ax.set_xlim(0.0, bins[-1])
                 ax.set_ylabel("count")
                 ax.grid(alpha=0.3)

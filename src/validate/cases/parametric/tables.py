@@ -120,23 +120,17 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
         cells = [label]
         for column in columns:
             r = frame[(frame["column"] == column) & (frame["quantity"] == label)].iloc[0]
-            score = (
-                "calibration"
-                if r["role"] == "calibration"
-                else ("-" if r["score"] is None or pd.isna(r["score"]) else f"{r['score']:.2f}")
-            )
-            ours = (
-                f"{r['ours_mean']:.3f}"
-                if r["n_seeds"] == 1
-                else f"{r['ours_mean']:.3f} [{r['ours_min']:.3f}, {r['ours_max']:.3f}]"
-            )
+            if r["role"] == "calibration":
+                score = "calibration"
+            else:
+                score = "-" if r["score"] is None or pd.isna(r["score"]) else f"{r['score']:.2f}"
+            ours = f"{r['ours_mean']:.3f}"
+            if r["n_seeds"] != 1:
+                ours += f" [{r['ours_min']:.3f}, {r['ours_max']:.3f}]"
             cells.append(f"{r['paper']:g} / {ours} / {score}")
         body.append(cells)
     dif = frame[frame["quantity"] == "mean DIF"]
-    reading_b = ["mean DIF, reading B (paper)"] + [
-        f"{v:g}" for v in dif["paper_reading_B"].to_numpy(float)
-    ]
-    body.append(reading_b)
+    body.append(["mean DIF, reading B (paper)", *(f"{v:g}" for v in dif["paper_reading_B"])])
     best = max(readings, key=readings.get)
     lines = [
         "# Table 3 recomputed: correlation between RMS values and DIF",
