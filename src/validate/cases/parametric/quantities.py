@@ -450,10 +450,6 @@ def figure_value(item, table, conditions, ch):
             cols = ch.girder_cols(rows, prefix)
     else:
         return None
-    curves = {}
-    for col in cols:
-        by_speed = rows.groupby("speed_kmh")[col].mean()
-        curves[col.split(".", 1)[1]] = Curve(
-            by_speed.index.to_numpy(float), by_speed.to_numpy(float)
-        )
-    return curves or None
+    means = rows.groupby("speed_kmh")[cols].mean()
+    speeds = means.index.to_numpy(float)
+    return {c.split(".", 1)[1]: Curve(speeds, means[c].to_numpy(float)) for c in cols} or None
