@@ -187,30 +187,20 @@ def trend_statistic(x, y, statistic: str = "spearman") -> TrendStatistic:
         raise ValueError("a trend needs at least 3 points")
     if np.ptp(x) == 0 or np.ptp(y) == 0:
         raise ValueError("a constant series has no trend")
-    if statistic == "spearman":
-        result = stats.spearmanr(x, y)
-        value, p_value = float(result.statistic), float(result.pvalue)
-    elif statistic == "pearson":
-        result = stats.pearsonr(x, y)
+    if statistic in ("spearman", "pearson"):
+        result = (stats.spearmanr if statistic == "spearman" else stats.pearsonr)(x, y)
         value, p_value = float(result.statistic), float(result.pvalue)
     elif statistic == "slope":
         fit = stats.linregress(x, y)
-        if fit.stderr == 0:
-            value = math.copysign(math.inf, fit.slope)
-        else:
-            value = float(fit.slope / fit.stderr)
-        p_value = float(fit.pvalue)
+        value = math.copysign(math.inf, fit.slope) if fit.stderr == 0 else fit.slope / fit.stderr
+        value, p_value = float(value), float(fit.pvalue)
     else:
         raise ValueError(f"unknown trend statistic {statistic!r}")
     return TrendStatistic(statistic, value, p_value, int(x.size))
 
 
 def trend_score(
-    x,
-    y,
-    expected: str = "increasing",
-    statistic: str = "spearman",
-    full_strength: float = 0.5,
+    x, y, expected: str = "increasing", statistic: str = "spearman", full_strength: float = 0.5
 ) -> float:
     """Score of a stated trend: sign and strength of :func:`trend_statistic`.
 
