@@ -10,7 +10,7 @@ from pathlib import Path
 from validate.reference.digitised import DigitisedFile, load_digitised
 from validate.reference.items import KINDS, Catalogue
 from validate.reference.loading import catalogue_dir, load_catalogue
-from validate.text import md_escape
+from validate.text import markdown_table
 
 README_BEGIN = (
     "<!-- BEGIN CATALOGUE: generated from items/*.yaml by "
@@ -32,53 +32,41 @@ def render_readme_catalogue(
         counts = catalogue.counts(by)
         lines.append(f"By {title}: " + ", ".join(f"{k} {v}" for k, v in counts.items()) + ".")
         lines.append("")
-    lines += [
-        "By source:",
-        "",
-        "| source | items | " + " | ".join(KINDS) + " |",
-        "|---|---|---|---|---|---|",
-    ]
     groups: dict[str, Counter] = {}
     for item in catalogue:
         groups.setdefault(item.source_group, Counter())[item.kind] += 1
-    for group in sorted(groups, key=_group_sort_key):
-        counts = groups[group]
-        cells = [group, str(sum(counts.values()))] + [str(counts[kind]) for kind in KINDS]
-        lines.append("| " + " | ".join(cells) + " |")
+    by_source = [
+        [group, sum(groups[group].values()), *(groups[group][kind] for kind in KINDS)]
+        for group in sorted(groups, key=_group_sort_key)
+    ]
+    items = [
+        [f"`{i.id}`", i.kind, i.role, f"`{i.quantity}`", i.reference_text(), i.scoring.rule]
+        + [i.source_ref]
+        for i in catalogue
+    ]
+    figure_items = [item for item in catalogue if item.is_figure_item]
+    missing = [item for item in figure_items if item.figure_data.file not in present]
+    figures = [
+        [f"`{i.id}`", f"`{i.figure_data.file}`", ", ".join(i.figure_data.datasets) or "one curve"]
+        + ["present" if i.figure_data.file in present else "**no data yet**"]
+        for i in figure_items
+    ]
     lines += [
+        "By source:",
+        "",
+        markdown_table(["source", "items", *KINDS], by_source),
         "",
         "### Items",
         "",
-        "| id | kind | role | quantity | reference | rule | source |",
-        "|---|---|---|---|---|---|---|",
-    ]
-    for item in catalogue:
-        cells = [
-            f"`{item.id}`",
-            item.kind,
-            item.role,
-            f"`{md_escape(item.quantity)}`",
-            md_escape(item.reference_text()),
-            item.scoring.rule,
-            md_escape(item.source_ref),
-        ]
-        lines.append("| " + " | ".join(cells) + " |")
-    figure_items = [item for item in catalogue if item.is_figure_item]
-    missing = [item for item in figure_items if item.figure_data.file not in present]
-    lines += [
+        markdown_table(["id", "kind", "role", "quantity", "reference", "rule", "source"], items),
         "",
         "### Figure items and their digitised data",
         "",
         f"{len(figure_items)} figure items; {len(missing)} have no digitised data yet "
         f"(expected under `reference/digitised/`).",
         "",
-        "| id | expected file | datasets | data |",
-        "|---|---|---|---|",
+        markdown_table(["id", "expected file", "datasets", "data"], figures),
     ]
-    for item in figure_items:
-        status = "present" if item.figure_data.file in present else "**no data yet**"
-        datasets = ", ".join(item.figure_data.datasets) or "one curve"
-        lines.append(f"| `{item.id}` | `{item.figure_data.file}` | {datasets} | {status} |")
     lines += ["", README_END]
     return "\n".join(lines) + "\n"
 

@@ -243,20 +243,20 @@ def dtw_align(x: np.ndarray, y: np.ndarray, band: int) -> tuple[np.ndarray, np.n
     return np.array(path_i[::-1]), np.array(path_j[::-1])
 
 
-def _magnitude_rating(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters) -> float:
-    n = cmp.size
-    band = int(np.ceil(p.dtw_band * n)) - 1
-    ic, ir = dtw_align(cmp, ref, band)
-    warped_cmp, warped_ref = cmp[ic], ref[ir]
-    denominator = np.sum(np.abs(warped_ref))
+def _l1_rating(cmp: np.ndarray, ref: np.ndarray, eps: float, k: float = 1.0) -> float:
+    """((eps - e) / eps)^k of the relative L1 error e = ||cmp - ref||_1 / ||ref||_1 (0 from
+    e = eps on; an all-zero reference: 1 only for an all-zero comparison)."""
+    denominator = np.sum(np.abs(ref))
     if denominator == 0.0:
-        return 1.0 if np.all(warped_cmp == 0.0) else 0.0
-    error = np.sum(np.abs(warped_cmp - warped_ref)) / denominator
-    if error == 0.0:
-        return 1.0
-    if error > p.eps_m:
-        return 0.0
-    return float(((p.eps_m - error) / p.eps_m) ** p.k_m)
+        return 1.0 if np.all(cmp == 0.0) else 0.0
+    error = np.sum(np.abs(cmp - ref)) / denominator
+    return 0.0 if error >= eps else float(((eps - error) / eps) ** k)
+
+
+def _magnitude_rating(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters) -> float:
+    band = int(np.ceil(p.dtw_band * cmp.size)) - 1
+    ic, ir = dtw_align(cmp, ref, band)
+    return _l1_rating(cmp[ic], ref[ir], p.eps_m, p.k_m)
 
 
 def _smoothed_derivative(y: np.ndarray, dx: float) -> np.ndarray:
@@ -270,17 +270,7 @@ def _smoothed_derivative(y: np.ndarray, dx: float) -> np.ndarray:
 
 
 def _slope_rating(ref: np.ndarray, cmp: np.ndarray, dx: float, p: Iso18571Parameters) -> float:
-    d_ref = _smoothed_derivative(ref, dx)
-    d_cmp = _smoothed_derivative(cmp, dx)
-    denominator = np.sum(np.abs(d_ref))
-    if denominator == 0.0:
-        return 1.0 if np.all(d_cmp == 0.0) else 0.0
-    error = np.sum(np.abs(d_cmp - d_ref)) / denominator
-    if error <= 0.0:
-        return 1.0
-    if error >= p.eps_s:
-        return 0.0
-    return float((p.eps_s - error) / p.eps_s)
+    return _l1_rating(_smoothed_derivative(cmp, dx), _smoothed_derivative(ref, dx), p.eps_s)
 
 
 def iso18571_uniform(
