@@ -25,6 +25,9 @@ from collections.abc import Callable, Mapping
 
 #: What the fork server imports once, so that every worker starts warm.
 PRELOAD = ["validate.run", "validate.cases.cache"]
+#: How much lower a worker's scheduling priority is than the app's: the app's logging thread
+#: then keeps up with the simulations instead of leaving a backlog for their end.
+WORKER_NICENESS = 5
 #: Seconds between a worker's checks that the app still runs.
 WATCH_S = 0.5
 
@@ -73,6 +76,7 @@ def worker_init(app_pid: int, app_started: float) -> None:
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGHUP, signal.SIG_IGN)
+    os.nice(WORKER_NICENESS)
     threadpool_limits(1)
     warnings.showwarning = _one_line_warning
 
