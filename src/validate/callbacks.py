@@ -1,36 +1,19 @@
-"""Hydra callbacks: one MLflow parent run per sweep (and the input checks, re-exported).
+"""Hydra callbacks: one MLflow parent run per multirun sweep, and the input checks
+(:class:`validate.preflight.PreflightCallback`, re-exported here, where ``conf/config.yaml``
+names it).
 
-Registered under ``hydra.callbacks`` in ``conf/config.yaml`` (in this order)::
-
-    hydra:
-      callbacks:
-        preflight:
-          _target_: validate.callbacks.PreflightCallback
-        mlflow_sweep:
-          _target_: validate.callbacks.MlflowSweepCallback
-
-:class:`PreflightCallback` checks every input before a directory or a run exists; it lives
-in :mod:`validate.preflight` with the jobs a basic sweep will launch (:func:`job_overrides`,
-:func:`count_jobs`) and :func:`remove_run_dir`, and is re-exported here.
-
-In the launching process, before any job starts, :meth:`MlflowSweepCallback.on_multirun_start`
-creates the store and the experiment once (:func:`validate.tracking.open_experiment`), opens the
-parent run and writes its id to ``<sweep dir>/.mlflow_parent_run_id``; each job (in this
-process with the basic launcher, in a loky worker with the joblib launcher) reads it with
-:func:`validate.tracking.current_parent_id` and logs its simulation as a child. Each finished
-job prints one progress line to stderr and leaves a small record in
-``<sweep dir>/.sweep_jobs/``. :meth:`~MlflowSweepCallback.on_multirun_end` writes
-``<sweep dir>/sweep_summary.csv`` (one row per child: the params that vary over the sweep and
-the key metrics), logs it with ``multirun.yaml`` and the mean/min/max of each key metric over
-the FINISHED children on the parent, and ends the parent FINISHED when every job completed
-and every child FINISHED, else FAILED. The parent's description (``mlflow.note.content``)
-names the sweep's overrides and jobs and, at its end, how many completed and failed; a FAILED
-parent carries the first failed job's error (``type: message``) in the tag ``error``.
-
-Hydra does not call ``on_multirun_end`` when a job raises (the sweeper re-raises first) or
-when the sweep is interrupted, so the parent is also closed at interpreter exit: FAILED, or
-KILLED after SIGINT/SIGTERM. Children a dead job left RUNNING are closed the same way. No run
-of the sweep stays RUNNING.
+In the launching process, :meth:`MlflowSweepCallback.on_multirun_start` creates the store and
+the experiment once, opens the sweep's parent run and writes its id to
+``<sweep dir>/.mlflow_parent_run_id``; each job (in this process with the basic launcher, in a
+loky worker with joblib's) logs its simulation as a child of it
+(:func:`validate.tracking.current_parent_id`), prints one progress line to stderr and leaves a
+record in ``<sweep dir>/.sweep_jobs/``. ``on_multirun_end`` writes ``sweep_summary.csv`` (per
+child: the params that vary, the key metrics), logs it with ``multirun.yaml`` and the
+mean/min/max of each key metric over the FINISHED children, and ends the parent FINISHED when
+every job completed and every child FINISHED, else FAILED (tag ``error``: the first failed
+job's error). Hydra skips ``on_multirun_end`` when a job raises or the sweep is interrupted,
+so the parent, and any child a dead job left RUNNING, is also closed at interpreter exit:
+FAILED, or KILLED after SIGINT/SIGTERM.
 """
 
 from __future__ import annotations
@@ -38,6 +21,7 @@ from __future__ import annotations
 import atexit
 import contextlib
 import csv
+import io
 import json
 import math
 import os
@@ -54,39 +38,15 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 from validate import tracking
-from validate.preflight import (
-    BASIC_SWEEPER,
-    PreflightCallback,
-    _task_overrides,
-    count_jobs,
-    job_overrides,
-    remove_run_dir,
-)
-
-__all__ = [
-    "BASIC_SWEEPER",
-    "MlflowSweepCallback",
-    "PreflightCallback",
-    "count_jobs",
-    "job_overrides",
-    "remove_run_dir",
-]
+from validate.preflight import PreflightCallback as PreflightCallback
+from validate.preflight import _task_overrides, count_jobs
 
 SWEEP_FILE = ".mlflow_sweep.json"
 JOBS_DIR = ".sweep_jobs"
 SUMMARY_FILE = "sweep_summary.csv"
 #: Metric families summarised over a sweep (the metric keys of docs/architecture.md).
 DEFAULT_SUMMARY_PREFIXES = ("rms_kN.", "static_kN.", "dif.", "domfreq_hz.", "score.")
-
-
-def _sweep_dir(config: DictConfig) -> Path:
-    return Path(str(config.hydra.sweep.dir)).resolve()
-
-
-def _is_multirun(config: DictConfig) -> bool:
-    from hydra.types import RunMode
-
-    return OmegaConf.select(config, "hydra.mode") == RunMode.MULTIRUN
+COMPLETED = JobStatus.COMPLETED.name
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -102,18 +62,9 @@ def _read_json(path: Path) -> dict:
         return {}
 
 
-def _read_job_records(sweep_dir: Path) -> list[dict]:
-    folder = sweep_dir / JOBS_DIR
-    records = [_read_json(p) for p in sorted(folder.glob("*.json"))] if folder.is_dir() else []
-    return sorted((r for r in records if r), key=lambda r: r.get("num", 0))
-
-
 def _job_error(job_return: JobReturn) -> BaseException | None:
-    """The exception a failed job raised: the public ``JobReturn.return_value`` re-raises it
-    (and writes Hydra's "Error executing job" line, which Hydra prints itself when it
-    re-raises the job's error: muted here so it shows once)."""
-    import io
-
+    """The exception a failed job raised (the public ``JobReturn.return_value`` re-raises it;
+    its "Error executing job" line is muted, Hydra prints it itself when it re-raises)."""
     try:
         with contextlib.redirect_stderr(io.StringIO()):
             job_return.return_value  # noqa: B018 - the property raises the job's exception
@@ -122,40 +73,27 @@ def _job_error(job_return: JobReturn) -> BaseException | None:
     return None
 
 
-def _sweep_note(overrides: list[str], total: int | None, tags: dict) -> str:
-    """A sweep parent's description at its start (the outcome is added at its end)."""
-    jobs = f"{total} jobs" if total is not None else "its jobs"
-    return (
-        f"**Multirun sweep** ({tags.get('launcher') or 'basic'} launcher), {jobs}: "
-        f"`{' '.join(overrides) or '(no overrides)'}`. One child run per job; "
-        f"`sweep_summary.csv` lists them."
-    )
-
-
 def _outcome_tags(
     status: str, records: list[dict], total: int | None, finished: int, interrupted: bool
 ) -> dict:
     """The sweep parent's closing description and, when it ends FAILED, the first job's
     error (tag ``error``)."""
-    failed = [r for r in records if r.get("status") != JobStatus.COMPLETED.name]
+    failed = [r for r in records if r.get("status") != COMPLETED]
     expected = total if total is not None else len(records)
     lines = [
         f"**Sweep {status}**: {len(records) - len(failed)} of {expected} jobs completed, "
         f"{len(failed)} failed; {finished} child runs FINISHED."
     ]
     tags: dict[str, str] = {}
+    first = next((r for r in failed if r.get("error")), None)
     if interrupted:
         lines.append("Interrupted (SIGINT or SIGTERM).")
-    elif status == "FAILED":
-        first = next((r for r in failed if r.get("error")), None)
-        if first is not None:
-            job = " ".join(first.get("overrides") or []) or f"job {first.get('num')}"
-            tags[tracking.ERROR_TAG] = f"{first['error']} (job {job})"
-            lines.append(f"First failure, job `{job}`: `{first['error']}`.")
-        elif len(records) < expected:
-            lines.append(
-                f"{expected - len(records)} job(s) never reported: the sweep stopped early."
-            )
+    elif status == "FAILED" and first is not None:
+        job = " ".join(first.get("overrides") or []) or f"job {first.get('num')}"
+        tags[tracking.ERROR_TAG] = f"{first['error']} (job {job})"
+        lines.append(f"First failure, job `{job}`: `{first['error']}`.")
+    elif status == "FAILED" and len(records) < expected:
+        lines.append(f"{expected - len(records)} job(s) never reported: the sweep stopped early.")
     tags[tracking.NOTE_TAG] = "\n\n".join(lines)
     return tags
 
@@ -202,15 +140,14 @@ class MlflowSweepCallback(Callback):
         self.__dict__.update(state)
         self._reset()
 
-    # ------------------------------------------------------------------ launching process
-
     def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
         self._reset()
-        sweep_dir = _sweep_dir(config)
+        sweep_dir = Path(str(config.hydra.sweep.dir)).resolve()
+        jobs_dir = sweep_dir / JOBS_DIR
         sweep_dir.mkdir(parents=True, exist_ok=True)
-        for stale in [sweep_dir / tracking.PARENT_ID_FILE, *(sweep_dir / JOBS_DIR).glob("*")]:
+        for stale in [sweep_dir / tracking.PARENT_ID_FILE, *jobs_dir.glob("*")]:
             stale.unlink(missing_ok=True)
-        (sweep_dir / JOBS_DIR).mkdir(exist_ok=True)
+        jobs_dir.mkdir(exist_ok=True)
         sweep: dict[str, Any] = {"total_jobs": count_jobs(config), "parent_run_id": None}
         _write_atomic(sweep_dir / SWEEP_FILE, json.dumps(sweep))
         if not OmegaConf.select(config, "tracking.enabled", default=False):
@@ -219,16 +156,20 @@ class MlflowSweepCallback(Callback):
         store = tracking.resolve_store(OmegaConf.select(config, "tracking.uri"))
         experiment = tracking.experiment_name(config)
         case = OmegaConf.select(config, "case")
-        overrides = _task_overrides(config)
+        overrides = " ".join(_task_overrides(config))
         launcher = str(OmegaConf.select(config, "hydra.launcher._target_") or "")
+        launcher = launcher.rsplit(".", 1)[-1]
+        jobs = f"{sweep['total_jobs']} jobs" if sweep["total_jobs"] is not None else "its jobs"
         tags = {
             **tracking.case_tags({"case": OmegaConf.to_container(case)} if case else {}),
             "sweep_dir": str(sweep_dir),
-            "sweep_overrides": " ".join(overrides),
-            "launcher": launcher.rsplit(".", 1)[-1],
+            "sweep_overrides": overrides,
+            "launcher": launcher,
+            tracking.NOTE_TAG: f"**Multirun sweep** ({launcher or 'basic'} launcher), {jobs}: "
+            f"`{overrides or '(no overrides)'}`. One child run per job; "
+            "`sweep_summary.csv` lists them.",
         }
-        tags[tracking.NOTE_TAG] = _sweep_note(overrides, sweep["total_jobs"], tags)
-        run_name = f"sweep {' '.join(overrides)}" if overrides else f"sweep {sweep_dir.name}"
+        run_name = f"sweep {overrides}" if overrides else f"sweep {sweep_dir.name}"
         client, experiment_id = tracking.open_experiment(store, experiment)
         tracker = tracking.Tracker(client, experiment_id)
         tracker.close_abandoned_runs()
@@ -240,23 +181,28 @@ class MlflowSweepCallback(Callback):
         # The close-at-exit guard is armed before the id is published, so a sweep that dies
         # from here on cannot leave the parent RUNNING.
         atexit.register(self._close_at_exit)
-        self._install_signal_handlers()
+        for signum in (signal.SIGINT, signal.SIGTERM):  # an ignored signal stays ignored
+            previous = signal.getsignal(signum)
+            if previous != signal.SIG_IGN:
+                with contextlib.suppress(ValueError, OSError):  # not the main thread
+                    signal.signal(signum, self._on_signal)
+                    self._previous_handlers[signum] = previous
         _write_atomic(sweep_dir / SWEEP_FILE, json.dumps(sweep))
         _write_atomic(sweep_dir / tracking.PARENT_ID_FILE, parent_id + "\n")
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         self._finalise(sweep_completed=True)
 
-    # ------------------------------------------------------------------------- each job
-
     def on_job_start(self, config: DictConfig, **kwargs: Any) -> None:
         self._job_started = time.perf_counter()
 
     def on_job_end(self, config: DictConfig, job_return: JobReturn, **kwargs: Any) -> None:
-        if not _is_multirun(config):
+        from hydra.types import RunMode
+
+        if OmegaConf.select(config, "hydra.mode") != RunMode.MULTIRUN:
             return
         seconds = time.perf_counter() - self._job_started if self._job_started else math.nan
-        sweep_dir = _sweep_dir(config)
+        jobs_dir = Path(str(config.hydra.sweep.dir)).resolve() / JOBS_DIR
         num = OmegaConf.select(config, "hydra.job.num", default=0)
         failed = job_return.status != JobStatus.COMPLETED
         error = _job_error(job_return) if failed else None
@@ -267,12 +213,12 @@ class MlflowSweepCallback(Callback):
             "seconds": seconds,
             "error": f"{type(error).__name__}: {error}" if error is not None else None,
         }
-        (sweep_dir / JOBS_DIR).mkdir(parents=True, exist_ok=True)
-        with FileLock(sweep_dir / JOBS_DIR / ".lock"):
-            _write_atomic(sweep_dir / JOBS_DIR / f"{num:06d}.json", json.dumps(record))
-            done = len(list((sweep_dir / JOBS_DIR).glob("*.json")))
+        jobs_dir.mkdir(parents=True, exist_ok=True)
+        with FileLock(jobs_dir / ".lock"):
+            _write_atomic(jobs_dir / f"{num:06d}.json", json.dumps(record))
+            done = len(list(jobs_dir.glob("*.json")))
         if self.progress:
-            total = _read_json(sweep_dir / SWEEP_FILE).get("total_jobs") or "?"
+            total = _read_json(jobs_dir.parent / SWEEP_FILE).get("total_jobs") or "?"
             outcome = f"FAILED ({record['error']})" if failed else "done"
             line = " ".join(record["overrides"]) or f"job {num}"
             print(
@@ -280,28 +226,6 @@ class MlflowSweepCallback(Callback):
                 file=sys.stderr,
                 flush=True,
             )
-
-    # --------------------------------------------------------------------- closing down
-
-    def _install_signal_handlers(self) -> None:
-        """Note SIGINT/SIGTERM so the parent ends KILLED (main thread only)."""
-        for signum in (signal.SIGINT, signal.SIGTERM):
-            previous = signal.getsignal(signum)
-            if previous == signal.SIG_IGN:  # an ignored signal stays ignored
-                continue
-            try:
-                signal.signal(signum, self._on_signal)
-            except (ValueError, OSError):  # not the main thread: exit still closes the run
-                continue
-            self._previous_handlers[signum] = previous
-
-    def _restore_signal_handlers(self) -> None:
-        for signum, previous in self._previous_handlers.items():
-            try:
-                signal.signal(signum, previous)
-            except (ValueError, OSError, TypeError):
-                pass
-        self._previous_handlers = {}
 
     def _on_signal(self, signum: int, frame: Any) -> None:
         self._interrupted = True
@@ -325,41 +249,40 @@ class MlflowSweepCallback(Callback):
             return
         self._finalised = True
         atexit.unregister(self._close_at_exit)
-        self._restore_signal_handlers()
+        for signum, previous in self._previous_handlers.items():
+            with contextlib.suppress(ValueError, OSError, TypeError):
+                signal.signal(signum, previous)
+        self._previous_handlers = {}
         sweep, sweep_dir = self._sweep, self._sweep["sweep_dir"]
-        parent_id = sweep["parent_run_id"]
-        tracker = sweep["tracker"]
+        parent_id, tracker = sweep["parent_run_id"], sweep["tracker"]
         if tracker.client.get_run(parent_id).info.status != "RUNNING":
             return
         abandoned = "KILLED" if self._interrupted else "FAILED"
-
-        children = tracker.children(parent_id)
-        for child in children:
+        for child in tracker.children(parent_id):
             if child.info.status == "RUNNING":
                 tracker.client.set_terminated(child.info.run_id, abandoned)
         children = tracker.children(parent_id)
-        records = _read_job_records(sweep_dir)
-        jobs_failed = sum(r.get("status") != JobStatus.COMPLETED.name for r in records)
+        folder = sweep_dir / JOBS_DIR
+        records = [_read_json(p) for p in sorted(folder.glob("*.json"))] if folder.is_dir() else []
+        records = sorted((r for r in records if r), key=lambda r: r.get("num", 0))
+        jobs_failed = sum(r.get("status") != COMPLETED for r in records)
         total = sweep.get("total_jobs")
+        finished = [c for c in children if c.info.status == "FINISHED"]
         all_done = (
             sweep_completed
             and not self._interrupted
             and jobs_failed == 0
             and (total is None or len(records) == total)
-            and all(c.info.status == "FINISHED" for c in children)
+            and len(finished) == len(children)
         )
         status = "FINISHED" if all_done else abandoned
-
-        finished = [c for c in children if c.info.status == "FINISHED"]
-        metrics = self._aggregate(finished)
-        metrics.update(
-            {
-                "sweep.jobs_total": float(total if total is not None else len(records)),
-                "sweep.jobs_completed": float(len(records) - jobs_failed),
-                "sweep.jobs_failed": float(jobs_failed),
-                "sweep.children_finished": float(len(finished)),
-            }
-        )
+        metrics = {
+            **self._aggregate(finished),
+            "sweep.jobs_total": float(total if total is not None else len(records)),
+            "sweep.jobs_completed": float(len(records) - jobs_failed),
+            "sweep.jobs_failed": float(jobs_failed),
+            "sweep.children_finished": float(len(finished)),
+        }
         artifacts = [self._write_summary(sweep_dir, children)]
         if (sweep_dir / "multirun.yaml").is_file():
             artifacts.append(sweep_dir / "multirun.yaml")

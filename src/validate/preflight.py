@@ -1,20 +1,19 @@
-"""Input checks before anything exists: the Hydra callback :class:`PreflightCallback` and the
-jobs a basic sweep will launch.
+"""Input checks before anything exists (:class:`PreflightCallback`), and the jobs a basic
+sweep will launch.
 
-:class:`PreflightCallback` (registered under ``hydra.callbacks`` in ``conf/config.yaml``)
-checks the composed config (:func:`validate.schema.check_config`) in
-:meth:`~PreflightCallback.on_run_start`, before Hydra creates the run directory, and every job
-of a sweep in :meth:`~PreflightCallback.on_multirun_start`, before the sweep directory or any
-tracking record exists; so bad input exits 2 leaving nothing behind. Input found bad only
-while a single run runs (a malformed profile file, a bridge the generator refuses) still exits
-2, and the app removes the run directory Hydra made for it (:func:`remove_run_dir`).
+The callback checks the composed config (:func:`validate.schema.check_config`) before Hydra
+creates the run directory, and every job of a sweep before the sweep directory or any tracking
+record exists, so bad input exits 2 leaving nothing behind. Input found bad only while a single
+run runs (a malformed profile file) still exits 2, and the app removes the run directory Hydra
+made for it (:func:`remove_run_dir`).
 """
 
 from __future__ import annotations
 
 import contextlib
 import itertools
-import math
+import logging
+import shutil
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +22,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from validate.errors import ConfigError, Refused
 
+#: The basic sweeper's ``hydra.sweeper._target_``: a config value, nothing is imported from it.
 BASIC_SWEEPER = "hydra._internal.core_plugins.basic_sweeper.BasicSweeper"
 
 
@@ -30,36 +30,21 @@ def _task_overrides(config: DictConfig) -> list[str]:
     return [str(o) for o in OmegaConf.select(config, "hydra.overrides.task", default=[]) or []]
 
 
-def _basic_sweep_arguments(config: DictConfig) -> list[str] | None:
-    """The override strings the basic sweeper splits (``hydra.sweeper.params`` first, the
-    command line after), or None for another sweeper.
+def job_overrides(config: DictConfig) -> list[list[str]] | None:
+    """The task overrides of every job the basic sweeper will launch (``hydra.sweeper.params``
+    first, the command line after; the last override of a key wins), or None when they cannot
+    be known here (another sweeper, a glob or interval sweep, an override Hydra will refuse).
 
-    The basic sweeper is recognised by its ``hydra.sweeper._target_``, a config value
-    (:data:`BASIC_SWEEPER`): Hydra names it by that path only, and nothing is imported from
-    it.
-    """
-    sweeper = OmegaConf.select(config, "hydra.sweeper._target_")
-    if sweeper not in (None, BASIC_SWEEPER):
-        return None
-    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
-    return [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
-
-
-def _sweep_values(config: DictConfig) -> list[list[str]] | None:
-    """Per key, in order of first appearance, the override strings of its values (the last
-    override of a key wins), as the basic sweeper forms its jobs; None when they cannot be
-    known here (another sweeper, a glob or range sweep, an override Hydra will refuse).
-
-    Hydra has no public hook that hands a callback a sweep's jobs before they launch
-    (``Callback.on_multirun_start`` gets the config only), so the jobs are formed here from
-    the public override parser (``Override.sweep_string_iterator``), the way the basic
-    sweeper documents its cartesian product of the swept keys.
+    Hydra hands a callback no sweep's jobs before they launch (``on_multirun_start`` gets the
+    config only), so they are formed here with the public override parser, as the basic
+    sweeper forms its cartesian product of the swept keys.
     """
     from hydra.core.override_parser.overrides_parser import OverridesParser
 
-    arguments = _basic_sweep_arguments(config)
-    if arguments is None:
+    if OmegaConf.select(config, "hydra.sweeper._target_") not in (None, BASIC_SWEEPER):
         return None
+    params = OmegaConf.select(config, "hydra.sweeper.params") or {}
+    arguments = [f"{key}={value}" for key, value in params.items()] + _task_overrides(config)
     per_key: dict[str, list[str]] = {}
     try:
         for override in OverridesParser.create().parse_overrides(arguments):
@@ -72,30 +57,16 @@ def _sweep_values(config: DictConfig) -> list[list[str]] | None:
                 return None
     except Exception:  # noqa: BLE001 - Hydra reports these itself when it sweeps
         return None
-    return list(per_key.values())
+    return [list(job) for job in itertools.product(*per_key.values())]
 
 
-def job_overrides(config: DictConfig) -> list[list[str]] | None:
-    """The task overrides of every job the basic sweeper will launch, or None when they cannot
-    be known here (another sweeper, a glob or range sweep, an override Hydra will refuse)."""
-    values = _sweep_values(config)
-    if values is None:
-        return None
-    return [list(job) for job in itertools.product(*values)]
+def count_jobs(config: DictConfig) -> int | None:
+    """Number of jobs the basic sweeper will launch, or None (:func:`job_overrides`)."""
+    jobs = job_overrides(config)
+    return None if jobs is None else len(jobs)
 
-
-# -------------------------------------------------------------------------- input checks
 
 _RUN_DIR: dict[str, Path | None] = {}
-
-
-def _note_run_dir(config: DictConfig) -> None:
-    """Remember the run directory and the first of its folders that does not exist yet."""
-    run_dir = Path(str(OmegaConf.select(config, "hydra.run.dir"))).absolute()
-    first_new, folder = None, run_dir
-    while not folder.exists() and folder != folder.parent:
-        first_new, folder = folder, folder.parent
-    _RUN_DIR.update(path=run_dir, first_new=first_new)
 
 
 def remove_run_dir() -> None:
@@ -105,9 +76,6 @@ def remove_run_dir() -> None:
     the run created while they are empty (never a folder another process has written to
     meanwhile); if it existed, only Hydra's ``.hydra/`` files of this run are removed.
     """
-    import logging
-    import shutil
-
     run_dir, first_new = _RUN_DIR.get("path"), _RUN_DIR.get("first_new")
     if run_dir is None or not run_dir.exists():
         return
@@ -117,11 +85,10 @@ def remove_run_dir() -> None:
             logging.getLogger().removeHandler(handler)
             handler.close()
     if first_new is None:
-        hydra_dir = run_dir / ".hydra"
         for name in ("config.yaml", "hydra.yaml", "overrides.yaml"):
-            (hydra_dir / name).unlink(missing_ok=True)
+            (run_dir / ".hydra" / name).unlink(missing_ok=True)
         with contextlib.suppress(OSError):
-            hydra_dir.rmdir()
+            (run_dir / ".hydra").rmdir()
         return
     shutil.rmtree(run_dir, ignore_errors=True)
     folder = run_dir.parent
@@ -137,7 +104,12 @@ class PreflightCallback(Callback):
     """Check every input before Hydra creates a directory or the sweep opens a run."""
 
     def on_run_start(self, config: DictConfig, **kwargs: Any) -> None:
-        _note_run_dir(config)
+        # the run directory and the first of its folders that does not exist yet
+        run_dir = Path(str(OmegaConf.select(config, "hydra.run.dir"))).absolute()
+        first_new, folder = None, run_dir
+        while not folder.exists() and folder != folder.parent:
+            first_new, folder = folder, folder.parent
+        _RUN_DIR.update(path=run_dir, first_new=first_new)
         from validate import schema
 
         try:
@@ -150,11 +122,8 @@ class PreflightCallback(Callback):
 
         from validate import schema
 
-        jobs = job_overrides(config)
-        if jobs is None:
-            return
         config_name = kwargs.get("config_name") or "config"
-        for num, overrides in enumerate(jobs):
+        for num, overrides in enumerate(job_overrides(config) or []):
             try:
                 job_cfg = compose(config_name=config_name, overrides=overrides)
             except Exception:  # noqa: BLE001 - Hydra reports composition errors itself
@@ -163,10 +132,3 @@ class PreflightCallback(Callback):
                 schema.check_config(job_cfg, check_tracking=num == 0)
             except ConfigError as exc:
                 raise Refused(exc) from None
-
-
-def count_jobs(config: DictConfig) -> int | None:
-    """Number of jobs the basic sweeper will launch, or None when it cannot be known here:
-    the product over keys of the number of values of each (:func:`job_overrides`)."""
-    values = _sweep_values(config)
-    return None if values is None else math.prod(len(v) for v in values)
