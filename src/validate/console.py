@@ -1,20 +1,13 @@
 """What a single run shows its user: staged progress while it works, a summary when it ends.
 
-Progress: :class:`Progress` writes one line when a stage starts ("building models ...",
-"simulating 10371 steps ...") and, while a stage lasts, one line every ``every_s`` seconds
-with the time spent so far, so a long run (a bridge's first eigen-analysis, the first run's
-kernel compilation) says what it is doing within a second or two of starting. The simulation
-itself is one call into a compiled kernel that cannot report from inside; the stage line
-gives its size (steps, modes) instead of a bar. The lines go through the ``validate`` logger,
-so they reach the console (stdout: standard error is kept for warnings and the one-line
-error of bad input) and the run's ``app.log`` alike (``conf/hydra/job_logging/vbisim.yaml``).
-
-Summary: :func:`summary_lines` (wheel loads, DIF per girder, lift-off) and
-:func:`tracking_lines` (the MLflow run id, the ``mlflow ui`` command that opens the store and
-the experiment's runs page). No MLflow import here, and no reading of its store: the caller
-passes the experiment id the tracking layer already knows. Every command printed for a user
-to paste has its arguments shell-quoted (``shlex.quote``): a store path with a space or a
-``;`` pastes as one argument.
+:class:`Progress` writes one line when a stage starts ("simulating 10371 steps ...") and one
+every ``every_s`` seconds while it lasts: the simulation is one call into a compiled kernel that
+cannot report from inside, so the stage line gives its size instead of a bar. The lines go
+through the ``validate`` logger, to the console (stdout; stderr is kept for warnings and the
+one-line error of bad input) and the run's ``app.log`` (``conf/hydra/job_logging/vbisim.yaml``).
+:func:`summary_lines` and :func:`tracking_lines` print the results and where MLflow holds them;
+the caller passes the experiment id, nothing here reads the store. Commands printed for a user
+to paste are shell-quoted: a store path with a space or a ``;`` pastes as one argument.
 """
 
 from __future__ import annotations
@@ -23,6 +16,7 @@ import contextlib
 import logging
 import math
 import shlex
+import sys
 import threading
 import time
 from collections.abc import Iterator, Mapping
@@ -71,11 +65,6 @@ class Progress:
         self.every_s = float(every_s)
         self.log = logger or log
         self.enabled = bool(enabled)
-        self.t0 = time.perf_counter()
-
-    def elapsed(self) -> float:
-        """Seconds since this object was made [s]."""
-        return time.perf_counter() - self.t0
 
     def note(self, text: str) -> None:
         """One line, now."""
@@ -132,6 +121,16 @@ def describe(cfg: Mapping) -> str:
     )
 
 
+#: The wheel table's columns: metric family, width, decimals.
+COLUMNS = (
+    ("static_kN", 9, 2),
+    ("rms_kN", 8, 3),
+    ("max_kN", 7, 2),
+    ("min_kN", 7, 2),
+    ("domfreq_hz", 12, 2),
+)
+
+
 def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list[str]:
     """The end-of-run summary: a wheel table, DIF per girder, lift-off.
 
@@ -139,24 +138,18 @@ def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list
     to change, instead of printing zero RMS values and undefined dominant frequencies.
     """
     lines = ["wheel  static kN   rms kN  max kN  min kN  dominant Hz"]
-    for wid in wheel_ids:
-        lines.append(
-            f"{wid:<5} {_number(summary.get(f'static_kN.{wid}'), '9.2f'):>9} "
-            f"{_number(summary.get(f'rms_kN.{wid}'), '8.3f'):>8} "
-            f"{_number(summary.get(f'max_kN.{wid}'), '7.2f'):>7} "
-            f"{_number(summary.get(f'min_kN.{wid}'), '7.2f'):>7} "
-            f"{_number(summary.get(f'domfreq_hz.{wid}'), '12.2f'):>12}"
-        )
-    rms = [summary.get(f"rms_kN.{w}") for w in wheel_ids]
-    if all(_number(v, "g", "0") in ("0", "-0") for v in rms):
-        bridge = (cfg.get("bridge") or {}).get("model")
+    for i in wheel_ids:
+        cells = [_number(summary.get(f"{k}.{i}"), f"{w}.{d}f").rjust(w) for k, w, d in COLUMNS]
+        lines.append(f"{i:<5} " + " ".join(cells))
+    if all(_number(summary.get(f"rms_kN.{w}"), "g", "0") in ("0", "-0") for w in wheel_ids):
+        rigid = (cfg.get("bridge") or {}).get("model") == "rigid"
         lines.append(
             "no dynamic wheel load: the wheel loads stay static"
             + (
                 " (a smooth road on a rigid surface); for a dynamic response choose a rough "
                 "road (road=scr, road=iso8608 road.iso_class=B) or a bridge "
                 "(bridge=pc_18m, bridge=umeda_steel_40m)"
-                if bridge == "rigid"
+                if rigid
                 else ""
             )
         )
@@ -180,11 +173,6 @@ def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list
     return lines
 
 
-def runs_page(experiment: str | None, base: str = f"http://{UI_HOST}:{UI_PORT}") -> str:
-    """The MLflow UI's runs page of an experiment (``<base>/#/experiments/<id>/runs``)."""
-    return f"{base}/#/experiments/{experiment if experiment is not None else '<id>'}/runs"
-
-
 def tracking_lines(
     tracking_uri: str, experiment: str, run_id: str | None, experiment_id: str | None = None
 ) -> list[str]:
@@ -195,12 +183,6 @@ def tracking_lines(
     return [f"MLflow run {run_id} (experiment {experiment!r})"] + experiment_lines(
         tracking_uri, experiment, experiment_id, run_id
     )
-
-
-def ui_command(tracking_uri: str) -> str:
-    """The ``mlflow ui`` command that serves the store ``tracking_uri``, shell-quoted."""
-    words = ["mlflow", "ui", "--backend-store-uri", tracking_uri]
-    return shlex.join(words + ["--host", UI_HOST, "--port", str(UI_PORT)])
 
 
 def experiment_lines(
@@ -217,13 +199,21 @@ def experiment_lines(
         base = tracking_uri.rstrip("/")
     else:
         base = f"http://{UI_HOST}:{UI_PORT}"
-        lines.append(f"  open it: {ui_command(tracking_uri)}")
-    page = runs_page(experiment_id, base)
+        words = ["mlflow", "ui", "--backend-store-uri", tracking_uri, "--host", UI_HOST]
+        lines.append(f"  open it: {shlex.join([*words, '--port', str(UI_PORT)])}")
+    page = f"{base}/#/experiments/{experiment_id if experiment_id is not None else '<id>'}/runs"
     lines.append(f"  runs page: {page}" + ("" if run_id else f" (experiment {experiment!r})"))
     if experiment_id is not None and run_id:
         lines.append(f"  this run: {page}/{run_id}")
     lines.append('  (if MLflow opens its GenAI view, pick "Model training")')
     return lines
+
+
+def _write_to(handler: logging.StreamHandler, text: str) -> None:
+    with handler.lock:
+        if handler.stream is not None and not handler.stream.closed:
+            handler.stream.write(text)
+            handler.stream.flush()
 
 
 class _Echo:
@@ -234,22 +224,11 @@ class _Echo:
 
     def write(self, text: str) -> int:
         written = self._console.write(text)
-        with self._handler.lock:
-            stream = self._handler.stream
-            if stream is not None and not stream.closed:
-                stream.write(text)
-                stream.flush()
+        _write_to(self._handler, text)
         return written
 
     def __getattr__(self, name: str):  # flush, isatty, fileno, encoding ...
         return getattr(self._console, name)
-
-
-def _file_handler() -> logging.FileHandler | None:
-    for handler in logging.getLogger().handlers:
-        if isinstance(handler, logging.FileHandler):
-            return handler
-    return None
 
 
 @contextlib.contextmanager
@@ -257,10 +236,9 @@ def echo_to_log() -> Iterator[None]:
     """Within the block, what is printed to stdout and stderr also goes to the job's log file
     (Hydra's ``app.log``), so a case's progress lines and scorecard are there like a single
     run's log lines. An exception leaving the block is written there as the one line the
-    command line shows (:func:`validate.errors.one_line`), unless it is a clean exit."""
-    import sys
-
-    handler = _file_handler()
+    command line shows (:func:`validate.errors.one_line`), unless it is an exit."""
+    handlers = logging.getLogger().handlers
+    handler = next((h for h in handlers if isinstance(h, logging.FileHandler)), None)
     if handler is None:
         yield
         return
@@ -268,24 +246,15 @@ def echo_to_log() -> Iterator[None]:
     sys.stdout, sys.stderr = _Echo(saved[0], handler), _Echo(saved[1], handler)
     try:
         yield
+    except SystemExit:  # a gate failed (exit 1): the scorecard above says which
+        raise
+    except KeyboardInterrupt:
+        _write_to(handler, "interrupted\n")
+        raise
     except BaseException as exc:
-        if not (isinstance(exc, SystemExit) and exc.code in (0, None)):
-            _log_error(handler, exc)
+        from validate.errors import one_line
+
+        _write_to(handler, one_line(exc)[1] + "\n")
         raise
     finally:
         sys.stdout, sys.stderr = saved
-
-
-def _log_error(handler: logging.FileHandler, exc: BaseException) -> None:
-    from validate.errors import one_line
-
-    if isinstance(exc, SystemExit):
-        return  # a gate failed (exit 1): the scorecard above says which
-    if isinstance(exc, KeyboardInterrupt):
-        line = "interrupted"
-    else:
-        line = one_line(exc)[1]
-    with handler.lock:
-        if handler.stream is not None and not handler.stream.closed:
-            handler.stream.write(line + "\n")
-            handler.stream.flush()

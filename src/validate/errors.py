@@ -101,61 +101,47 @@ def one_line(exc: BaseException) -> tuple[int, str]:
     if isinstance(exc, TrackingFailed):
         return EXIT_INTERNAL, f"error: {flat(str(exc))[:500]}"
     if isinstance(exc, MissingConfigException):
-        first = str(exc).strip().splitlines()[0]
-        options = getattr(exc, "options", None)
-        options = sorted(o for o in options or () if not o.endswith("_schema"))
+        options = sorted(o for o in exc.options or () if not o.endswith("_schema"))
         hint = f"; available: {', '.join(options)}" if options else ""
-        return EXIT_BAD_INPUT, f"error: {flat(first)}{hint}"
-    cause = exc.__cause__ if isinstance(exc.__cause__, OmegaConfBaseException) else None
-    if isinstance(exc, OmegaConfBaseException):
-        cause = exc
-    if cause is not None:
+        return EXIT_BAD_INPUT, f"error: {flat(str(exc).strip().splitlines()[0])}{hint}"
+    cause = exc if isinstance(exc, OmegaConfBaseException) else exc.__cause__
+    if isinstance(cause, OmegaConfBaseException):
         key = getattr(cause, "full_key", None) or ""
         unknown = _unknown_key(cause, key)
         if unknown is not None:
             return EXIT_BAD_INPUT, f"error: {unknown}"
-        msg = (getattr(cause, "msg", None) or str(cause)).strip().splitlines()[0]
-        allowed = describe_allowed(key)
-        text = f"error: {key}: {flat(msg)}" if key else f"error: {flat(msg)}"
-        if allowed:
-            text += f"; allowed: {allowed}"
-        return EXIT_BAD_INPUT, text
+        from validate.schema import allowed_range
+
+        msg = flat((getattr(cause, "msg", None) or str(cause)).strip().splitlines()[0])
+        allowed = allowed_range(key)
+        text = f"error: {key}: {msg}" if key else f"error: {msg}"
+        return EXIT_BAD_INPUT, text + (f"; allowed: {allowed}" if allowed else "")
     if isinstance(exc, HydraException):
         hint = _append_hint(str(exc))
-        if hint is not None:
-            return EXIT_BAD_INPUT, f"error: {hint}"
-        return EXIT_BAD_INPUT, f"error: {flat(str(exc).strip().splitlines()[0])}"
+        return EXIT_BAD_INPUT, f"error: {hint or flat(str(exc).strip().splitlines()[0])}"
     return EXIT_INTERNAL, (
         f"error: unexpected {type(exc).__name__}: {flat(str(exc))[:300]} "
         "(set HYDRA_FULL_ERROR=1 for the traceback)"
     )
 
 
-def describe_allowed(key: str) -> str:
-    """The documented range of a config key, if the schema knows it."""
-    from validate.schema import allowed_range
-
-    return allowed_range(key) or ""
-
-
-def _unknown_key(cause, key: str):
+def _unknown_key(cause, key: str) -> UnknownKeyError | None:
     """The :class:`UnknownKeyError` for OmegaConf's "Key 'x' not in 'Schema'", else None."""
+    import dataclasses
+
     from omegaconf.errors import ConfigAttributeError, ConfigKeyError
 
     if not key or not isinstance(cause, ConfigAttributeError | ConfigKeyError):
         return None
     if " not in " not in str(cause):
         return None
-    import dataclasses
-
     schema = getattr(cause, "object_type", None)
     if isinstance(schema, type) and dataclasses.is_dataclass(schema):
         return UnknownKeyError(key, [f.name for f in dataclasses.fields(schema)])
     if "not in struct" not in str(cause):
         return None
-    # A node without a schema in struct mode: the keys it takes (a case's settings, tracking,
-    # validate.schema.UNTYPED_KEYS), else its keys as composed (a mapping in a case, e.g. one
-    # run of case.runs).
+    # A node without a schema in struct mode: the keys it takes (validate.schema.UNTYPED_KEYS),
+    # else its keys as composed (a mapping in a case, e.g. one run of case.runs).
     from validate.schema import UNTYPED_KEYS
 
     node = key.rsplit(".", 1)[0] if "." in key else ""

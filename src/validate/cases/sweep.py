@@ -9,6 +9,9 @@ forms the simulated value of each reference item.
 
 from __future__ import annotations
 
+import functools
+import itertools
+import json
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,10 +29,8 @@ from vbisim.units import kmh_to_ms
 
 @dataclass
 class Simulation:
-    """One planned simulation of a case.
-
-    ``models`` are built by :func:`build_all` (the input check) or, for a simulation reused
-    from the runner's cache, on first use."""
+    """One planned simulation of a case; its models are built by :func:`build_all` (the input
+    check) or, for a simulation reused from the runner's cache, on first use."""
 
     key: str
     cfg: dict
@@ -42,45 +43,16 @@ class Simulation:
             self._models = build_models(self.cfg)
         return self._models
 
-    @models.setter
-    def models(self, value: Models | None) -> None:
-        self._models = value
-
-
-class _Presets:
-    """``conf/<group>/<option>.yaml`` read once per plan (:func:`load_preset` parses YAML);
-    every use gets its own copy."""
-
-    def __init__(self):
-        self._loaded: dict[tuple[str, str], dict] = {}
-
-    def __call__(self, group: str, option: str) -> dict:
-        key = (group, str(option))
-        if key not in self._loaded:
-            self._loaded[key] = load_preset(group, option)
-        return plain_copy(self._loaded[key])
-
 
 def _set(cfg: dict, dotted: str, value) -> None:
-    node = cfg
-    parts = dotted.split(".")
-    for p in parts[:-1]:
-        node = node.setdefault(p, {})
-    node[parts[-1]] = value
+    *parents, last = dotted.split(".")
+    for part in parents:
+        cfg = cfg.setdefault(part, {})
+    cfg[last] = value
 
 
 #: Keys of one ``case.runs`` entry.
-RUN_KEYS = {
-    "name",
-    "group",
-    "presets",
-    "set",
-    "labels",
-    "speeds_kmh",
-    "seeds",
-    "rigid_twins",
-    "scale",
-}
+RUN_KEYS = frozenset("name group presets set labels speeds_kmh seeds rigid_twins scale".split())
 
 
 def plan_sweep(cfg: Mapping) -> list[Simulation]:
@@ -91,47 +63,36 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     named presets of ``conf/`` (``presets: {vehicle: dump_8dof}``), then applies the settings
     of its ``group`` (``case.run_groups[group]``, which may carry ``presets`` too) and its own
     ``set``. Without ``runs`` there is one variant, the composed config. A run's ``labels``
-    (``{vehicle: 7dof, road: scr}``) are added to each of its simulations' labels, which the
-    case's items select by. A run may narrow the sweep for itself (``speeds_kmh``, ``seeds``,
-    ``rigid_twins: false``: the bridge side of each pair only) and scale numbers of its
-    config (``scale: {road.gd_n0_m3: 96.17}``, applied after the presets and ``set``): the
-    parametric case's runs under another reading of the paper (label ``reading``) are such
-    runs.
+    are added to its simulations' labels, which the case's items select by. A run may narrow
+    the sweep for itself (``speeds_kmh``, ``seeds``, ``rigid_twins: false``: the bridge side of
+    each pair only) and scale numbers of its config (``scale: {road.gd_n0_m3: 96.17}``, after
+    the presets and ``set``).
 
     ``case.rigid_twins: true`` pairs every simulation on a bridge with one on the rigid surface
-    (bridge ``rigid``, ``scenario.run_m`` = the bridge's span, the same road realisation and
-    approach): its key ends in ``-R``, the bridge run's in ``-B``, and their labels carry
-    ``surface`` (bridge / rigid), ``bridge`` (the preset, or rigid) and ``span`` (the bridge
-    preset of the pair). ``case.approach_s`` sets ``scenario.approach_m`` to the distance the
-    vehicle covers in that time at each speed (the transient of a lightly damped vehicle decays
-    in time, not in distance).
+    over the bridge's span, on the same road realisation (:func:`_twins`). ``case.approach_s``
+    sets ``scenario.approach_m`` to the distance covered in that time at each speed (the
+    transient of a lightly damped vehicle decays in time, not in distance).
     """
     case = cfg["case"]
     groups = case.get("run_groups") or {}
     variants = []
     for run in case.get("runs") or [{"name": "", "set": {}}]:
+        name = run.get("name")  # None in the messages when a run has no name
         unknown = sorted(set(run) - RUN_KEYS)
         if unknown:
-            raise ConfigError(
-                f"case.runs.{run.get('name')}", unknown[0], f"keys {sorted(RUN_KEYS)}"
-            )
+            raise ConfigError(f"case.runs.{name}", unknown[0], f"keys {sorted(RUN_KEYS)}")
         group = run.get("group")
         if group is not None and group not in groups:
             raise ConfigError(
-                f"case.runs.{run.get('name')}.group",
-                group,
-                f"one of case.run_groups {sorted(groups)}",
+                f"case.runs.{name}.group", group, f"one of case.run_groups {sorted(groups)}"
             )
-        group_cfg = groups.get(group) or {}
+        group_cfg = dict(groups.get(group) or {})
         variants.append(
             {
                 "name": run.get("name", ""),
                 "labels": dict(run.get("labels") or {}),
-                "presets": {**(group_cfg.get("presets") or {}), **(run.get("presets") or {})},
-                "set": {
-                    **{k: v for k, v in group_cfg.items() if k != "presets"},
-                    **(run.get("set") or {}),
-                },
+                "presets": {**(group_cfg.pop("presets", None) or {}), **(run.get("presets") or {})},
+                "set": {**group_cfg, **(run.get("set") or {})},
                 "scale": dict(run.get("scale") or {}),
                 "speeds": list(
                     run.get("speeds_kmh") or case.get("speeds_kmh") or [cfg["speed_kmh"]]
@@ -143,63 +104,53 @@ def plan_sweep(cfg: Mapping) -> list[Simulation]:
     # Every simulation gets its own copy of the model nodes; the case node, the same for all
     # and never changed, is shared (800 deep copies of it cost more than the rest).
     base = {k: v for k, v in cfg.items() if k not in ("hydra", "case")}
-    presets = _Presets()
+    parsed = functools.cache(load_preset)
+
+    def preset(group: str, option) -> dict:  # parsed once per plan, a copy for each use
+        return plain_copy(parsed(group, str(option)))
+
     sims: list[Simulation] = []
     keys: set[str] = set()
     for variant in variants:
-        for speed in variant["speeds"]:
-            for seed in variant["seeds"]:
-                c = plain_copy(base)
-                c["case"] = case
-                c["speed_kmh"] = float(speed)
-                for group_name, option in (variant.get("presets") or {}).items():
-                    try:
-                        c[group_name] = presets(group_name, option)
-                    except ValueError as exc:
-                        raise ConfigError(
-                            f"case.runs.{variant['name']}.presets.{group_name}",
-                            option,
-                            f"one of {options(group_name)}",
-                        ) from exc
-                for key, value in (variant.get("set") or {}).items():
-                    _set(c, key, plain_copy(value))
-                for key, factor in variant["scale"].items():
-                    _set(c, key, _scaled(c, key, factor, variant["name"]))
-                if seed is not None:  # after the presets, which would replace the road node
-                    c["road"]["seed"] = int(seed)
-                speed = c["speed_kmh"]
-                if case.get("approach_s") is not None:
-                    c["scenario"]["approach_m"] = kmh_to_ms(float(speed)) * float(
-                        case["approach_s"]
+        name = variant["name"]
+        for speed, seed in itertools.product(variant["speeds"], variant["seeds"]):
+            c = {**plain_copy(base), "case": case, "speed_kmh": float(speed)}
+            for group_name, option in variant["presets"].items():
+                try:
+                    c[group_name] = preset(group_name, option)
+                except ValueError as exc:
+                    raise ConfigError(
+                        f"case.runs.{name}.presets.{group_name}",
+                        option,
+                        f"one of {options(group_name)}",
+                    ) from exc
+            for key, value in variant["set"].items():
+                _set(c, key, plain_copy(value))
+            for key, factor in variant["scale"].items():
+                _set(c, key, _scaled(c, key, factor, name))
+            if seed is not None:  # after the presets, which would replace the road node
+                c["road"]["seed"] = int(seed)
+            speed = float(c["speed_kmh"])
+            if case.get("approach_s") is not None:
+                c["scenario"]["approach_m"] = kmh_to_ms(speed) * float(case["approach_s"])
+            parts = (name, f"v{speed:g}", f"s{seed}" if seed is not None else "")
+            key = "_".join(x for x in parts if x)
+            labels = {"variant": name, "speed_kmh": speed, "seed": seed, **variant["labels"]}
+            pairs = [(key, c, labels)]
+            if case.get("rigid_twins") and (c.get("bridge") or {}).get("model", "rigid") != "rigid":
+                # a run with rigid_twins: false keeps the bridge side of each pair only
+                pairs = _twins(key, c, labels, preset)[: 2 if variant["twins"] else 1]
+            for k, conf, lab in pairs:
+                if k in keys:
+                    raise ConfigError(
+                        "case.runs" if name else "case.speeds_kmh",
+                        name or variant["speeds"],
+                        "runs with names of their own, speeds and seeds that differ",
+                        f"two simulations would both be {k!r}; speeds are told apart to "
+                        "6 significant digits",
                     )
-                name = variant.get("name") or ""
-                key = "_".join(
-                    x
-                    for x in (name, f"v{float(speed):g}", f"s{seed}" if seed is not None else "")
-                    if x
-                )
-                labels = {
-                    "variant": name,
-                    "speed_kmh": float(speed),
-                    "seed": seed,
-                    **variant["labels"],
-                }
-                pairs = [(key, c, labels)]
-                bridge_model = (c.get("bridge") or {}).get("model", "rigid")
-                if case.get("rigid_twins") and bridge_model != "rigid":
-                    # a run with rigid_twins: false keeps the bridge side of each pair only
-                    pairs = _twins(key, c, labels, presets)[: 2 if variant["twins"] else 1]
-                for k, conf, lab in pairs:
-                    if k in keys:
-                        raise ConfigError(
-                            "case.runs" if name else "case.speeds_kmh",
-                            name or variant["speeds"],
-                            "runs with names of their own, speeds and seeds that differ",
-                            f"two simulations would both be {k!r}; speeds are told apart to "
-                            "6 significant digits",
-                        )
-                    keys.add(k)
-                    sims.append(Simulation(k, conf, lab))
+                keys.add(k)
+                sims.append(Simulation(k, conf, lab))
     return sims
 
 
@@ -216,9 +167,11 @@ def _scaled(cfg: dict, dotted: str, factor, run_name: str) -> float:
     return float(node) * float(factor)
 
 
-def _twins(key: str, cfg: dict, labels: dict, presets=load_preset) -> list[tuple[str, dict, dict]]:
-    """The bridge run and its rigid-surface twin over the span's length (same road, approach
-    and exit, so the same road realisation under the wheels)."""
+def _twins(key: str, cfg: dict, labels: dict, preset) -> list[tuple[str, dict, dict]]:
+    """The bridge run (key ``<key>-B``) and its rigid-surface twin (``<key>-R``: bridge
+    ``rigid``, ``scenario.run_m`` = the span, the same road, approach and exit, so the same
+    road realisation under the wheels); labels ``surface`` (bridge / rigid), ``bridge`` (the
+    preset, or rigid), ``span`` (the bridge preset of the pair) and ``run_m``."""
     bridge = cfg["bridge"]
     span = bridge.get("span_m")
     if span is None:
@@ -227,7 +180,7 @@ def _twins(key: str, cfg: dict, labels: dict, presets=load_preset) -> list[tuple
     on_bridge = {**labels, "surface": "bridge", "bridge": name, "span": name, "run_m": span}
     # the case node, the same in every simulation and never changed, is shared
     twin = {k: (v if k == "case" else plain_copy(v)) for k, v in cfg.items()}
-    twin["bridge"] = presets("bridge", "rigid")
+    twin["bridge"] = preset("bridge", "rigid")
     twin["scenario"]["run_m"] = float(span)
     on_rigid = {**labels, "surface": "rigid", "bridge": "rigid", "span": name, "run_m": span}
     return [(f"{key}-B", cfg, on_bridge), (f"{key}-R", twin, on_rigid)]
@@ -236,8 +189,6 @@ def _twins(key: str, cfg: dict, labels: dict, presets=load_preset) -> list[tuple
 def _model_group(cfg: Mapping) -> str:
     """What the models of a simulation depend on, but for the road's seed: the simulations
     of one group differ only in the road realisation, which cannot make a build fail."""
-    import json
-
     road = cfg.get("road")
     keyed = {k: v for k, v in cfg.items() if k not in ("case", "road")}
     if isinstance(road, Mapping):
@@ -249,15 +200,12 @@ def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
     """Check every simulation's config and build the models of those still to run, first,
     so bad input stops the case before anything runs or is tracked.
 
-    Every config to run has its ranges checked. The models are built once per group of
-    simulations that differ only in the road's seed (:func:`_model_group`: the seeds of one
-    cell of the matrix), since synthesising a road realisation cannot fail where another
-    seed's did not; the others build theirs on first use (the runner's workers build their
-    own).
-    ``done[i]`` marks a simulation the runner reuses from its cache: its config (the whole
-    of it and the code version: the entry's key) was built and checked when the entry was
-    made, so it is not checked again. The ``case`` node, the same in every simulation, is
-    checked once, with the first simulation's config.
+    The models are built once per group of simulations that differ only in the road's seed
+    (:func:`_model_group`); the others build theirs on first use (the runner's workers build
+    their own). ``done[i]`` marks a simulation the runner reuses from its cache: its config
+    was checked when the entry was made (the whole config is the entry's key), so it is not
+    checked again. The ``case`` node, the same in every simulation, is checked once, with the
+    first simulation's config.
     """
     done = list(done) + [False] * (len(sims) - len(done))
     built: set[str] = set()
@@ -266,13 +214,10 @@ def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
             check_ranges(sim.cfg)
         elif not reused:
             check_ranges({k: v for k, v in sim.cfg.items() if k != "case"})
-        if reused:
-            continue
-        group = _model_group(sim.cfg)
-        if group in built:
+        if reused or (group := _model_group(sim.cfg)) in built:
             continue
         try:
-            sim.models = build_models(sim.cfg)
+            sim._models = build_models(sim.cfg)
         except ConfigError:
             raise
         except ValueError as exc:
@@ -310,18 +255,17 @@ class SweepResults:
 
     def select(self, **labels) -> list[tuple[Simulation, RunOutput]]:
         """Simulations whose labels equal the given values (floats compared to 1e-9)."""
-        picked = []
-        for sim, out in zip(self.sims, self.outputs, strict=True):
-            ok = True
-            for k, v in labels.items():
-                have = sim.labels.get(k)
-                if isinstance(v, float) or isinstance(have, float):
-                    ok &= have is not None and abs(float(have) - float(v)) < 1e-9
-                else:
-                    ok &= have == v
-            if ok:
-                picked.append((sim, out))
-        return picked
+
+        def same(have, want) -> bool:
+            if isinstance(want, float) or isinstance(have, float):
+                return have is not None and abs(float(have) - float(want)) < 1e-9
+            return have == want
+
+        return [
+            (sim, out)
+            for sim, out in zip(self.sims, self.outputs, strict=True)
+            if all(same(sim.labels.get(k), v) for k, v in labels.items())
+        ]
 
 
 def run_sweep(
