@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
-import pickle
-from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from validate.errors import ConfigError
+from validate.schema.limits import is_auto
 from vbisim.road.profile import RoadProfile
 from vbisim.solve import Scenario, checks
 from vbisim.solve.timestep import (
@@ -51,36 +50,6 @@ def _vehicle(cfg: Mapping) -> Vehicle:
         ) from None
 
 
-_VEHICLES: OrderedDict[bytes, tuple[Vehicle, VehicleModes]] = OrderedDict()
-"""Vehicles built in this process and their modes, by the pickle of their parameters: a
-case's simulations use a handful of trucks (a worker process builds each once). The models
-are never changed once built, so the simulations that share parameters share them."""
-_VEHICLES_MAX = 16
-
-
-def _vehicle_and_modes(cfg: Mapping) -> tuple[Vehicle, VehicleModes]:
-    """:func:`_vehicle` and its :func:`vbisim.vehicle.vehicle_modes`, kept per process."""
-    params = dict(cfg["vehicle"])
-    params.pop("defaults", None)
-    try:
-        key = pickle.dumps(params, protocol=pickle.HIGHEST_PROTOCOL)
-    except Exception:  # noqa: BLE001 - not picklable: built every time
-        key = None
-    if key is not None and b"omegaconf" in key:
-        key = None  # an OmegaConf node may interpolate other keys: built every time
-    hit = _VEHICLES.get(key) if key is not None else None
-    if hit is not None:
-        _VEHICLES.move_to_end(key)
-        return hit
-    vehicle = _vehicle(cfg)
-    built = vehicle, vehicle_modes(vehicle)
-    if key is not None:
-        _VEHICLES[key] = built
-        if len(_VEHICLES) > _VEHICLES_MAX:
-            _VEHICLES.popitem(last=False)
-    return built
-
-
 def _bridge(cfg: Mapping):
     params = dict(cfg["bridge"])
     params.pop("defaults", None)
@@ -96,11 +65,6 @@ def _bridge(cfg: Mapping):
         raise ConfigError(
             "bridge", params.get("name", params.get("model")), "a valid bridge", str(exc)
         ) from None
-
-
-def is_auto(dt_s) -> bool:
-    """True for ``solver.dt_s: auto``."""
-    return isinstance(dt_s, str) and dt_s.strip().lower() == "auto"
 
 
 def _scenario(cfg: Mapping, bridge) -> Scenario:
@@ -213,7 +177,8 @@ def choose_time_step(
 
 def build_models(cfg: Mapping) -> Models:
     """Build vehicle, bridge, road and scenario; raise ConfigError on any bad input."""
-    vehicle, modes = _vehicle_and_modes(cfg)
+    vehicle = _vehicle(cfg)
+    modes = vehicle_modes(vehicle)
     bridge = _bridge(cfg)
     scenario = _scenario(cfg, bridge)
     if bridge is not None:

@@ -23,30 +23,10 @@ INSTANTIATION_KEYS = ("_target_", "_args_", "_recursive_", "_convert_", "_partia
 #: ``cache_dir``, ``keep_results``, ``executor``, ``dask_address`` belong to the case runner
 #: (validate/cases/runner.py); ``study``, ``rigid_twins``, ``approach_s`` to the planner.
 TRACKING_KEYS = ("enabled", "uri", "experiment")
-CASE_KEYS = (
-    "name",
-    "suite",
-    "description",
-    "speeds_kmh",
-    "seeds",
-    "plots",
-    "items",
-    "gates",
-    "weights",
-    "runs",
-    "run_groups",
-    "catalogue_dir",
-    "digitised_dir",
-    "n_jobs",
-    "resume",
-    "cache_dir",
-    "keep_results",
-    "executor",
-    "dask_address",
-    "study",
-    "study_plots",
-    "rigid_twins",
-    "approach_s",
+CASE_KEYS = tuple(
+    "name suite description speeds_kmh seeds plots items gates weights runs run_groups"
+    " catalogue_dir digitised_dir n_jobs resume cache_dir keep_results executor dask_address"
+    " study study_plots rigid_twins approach_s".split()
 )
 #: The keys of the nodes no dataclass types, by node: what an unknown-key message lists
 #: (``validate.errors``) and :func:`check_known_keys` allows. ``case.gates`` is typed by
@@ -75,8 +55,8 @@ def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
     """
     raw = {k: v for k, v in OmegaConf.to_container(cfg, resolve=False).items() if k != "hydra"}
     for key, value in _leaves(raw):
-        if any(part in INSTANTIATION_KEYS for part in key.split(".")):
-            part = next(p for p in key.split(".") if p in INSTANTIATION_KEYS)
+        part = next((p for p in key.split(".") if p in INSTANTIATION_KEYS), None)
+        if part is not None:
             where = key[: key.index(part) + len(part)]
             raise ConfigError(
                 where, value, "no instantiation keys", f"{part} would name code to run"
@@ -92,9 +72,7 @@ def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
                 )
     check_known_keys(cfg)
     plain = {}
-    for key in cfg:
-        if key == "hydra":
-            continue
+    for key in (k for k in cfg if k != "hydra"):
         try:
             plain[key] = plain_value(cfg, key)
         except Exception as exc:  # noqa: BLE001 - an interpolation that cannot resolve

@@ -21,6 +21,11 @@ _VEHICLE_SIZE = {  # (DOFs, wheels) of each vehicle model
 }
 
 
+def is_auto(dt_s) -> bool:
+    """True for ``solver.dt_s: auto``."""
+    return isinstance(dt_s, str) and dt_s.strip().lower() == "auto"
+
+
 def estimate_steps(cfg: Mapping) -> int:
     """Time steps of the slowest crossing the config asks for (``case.speeds_kmh`` included).
 
@@ -56,7 +61,7 @@ def _step_estimate(cfg: Mapping, speed_m_s: float) -> float:
     at the speed (``v n_max``, ``v / wavelength``)."""
     solver = cfg.get("solver") or {}
     dt = solver.get("dt_s")
-    if not (isinstance(dt, str) and dt.strip().lower() == "auto"):
+    if not is_auto(dt):
         return float(dt)
     from vbisim.solve.timestep import AUTO_BRIDGE_CUTOFF_HZ, AUTO_MAX_DT_S, STEPS_PER_PERIOD
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from validate.errors import ConfigError
-from validate.schema.limits import check_limits
+from validate.schema.limits import check_limits, is_auto
 
 
 @dataclass(frozen=True)
@@ -33,10 +33,7 @@ def _ge(lo):
 
 
 def _between(lo, hi, lo_open=False, hi_open=False):
-    def ok(v):
-        return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
-
-    return ok
+    return lambda v: (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
 
 
 RULES: tuple[Rule, ...] = (
@@ -135,7 +132,7 @@ def check_ranges(cfg: Mapping) -> None:
             raise ConfigError(key, value, allowed_range(key) or "a finite number")
     for key, value in _leaves({k: v for k, v in cfg.items() if k not in ("hydra", "case")}):
         if key == "solver.dt_s" and isinstance(value, str):
-            if value.strip().lower() != "auto":
+            if not is_auto(value):
                 raise ConfigError(key, value, "auto, or 0 < dt_s <= 0.05 [s]")
             continue
         if key in CHOICES and value not in CHOICES[key]:
@@ -177,22 +174,23 @@ def _is_seed(value) -> bool:
     return _is_int(value) and value >= 0
 
 
+SPEEDS, SEEDS = "speeds 0 < v <= 300 [km/h]", "integers >= 0"
+
+
 def _check_sweep_list(key: str, values, ok, allowed: str) -> None:
     """A list of speeds or seeds (``None``: not given): non-empty, every value ``ok``, no
     value twice (it would run the same simulations twice)."""
     if values is None:
         return
-    if not isinstance(values, list | tuple) or not values:
-        raise ConfigError(key, values, f"a non-empty list of distinct {allowed}")
-    for value in values:
-        if not ok(value):
-            raise ConfigError(key, values, f"a non-empty list of distinct {allowed}")
+    allowed = f"a non-empty list of distinct {allowed}"
+    if not isinstance(values, list | tuple) or not values or not all(map(ok, values)):
+        raise ConfigError(key, values, allowed)
     repeated = sorted(v for v, n in Counter(values).items() if n > 1)
     if repeated:
         raise ConfigError(
             key,
             values,
-            f"a non-empty list of distinct {allowed}",
+            allowed,
             f"{', '.join(f'{v:g}' for v in repeated)} given more than once would run the same "
             "simulations again",
         )
@@ -209,15 +207,15 @@ def _check_case_lists(case: Mapping) -> None:
         not isinstance(text, str) or not CASE_NAME.fullmatch(text) or ".." in text
     ):
         raise ConfigError("case.name", name, CASE_NAME_ALLOWED)
-    speeds, seeds = "speeds 0 < v <= 300 [km/h]", "integers >= 0"
-    _check_sweep_list("case.speeds_kmh", case.get("speeds_kmh"), _is_speed, speeds)
-    _check_sweep_list("case.seeds", case.get("seeds"), _is_seed, seeds)
-    runs = case.get("runs")
-    for i, run in enumerate(runs if isinstance(runs, list | tuple) else []):
-        if isinstance(run, Mapping):
-            where = f"case.runs.{run.get('name') or i}"
-            _check_sweep_list(f"{where}.speeds_kmh", run.get("speeds_kmh"), _is_speed, speeds)
-            _check_sweep_list(f"{where}.seeds", run.get("seeds"), _is_seed, seeds)
+    runs = case.get("runs") if isinstance(case.get("runs"), list | tuple) else []
+    nodes = [("case", case)] + [
+        (f"case.runs.{run.get('name') or i}", run)
+        for i, run in enumerate(runs)
+        if isinstance(run, Mapping)
+    ]
+    for where, node in nodes:
+        _check_sweep_list(f"{where}.speeds_kmh", node.get("speeds_kmh"), _is_speed, SPEEDS)
+        _check_sweep_list(f"{where}.seeds", node.get("seeds"), _is_seed, SEEDS)
     _check_gates(case.get("gates"))
     if case.get("executor", "local") not in (None, "local", "dask"):
         raise ConfigError("case.executor", case.get("executor"), "local | dask")
