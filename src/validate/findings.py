@@ -50,19 +50,11 @@ RMS_WHY = (
     "each road's level is fitted to its pooled rear-axle RMS only; how that level splits "
     "between trucks, axles and spans is the model's own (Table 2 as printed)"
 )
+COLUMNS = ("scr", "uer", "7dof", "8dof", "short", "medium")
 REASONS = {
-    "T3.scr.front.rms_mean_kN": RMS_WHY,
-    "T3.uer.front.rms_mean_kN": RMS_WHY,
-    "T3.7dof.front.rms_mean_kN": RMS_WHY,
-    "T3.7dof.rear.rms_mean_kN": RMS_WHY,
-    "T3.8dof.front.rms_mean_kN": RMS_WHY,
-    "T3.8dof.rear.rms_mean_kN": RMS_WHY,
-    "T3.short.front.rms_mean_kN": RMS_WHY,
-    "T3.short.rear.rms_mean_kN": RMS_WHY,
-    "T3.medium.front.rms_mean_kN": RMS_WHY,
-    "T3.medium.rear.rms_mean_kN": RMS_WHY,
-    **{f"T3.{c}.dif_mean": DIF_WHY for c in ("scr", "uer", "7dof", "8dof", "short", "medium")},
-}
+    **{f"T3.{c}.{axle}.rms_mean_kN": RMS_WHY for c in COLUMNS for axle in ("front", "rear")},
+    **{f"T3.{c}.dif_mean": DIF_WHY for c in COLUMNS},
+}  # T3.scr.rear and T3.uer.rear are calibration targets, never asked for a reason
 UNKNOWN = "cause not established"
 
 
@@ -73,7 +65,8 @@ def _reason(item_id: str) -> str:
     return UNKNOWN
 
 
-# ----------------------------------------------------------------------------- sources
+def _grade(score: float, agrees: str, disagrees: str) -> str:
+    return agrees if score >= 0.75 else "partly" if score >= 0.25 else disagrees
 
 
 def newest_run(outputs: Path = OUTPUTS) -> Path:
@@ -103,9 +96,6 @@ def from_dir(src: Path, dest: Path) -> dict:
     return {"run_dir": os.path.relpath(run_dir) if inside else str(run_dir)}
 
 
-# ----------------------------------------------------------------------------- rendering
-
-
 def _fmt(x, digits: int = 3) -> str:
     try:
         value = float(x)
@@ -115,18 +105,16 @@ def _fmt(x, digits: int = 3) -> str:
 
 
 def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) -> list[str]:
+    from validate.cases.parametric.tables import DIF_READINGS, dif_reading_scores
+
     rows = []
     for _, r in t3.iterrows():
-        verdict = (
-            "calibration target"
-            if r["role"] == "calibration"
-            else (
-                "agrees" if r["score"] >= 0.75 else "partly" if r["score"] >= 0.25 else "disagrees"
+        if r["role"] == "calibration":
+            verdict = "calibration target"
+        else:
+            verdict = (
+                r["status"] if pd.isna(r["score"]) else _grade(r["score"], "agrees", "disagrees")
             )
-            if not pd.isna(r["score"])
-            else r["status"]
-        )
-        why = _reason(r["item"]) if verdict in ("disagrees", "partly") else ""
         rows.append(
             [
                 r["column"],
@@ -135,33 +123,26 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) 
                 f"{_fmt(r['ours_mean'])} [{_fmt(r['ours_min'])}, {_fmt(r['ours_max'])}]",
                 _fmt(r["score"], 2),
                 verdict,
-                why,
+                _reason(r["item"]) if verdict in ("disagrees", "partly") else "",
             ]
         )
-    from validate.cases.parametric.tables import DIF_READINGS, dif_reading_scores
-
     scores = {k: v for k, v in dif_reading_scores(t3).items() if k in DIF_READINGS}
-    best = max(scores, key=scores.get)
+    if scores["A"] == scores["B"]:
+        leaning = "The scores are equal: the simulation cannot tell the readings apart."
+    else:
+        weak = ", but every DIF cell is far off under both, so the support is weak."
+        leaning = f"The simulation leans to reading {max(scores, key=scores.get)}" + (
+            weak if max(scores.values()) < 0.5 else "."
+        )
+    header = "column|quantity|paper|ours [seed range]|score|verdict|why".split("|")
     return [
         "## Table 3: correlation between RMS values and DIF",
         "",
-        markdown_table(
-            ["column", "quantity", "paper", "ours [seed range]", "score", "verdict", "why"], rows
-        ),
+        markdown_table(header, rows),
         "",
         f"**Reading of the DIF row.** Reading A scores {scores['A']:.3f}, reading B "
-        f"{scores['B']:.3f} (mean over the six DIF cells, tolerance 0.03). "
-        + (
-            "The scores are equal: the simulation cannot tell the readings apart."
-            if scores["A"] == scores["B"]
-            else f"The simulation leans to reading {best}"
-            + (
-                ", but every DIF cell is far off under both, so the support is weak."
-                if max(scores.values()) < 0.5
-                else "."
-            )
-        )
-        + " The two readings differ by at most 0.016 per cell, inside the items' tolerance,"
+        f"{scores['B']:.3f} (mean over the six DIF cells, tolerance 0.03). {leaning}"
+        " The two readings differ by at most 0.016 per cell, inside the items' tolerance,"
         " so even a simulation that matched one of them exactly would score both alike; the"
         " rest of the paper does not decide between them either (both satisfy every stated"
         " inequality).",
@@ -182,47 +163,42 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
     road level calibrated to RMS values 9.807 times larger is 9.807^2 times the kN level and
     every RMS and dynamic load coefficient scales by 9.807 exactly; the DIFs under it are the
     case's own runs under that reading (``T3.<road>.dif_mean.reading_tonne-force``)."""
-    simulated = dict(zip(card["id"], card["simulated"], strict=True))
     from validate.presets import load_preset
     from vbisim.road.roughness import iso8608_class
     from vbisim.vehicle import build_vehicle
 
+    simulated = dict(zip(card["id"], card["simulated"], strict=True))
     statics = []
     for preset in ("tno_7dof", "dump_8dof"):
         v = build_vehicle(load_preset("vehicle", preset))
         statics += [p for w, p in zip(v.wheel_ids, v.static_load_N, strict=True) if w[0] == "R"]
     rear_static_kN = float(sum(statics) / len(statics)) / 1e3
 
-    def cell(column, quantity):
-        row = t3[(t3["column"] == column) & (t3["quantity"] == quantity)].iloc[0]
-        return float(row["ours_mean"])
+    def cell(column: str, quantity: str) -> pd.Series:
+        return t3[(t3["column"] == column) & (t3["quantity"] == quantity)].iloc[0]
 
     rows = []
     expected = {"SCR": "A", "UER": "B"}  # the catalogue's reading of 'very smooth or smooth'
     for reading, factor in (("kN (as printed)", 1.0), ("tonne-force", TONNE_FORCE_KN)):
         for road, key in (("SCR", "scr"), ("UER", "uer")):
             gd = float(load_preset("road", key)["gd_n0_m3"]) * factor**2
-            rms = cell(road, "rear axle: mean RMS [kN]") * factor
-            dif = (
-                f"{cell(road, 'mean DIF'):.3f}"
-                if factor == 1.0
-                else str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-"))
-            )
-            paper_dif = float(
-                t3[(t3["column"] == road) & (t3["quantity"] == "mean DIF")]["paper"].iloc[0]
-            )
+            rms = float(cell(road, "rear axle: mean RMS [kN]")["ours_mean"]) * factor
+            dif = cell(road, "mean DIF")
+            iso = iso8608_class(gd)
             rows.append(
                 [
                     reading,
                     road,
                     f"{gd:.3g}",
-                    iso8608_class(gd)
-                    + (" (as read)" if iso8608_class(gd) == expected[road] else ""),
+                    iso + (" (as read)" if iso == expected[road] else ""),
                     f"{100 * rms / rear_static_kN:.1f} %",
-                    dif,
-                    f"{paper_dif:g}",
+                    f"{float(dif['ours_mean']):.3f}"
+                    if factor == 1.0
+                    else str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-")),
+                    f"{float(dif['paper']):g}",
                 ]
             )
+    header = "reading|road|Gd(n0) [m^3]|ISO 8608 class|rear DLC|mean DIF|paper's DIF".split("|")
     return [
         "### The unit of the RMS values: kN as printed, or tonne-force",
         "",
@@ -230,18 +206,7 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
         " reading needs roads 96 times rougher. Rear-axle dynamic load coefficient = mean RMS /"
         f" mean static rear-wheel load of the two trucks ({rear_static_kN:.1f} kN).",
         "",
-        markdown_table(
-            [
-                "reading",
-                "road",
-                "Gd(n0) [m^3]",
-                "ISO 8608 class",
-                "rear DLC",
-                "mean DIF",
-                "paper's DIF",
-            ],
-            rows,
-        ),
+        markdown_table(header, rows),
         "",
         "Section 3 calls the profiles 'very smooth or smooth' with UER the worse: read as class"
         " A and B, only the tonne-force reading agrees. The tonne-force DIFs are the case's"
@@ -263,21 +228,20 @@ def _mass_reading_lines(masses: pd.DataFrame) -> list[str]:
 
 
 def _table4_section(t4: pd.DataFrame) -> list[str]:
-    rows = []
-    for _, r in t4.iterrows():
-        paper = r["paper_hz"]
-        ours = r["psd_median_hz"]
-        rel = "" if pd.isna(paper) else f"{100 * (ours - paper) / paper:+.0f} %"
-        rows.append(
-            [
-                r["vehicle"],
-                r["motion"],
-                _fmt(paper),
-                f"{ours:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
-                f"{r['eigen_hz']:.2f}",
-                rel,
-            ]
-        )
+    rows = [
+        [
+            r["vehicle"],
+            r["motion"],
+            _fmt(r["paper_hz"]),
+            f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
+            f"{r['eigen_hz']:.2f}",
+            ""
+            if pd.isna(r["paper_hz"])
+            else f"{100 * (r['psd_median_hz'] - r['paper_hz']) / r['paper_hz']:+.0f} %",
+        ]
+        for _, r in t4.iterrows()
+    ]
+    header = "vehicle|motion|paper|ours: response PSD|ours: eigen|PSD vs paper".split("|")
     return [
         "## Table 4: typical dominant frequencies of vehicle motion [Hz]",
         "",
@@ -285,10 +249,7 @@ def _table4_section(t4: pd.DataFrame) -> list[str]:
         " runs), beside the eigen-analysis of Table 2. Where the paper and the eigen-analysis"
         " differ, the response follows the model's own modes: Table 2 does not give Table 4.",
         "",
-        markdown_table(
-            ["vehicle", "motion", "paper", "ours: response PSD", "ours: eigen", "PSD vs paper"],
-            rows,
-        ),
+        markdown_table(header, rows),
         "",
     ]
 
@@ -304,18 +265,19 @@ def _s51_section(s51: pd.DataFrame, card: pd.DataFrame) -> list[str]:
         for _, r in s51.iterrows()
     ]
     claims = card[card["id"].str.startswith("S5.1.claim.rigid_rms_gt_bridge")]
-    lines = [
+    return [
         "## Section 5.1: rigid surface vs bridge",
         "",
         markdown_table(["vehicle", "surface", "paper [kN]", "ours [kN]"], rows),
         "",
         "The paper prints bridge > rigid and concludes rigid > bridge. Scored separately:",
         "",
+        *(
+            f"- `{c['id']}`: {c['status']}, score {_fmt(c['score'], 2)}"
+            for _, c in claims.iterrows()
+        ),
+        "",
     ]
-    for _, c in claims.iterrows():
-        lines.append(f"- `{c['id']}`: {c['status']}, score {_fmt(c['score'], 2)}")
-    lines.append("")
-    return lines
 
 
 def _claim_numbers(row) -> str:
@@ -335,16 +297,17 @@ def _claim_numbers(row) -> str:
 
 
 def _claims_section(card: pd.DataFrame) -> list[str]:
-    claims = card[card["kind"] == "CLAIM"]
-    rows = []
-    for _, c in claims.iterrows():
-        score = c["score"]
-        verdict = (
+    rows = [
+        [
+            f"`{c['id']}`",
+            _fmt(c["score"], 2),
             c["status"]
             if c["status"] != "scored"
-            else ("holds" if score >= 0.75 else "partly" if score >= 0.25 else "does not hold")
-        )
-        rows.append([f"`{c['id']}`", _fmt(score, 2), verdict, _claim_numbers(c)])
+            else _grade(c["score"], "holds", "does not hold"),
+            _claim_numbers(c),
+        ]
+        for _, c in card[card["kind"] == "CLAIM"].iterrows()
+    ]
     return [
         "## The paper's stated trends (claims)",
         "",

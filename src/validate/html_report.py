@@ -1,19 +1,12 @@
 """``report.html``: a case's validation report as one self-contained HTML page.
 
-Written into the case's output directory and logged on the case's parent run, where MLflow's
-artifact viewer shows it (the viewer fetches the file and renders it in a sandboxed
-``<iframe>`` from a blob URL, so the page must not need the network or scripts). Everything is
-inline: CSS in a ``<style>`` element, plots as base64 ``data:image/png`` URIs, no JavaScript.
-
-The page is the Jinja2 template ``templates/report.html.j2`` (autoescaped: an id, a case name
-or a note is text, never markup); this module gathers what it shows. Sections: the verdict
-(total score, gates); the summary, per part of the paper, of the items that agree, partly
-agree, disagree or are not scored (:func:`summary`), as a bar chart drawn in CSS; the gates
-with their thresholds; the scorecard (coloured by verdict, the paper's value beside ours with
-units and tolerance, a link from each item to its plot); the readings of ambiguous source
-statements (items tagged ``reading`` / ``derived_reading``, and the parametric case's readings
-of Table 3's DIF row and of the 8-DOF body mass); the findings (the parametric case:
-:func:`validate.findings.render` of the case's own tables) and the figures.
+Logged on the case's parent run, where MLflow's artifact viewer renders it in a sandboxed
+``<iframe>``, so the page needs neither the network nor scripts: CSS inline, plots as base64
+``data:`` URIs. The page is the Jinja2 template ``templates/report.html.j2`` (autoescaped: an
+id, a case name or a note is text, never markup); this module gathers what it shows: the
+verdict, the summary per part of the paper (:func:`summary`), the gates, the scorecard with a
+link from each item to its plot, the readings of ambiguous source statements, the findings
+(the parametric case: :func:`validate.findings.render` of its own tables) and the figures.
 """
 
 from __future__ import annotations
@@ -44,24 +37,13 @@ PLOT_OF_METRIC = {
     "psd": "wheel_load_psd",
 }
 
-#: The summary's categories (key: CSS class, value: the word on the page), from the
-#: scorecard's verdicts (:func:`validate.scoring.formats.verdict`): ``pass`` agrees,
-#: ``partial`` partly, ``fail`` (a score of 0, or invalid) disagrees, anything else - the
-#: statuses the total leaves out - is not scored.
-CATEGORIES = {
-    "agree": "agree",
-    "partly": "partly",
-    "disagree": "disagree",
-    "unscored": "not scored",
-}
+#: The summary's categories (key: CSS class, value: the word on the page), by the scorecard's
+#: verdict (:func:`validate.scoring.formats.verdict`); any other verdict (the statuses the
+#: total leaves out) is not scored.
+CATEGORIES = dict(agree="agree", partly="partly", disagree="disagree", unscored="not scored")
 _CATEGORY_OF_VERDICT = {"pass": "agree", "partial": "partly", "fail": "disagree"}
 #: The parts of the paper in reading order (then by number).
 PART_KINDS = ("Section", "Table", "Fig.", "Conclusion")
-
-
-def category(result: ItemResult) -> str:
-    """The summary category of one result (a key of :data:`CATEGORIES`)."""
-    return _CATEGORY_OF_VERDICT.get(verdict(result), "unscored")
 
 
 def _part_key(label: str) -> tuple:
@@ -82,14 +64,12 @@ def summary(card: Scorecard, items: Iterable) -> list[dict]:
     for r in card.results:
         if r.weight > 0:
             part = parts.get(r.item_id) or r.item_id.split(".")[0]
-            counts.setdefault(part, Counter())[category(r)] += 1
+            category = _CATEGORY_OF_VERDICT.get(verdict(r), "unscored")
+            counts.setdefault(part, Counter())[category] += 1
     return [
         {"label": label, "counts": {k: c[k] for k in CATEGORIES}, "n": sum(c.values())}
         for label, c in sorted(counts.items(), key=lambda kv: _part_key(kv[0]))
     ]
-
-
-# ----------------------------------------------------------------------------- markdown
 
 
 def _inline(text: str) -> str:
@@ -152,9 +132,6 @@ def _md_section(text: str, heading_start: str) -> str:
             )
             return "\n".join(lines[i : next(ends, len(lines))])
     return ""
-
-
-# ----------------------------------------------------------------------------- pieces
 
 
 def figure_anchor(path: Path) -> str:
@@ -232,9 +209,6 @@ def _template():
     )
     env.filters.update(anchor=anchor, verdict=verdict)
     return env.get_template(TEMPLATE)
-
-
-# ----------------------------------------------------------------------------- page
 
 
 def render(
