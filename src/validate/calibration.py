@@ -28,6 +28,7 @@ Run: ``python -m validate.calibration [scr|uer] [--approach 500]``.
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
 import warnings
 from dataclasses import dataclass
@@ -90,26 +91,24 @@ def pooled_rear_rms_kN(
     for vname in vehicles:
         veh = build_vehicle(load_preset("vehicle", vname))
         rear = [w for w in veh.wheel_ids if w.startswith("R")]
-        for run_m in run_ms:
-            for speed in speeds:
-                for seed in seeds:
-                    sc = Scenario(
-                        kmh_to_ms(speed),
-                        approach_m=approach_m,
-                        run_m=run_m,
-                        dt_s=dt_s,
-                        initial_state=initial_state,
-                    )
-                    params = {**road_params, "seed": seed}
-                    params.setdefault("track_width_m", vehicle_track_m(veh))
-                    road = make_profile(params, *sc.road_range(veh.length_m))
-                    with warnings.catch_warnings():
-                        # lift-off at the reference level is expected and irrelevant: the
-                        # calibrated level is orders of magnitude lower (checked below)
-                        warnings.simplefilter("ignore")
-                        m = crossing_metrics(simulate(veh, road, sc))
-                    rms_N = [m.rms_dynamic_load_N[m.wheel_ids.index(w)] for w in rear]
-                    per_run.append(np.mean([v / 1e3 for v in rms_N]))
+        for run_m, speed, seed in itertools.product(run_ms, speeds, seeds):
+            sc = Scenario(
+                kmh_to_ms(speed),
+                approach_m=approach_m,
+                run_m=run_m,
+                dt_s=dt_s,
+                initial_state=initial_state,
+            )
+            params = {"track_width_m": vehicle_track_m(veh), **road_params, "seed": seed}
+            road = make_profile(params, *sc.road_range(veh.length_m))
+            with warnings.catch_warnings():
+                # lift-off at the reference level is expected and irrelevant: the calibrated
+                # level is orders of magnitude lower (checked below)
+                warnings.simplefilter("ignore")
+                m = crossing_metrics(simulate(veh, road, sc))
+            per_run.append(
+                np.mean([m.rms_dynamic_load_N[m.wheel_ids.index(w)] / 1e3 for w in rear])
+            )
     return float(np.mean(per_run)), len(per_run)
 
 
@@ -119,7 +118,6 @@ def calibrate(
     """Calibrated Gd(n0) of the ``scr`` or ``uer`` stand-in (module docstring)."""
     item_id, target = TARGETS_KN[road]
     params = load_preset("road", road)
-    params.pop("gd_n0_m3", None)
     params.pop("iso_class", None)
     params["gd_n0_m3"] = GD_REF
     pooled, n = pooled_rear_rms_kN(params, approach_m, initial_state, **pool)

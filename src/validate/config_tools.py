@@ -1,10 +1,10 @@
-"""A composed config as plain Python: the one "make plain" helper of the app.
+"""A composed config as plain Python (the app's one "make plain" helper), and the project's
+root and commit.
 
 Hydra hands the app an OmegaConf ``DictConfig``; the checks, the models, the run directory's
-``config_resolved.yaml`` and the MLflow params all want plain ``dict`` / ``list`` / scalars
-with every interpolation resolved. :func:`to_plain` does that conversion and
-:func:`plain_value` converts one top-level key (so that a caller can name the key whose
-interpolation does not resolve, as :func:`validate.schema.check_config` does).
+``config_resolved.yaml`` and the MLflow params want plain containers with every interpolation
+resolved (:func:`to_plain`; :func:`plain_value` for one top-level key, so that a caller can
+name the key whose interpolation does not resolve).
 """
 
 from __future__ import annotations
@@ -20,16 +20,10 @@ from typing import Any
 
 from omegaconf import DictConfig, ListConfig, OmegaConf
 
-#: Top-level keys left out by default: Hydra's own node (run directories, launcher, job
-#: settings), which is not part of the simulation's config and may not resolve outside a run.
-DROP = ("hydra",)
-
 
 def plain_value(cfg: Mapping, key: str) -> Any:
-    """The value of top-level ``key`` of ``cfg`` as plain Python, interpolations resolved.
-
-    Raises what OmegaConf raises for an interpolation that does not resolve.
-    """
+    """The value of top-level ``key`` of ``cfg`` as plain Python, interpolations resolved
+    (raises what OmegaConf raises for one that does not resolve)."""
     if isinstance(cfg, DictConfig):
         node = cfg._get_node(key)
         if isinstance(node, DictConfig | ListConfig):
@@ -38,12 +32,11 @@ def plain_value(cfg: Mapping, key: str) -> Any:
     return plain_copy(cfg[key])
 
 
-def to_plain(cfg: Any, drop: tuple[str, ...] = DROP) -> Any:
-    """``cfg`` (an OmegaConf node, a mapping, a list or a scalar) as plain Python.
-
-    Mappings become ``dict`` with ``str`` keys, sequences ``list``; interpolations are
-    resolved; a missing value (``???``) stays the string ``"???"``. Top-level keys in
-    ``drop`` (default: ``hydra``) are left out.
+def to_plain(cfg: Any, drop: tuple[str, ...] = ("hydra",)) -> Any:
+    """``cfg`` (an OmegaConf node, a mapping, a list or a scalar) as plain Python: mappings as
+    ``dict`` with ``str`` keys, sequences as ``list``, interpolations resolved, a missing value
+    (``???``) the string ``"???"``; top-level keys in ``drop`` left out (Hydra's own node, which
+    is no part of the simulation's config and may not resolve outside a run).
 
     Examples
     --------
@@ -60,10 +53,8 @@ def to_plain(cfg: Any, drop: tuple[str, ...] = DROP) -> Any:
 
 
 def plain_copy(value: Any) -> Any:
-    """A copy of ``value``'s containers as plain Python (mappings as ``dict`` with ``str``
-    keys, sequences as ``list``, OmegaConf nodes resolved); the leaves (numbers, strings) are
-    shared, being immutable. For a resolved config as plain containers this is what
-    ``copy.deepcopy`` gives, at a fraction of its cost."""
+    """A copy of ``value``'s containers as plain Python (as :func:`to_plain`), the immutable
+    leaves shared: ``copy.deepcopy`` of a resolved config at a fraction of its cost."""
     if isinstance(value, DictConfig | ListConfig):
         return OmegaConf.to_container(value, resolve=True, throw_on_missing=False)
     if isinstance(value, Mapping):
@@ -73,7 +64,7 @@ def plain_copy(value: Any) -> Any:
     return value
 
 
-PROJECT_NAME, ROOT_ENV = "vbisim", "VBISIM_ROOT"
+ROOT_ENV = "VBISIM_ROOT"
 
 
 def project_root() -> Path:
@@ -82,18 +73,14 @@ def project_root() -> Path:
     ``$VBISIM_ROOT`` if set; else the nearest ancestor of the working directory holding a
     ``pyproject.toml`` whose ``[project] name`` is ``vbisim``; else the working directory.
     """
-    env = os.environ.get(ROOT_ENV)
-    if env:
-        return Path(env).expanduser().resolve()
+    if os.environ.get(ROOT_ENV):
+        return Path(os.environ[ROOT_ENV]).expanduser().resolve()
     cwd = Path.cwd().resolve()
     for folder in (cwd, *cwd.parents):
-        pyproject = folder / "pyproject.toml"
-        if pyproject.is_file():
-            with contextlib.suppress(OSError, tomllib.TOMLDecodeError):
-                if tomllib.loads(pyproject.read_text()).get("project", {}).get("name") == (
-                    PROJECT_NAME
-                ):
-                    return folder
+        with contextlib.suppress(OSError, tomllib.TOMLDecodeError):  # no such file: go up
+            project = tomllib.loads((folder / "pyproject.toml").read_text()).get("project", {})
+            if project.get("name") == "vbisim":
+                return folder
     return cwd
 
 

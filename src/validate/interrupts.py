@@ -1,16 +1,11 @@
-"""SIGINT and SIGTERM as an orderly stop: the invocation's runs end KILLED, exit code 130.
+"""SIGINT, SIGTERM and SIGHUP as an orderly stop: the invocation's runs end KILLED, exit 130.
 
-Python raises ``KeyboardInterrupt`` wherever the main thread happens to be when a signal
-arrives. Inside a call into a numba-compiled kernel that can surface as
-``SystemError: CPUDispatcher(...) returned a result with an exception set`` (the dispatcher
-returns a result while the interrupt is pending), which the app would report as an internal
-error and the tracking store as FAILED. So the handler installed by :func:`install` only
-records the signal while a :func:`deferred` block runs (a simulation: the kernels and the
-numpy work around them) and raises ``KeyboardInterrupt`` when the block ends, i.e. between
-kernel calls; outside such blocks it raises at once, as Python's default handler does.
-SIGTERM and SIGHUP (a closed terminal) are treated like SIGINT, so all end with the same
-records and exit code. While the app ends its runs after an interrupt (:func:`ignored`), a
-second signal is noted and ignored, so that the runs still end KILLED.
+A ``KeyboardInterrupt`` raised inside a call into a numba-compiled kernel can surface as
+``SystemError: CPUDispatcher(...) returned a result with an exception set``, which would read
+as an internal error and a FAILED run. So while a :func:`deferred` block runs (a simulation)
+the handler only records the signal, and raises ``KeyboardInterrupt`` when the block ends;
+outside such blocks it raises at once. While the app ends its runs (:func:`ignored`) a further
+signal is noted and ignored, so that the runs still end KILLED.
 """
 
 from __future__ import annotations
@@ -26,8 +21,8 @@ _state = {"installed": False, "depth": 0, "pending": None, "noted": False, "igno
 
 
 def install() -> None:
-    """Install the handler for SIGINT and SIGTERM (main thread only; idempotent). A signal
-    the parent process set to be ignored stays ignored."""
+    """Install the handler (main thread only; idempotent); a signal the parent process set
+    to be ignored stays ignored."""
     if _state["installed"] or threading.current_thread() is not threading.main_thread():
         return
     for signum in SIGNALS:
@@ -41,10 +36,9 @@ def _handler(signum: int, frame) -> None:
     if _state["ignoring"]:
         print("already stopping: ending the runs", file=sys.stderr, flush=True)
         return
-    _state["pending"] = signum
     if _state["depth"] == 0:
-        _state["pending"] = None
         raise KeyboardInterrupt
+    _state["pending"] = signum
     if not _state["noted"]:
         _state["noted"] = True
         print(
@@ -59,13 +53,6 @@ def pending() -> int | None:
     return _state["pending"]
 
 
-def check() -> None:
-    """Raise ``KeyboardInterrupt`` now if a signal is pending (a safe point)."""
-    if _state["pending"] is not None:
-        _state["pending"] = None
-        raise KeyboardInterrupt
-
-
 @contextlib.contextmanager
 def deferred() -> Iterator[None]:
     """A block during which SIGINT/SIGTERM are recorded, then raised when it ends."""
@@ -74,8 +61,9 @@ def deferred() -> Iterator[None]:
         yield
     finally:
         _state["depth"] -= 1
-    if _state["depth"] == 0:
-        check()
+    if _state["depth"] == 0 and _state["pending"] is not None:
+        _state["pending"] = None
+        raise KeyboardInterrupt
 
 
 @contextlib.contextmanager

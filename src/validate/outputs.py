@@ -1,19 +1,11 @@
 """A simulation's outputs as the app names and stores them (docs/architecture.md, File contract).
 
-vbisim returns typed results (:class:`vbisim.result.SimulationResult`,
-:class:`vbisim.result.CrossingMetrics`, :class:`vbisim.spectral.ChannelSpectrum`, the
-models' frequencies); this module is the one home of what the app makes of them:
-
-- the metric keys of ``summary.json`` and MLflow (:func:`run_summary`: :func:`result_metrics`,
-  :func:`spectral_metrics`, :func:`model_metrics`) and the models' tags (:func:`model_tags`);
-- the run directory's files: ``timeseries.parquet`` (:func:`write_timeseries`),
-  ``summary.json`` (:func:`write_summary`), ``psd.parquet`` (:func:`write_psds`,
-  :func:`read_psds`);
-- the lossless, pickle-free form of a whole result, ``result.parquet`` and ``result.json``
-  (:func:`save_result`, :func:`load_result`), which the simulation cache keeps.
-
-Every file is written under a temporary name in its directory and renamed, so a reader sees
-a whole file or none.
+vbisim returns typed results; this module is the one home of what the app makes of them: the
+metric keys of ``summary.json`` and MLflow (:func:`run_summary`) and the models' tags
+(:func:`model_tags`); the run directory's ``timeseries.parquet``, ``summary.json`` and
+``psd.parquet``; and the lossless, pickle-free form of a whole result (``result.parquet`` and
+``result.json``, :func:`save_result` / :func:`load_result`) that the simulation cache keeps.
+Every file is written under a temporary name and renamed: a reader sees a whole file or none.
 """
 
 from __future__ import annotations
@@ -44,12 +36,10 @@ PSD_MAX_HZ = 30.0
 """The band of the spectra stored in ``psd.parquet`` (``output.psd``) [Hz]."""
 
 ROW_GROUP = 16_384
-"""Rows per row group of ``timeseries.parquet``: the table is converted and written one row
-group at a time, so writing adds about ``ROW_GROUP x n_columns x 8`` bytes (some 7 MB for 50
-channels), not a copy of the whole table."""
+"""Rows per row group of ``timeseries.parquet``, converted and written one at a time: writing
+adds about ``ROW_GROUP x n_columns x 8`` bytes (7 MB for 50 channels), not a copy of the table."""
 
 
-# -- metric keys and tags -------------------------------------------------------------------
 def result_metrics(result: SimulationResult | CrossingMetrics) -> dict[str, float]:
     """The crossing's metrics by key (``vbisim.result.crossing_metrics``, units in the keys).
 
@@ -113,21 +103,18 @@ def model_metrics(models: Models) -> dict[str, float]:
         out[f"vehicle_damped_freq_hz.{label}"] = float(modes.damped_freq_hz[k])
         out[f"vehicle_damping_ratio.{label}"] = float(modes.damping_ratio[k])
     if models.bridge is not None:
-        for k, f in enumerate(models.bridge.freq_hz):
-            out[f"bridge_freq_hz.{k + 1}"] = float(f)
+        for k, f in enumerate(models.bridge.freq_hz, start=1):
+            out[f"bridge_freq_hz.{k}"] = float(f)
     return out
 
 
 def model_tags(models: Models) -> dict[str, str]:
     """The models' run tags: ``bridge_mode_type.<k>`` (k from 1: ``bending``, ``torsion``
-    ...) with a bridge that types its modes; ``dt_s``, ``dt_auto`` (``true``/``false``) and,
-    when there are, ``dt_reason`` and ``dt_warning`` of the time-step advice
-    (``vbisim.solve.timestep.TimeStepAdvice``)."""
-    tags = {}
-    bridge = getattr(models, "bridge", None)
-    for k, kind in enumerate(getattr(bridge, "mode_types", None) or ()):
-        tags[f"bridge_mode_type.{k + 1}"] = kind
-    advice = getattr(models, "time_step", None)
+    ...) with a bridge; ``dt_s``, ``dt_auto`` (``true``/``false``) and, when there are,
+    ``dt_reason`` and ``dt_warning`` of the time-step advice."""
+    modes = models.bridge.mode_types if models.bridge is not None else ()
+    tags = {f"bridge_mode_type.{k}": kind for k, kind in enumerate(modes, start=1)}
+    advice = models.time_step
     if advice is not None:
         tags["dt_s"] = f"{advice.dt_s:.6g}"
         tags["dt_auto"] = "true" if advice.auto else "false"
@@ -141,9 +128,8 @@ def model_tags(models: Models) -> dict[str, str]:
 def run_summary(
     models: Models, result: SimulationResult, spectra: list[ChannelSpectrum]
 ) -> dict[str, float]:
-    """``summary.json``: :func:`result_metrics`, :func:`spectral_metrics` of ``spectra``
-    (``vbisim.spectral.channel_spectra`` of the result), :func:`model_metrics`,
-    ``speed_kmh`` and ``dt_s`` (the run's step [s])."""
+    """``summary.json``: :func:`result_metrics`, :func:`spectral_metrics` of ``spectra``,
+    :func:`model_metrics`, ``speed_kmh`` and ``dt_s`` (the run's step [s])."""
     summary = result_metrics(result)
     summary.update(spectral_metrics(spectra))
     summary.update(model_metrics(models))
@@ -152,7 +138,6 @@ def run_summary(
     return summary
 
 
-# -- the run directory's files --------------------------------------------------------------
 def _replace_atomically(path: Path, write) -> Path:
     """``write(tmp)`` into a temporary name beside ``path``, then renamed to ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -202,11 +187,10 @@ def _arrow_array(values: np.ndarray):
 
 
 def write_timeseries(result: SimulationResult, directory, dtype: str = "float64") -> Path:
-    """``timeseries.parquet`` of ``result`` in ``directory`` (created if needed): the
-    columns of :meth:`SimulationResult.columns` (``dtype``: ``float64`` or ``float32`` for
-    every channel but ``t_s`` and ``x_m``), a row group of :data:`ROW_GROUP` rows at a
-    time, without dictionary encoding (the channels are floating-point histories, whose
-    dictionaries grow to the page limit and are abandoned)."""
+    """``timeseries.parquet`` of ``result`` in ``directory``: the columns of
+    :meth:`SimulationResult.columns` (``dtype`` float64 or float32 for all but ``t_s``, ``x_m``),
+    without dictionary encoding (a float history's dictionary grows to the page limit and is
+    abandoned)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -231,9 +215,7 @@ def _psd_channel(spectrum: ChannelSpectrum) -> str:
 
 def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
     """``psd.parquet`` of the channels that have a PSD (float32), one row per frequency:
-    columns ``channel`` (``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]), ``f_hz``
-    [Hz] and ``psd``. The spectra are kept up to what ``vbisim.spectral.channel_spectra``
-    was asked for (:data:`PSD_MAX_HZ` in a run)."""
+    ``channel`` (``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]), ``f_hz`` [Hz], ``psd``."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -259,7 +241,6 @@ def read_psds(path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     return {str(c): (f[channels == c], psd[channels == c]) for c in dict.fromkeys(channels)}
 
 
-# -- a whole result, lossless ---------------------------------------------------------------
 def _encode(value):
     """A field's value in JSON, tagged where JSON alone would lose it (tuples, non-finite
     floats); refuses anything it cannot give back as it was."""
@@ -292,11 +273,9 @@ def _decode(value):
 
 
 def save_result(result: SimulationResult, directory) -> list[Path]:
-    """Store every field of ``result`` in ``directory`` (created if needed), losslessly and
-    without pickle: its arrays in ``result.parquet`` (one column per array, holding the
-    array's values in C order as one list; float64 stays bit for bit), the other fields
-    (scalars, names, ``meta``) and each array's shape and dtype in ``result.json``. Returns
-    the two paths; :func:`load_result` reads them back."""
+    """Store every field of ``result`` in ``directory``, losslessly and without pickle: each
+    array as one list column of ``result.parquet`` (C order, bit for bit), the other fields
+    and each array's shape and dtype in ``result.json``. Returns the two paths."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 

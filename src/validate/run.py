@@ -1,10 +1,9 @@
 """One simulation: build the models, simulate, write the run directory.
 
 The run directory is complete (``timeseries.parquet``, ``summary.json``, the resolved config)
-before anything is sent to a tracking store, so a tracking failure loses no result. Per-run
-plots (``output.plots``, default true) are drawn by :func:`draw_run_plots`; the app draws them
-after the run's metrics are logged, and a case's simulations draw none (the case draws its own
-summary figures). matplotlib is imported only when a plot is drawn.
+before anything is sent to a tracking store, so a tracking failure loses no result. The app
+draws the per-run plots (:func:`draw_run_plots`) after the run's metrics are logged; a case's
+simulations draw none (the case draws its own figures).
 """
 
 from __future__ import annotations
@@ -55,17 +54,13 @@ def simulate_config(
 ) -> RunOutput:
     """Run the simulation described by the resolved config ``cfg`` into ``run_dir``.
 
-    ``make_plots`` draws the per-run plots right away (when ``output.plots`` is not false);
-    the app passes False and calls :func:`draw_run_plots` after logging the metrics.
-    ``output.timeseries_dtype`` (``float64`` default, or ``float32``) sets the precision of
-    the channels stored in ``timeseries.parquet``; ``output.psd`` adds ``psd.parquet``. The files
-    are written once the metrics exist, so a run that fails or is interrupted before leaves
-    none. ``progress`` (a :class:`validate.console.Progress`, optional) reports the stages:
-    the simulation (its steps and modes), the metrics, the run directory.
+    ``make_plots`` draws the per-run plots right away (unless ``output.plots`` is false). The
+    files are written once the metrics exist, so a run that fails or is interrupted before
+    leaves none. ``progress`` (a :class:`validate.console.Progress`) reports the stages.
     """
     t0 = time.perf_counter()
     models = models or build_models(cfg)
-    stage = progress.stage if progress is not None else _quiet
+    stage = progress.stage if progress is not None else lambda text: contextlib.nullcontext()
     run_dir = Path(run_dir)
     output = cfg.get("output") or {}
     # simulate() runs BLAS on one thread itself; an interrupt is deferred to the end of the
@@ -113,38 +108,20 @@ def simulation_stage(models: Models) -> str:
     )
 
 
-@contextlib.contextmanager
-def _quiet(text: str):
-    yield
-
-
 def draw_run_plots(out: RunOutput, road: Mapping | None = None) -> list[Path]:
-    """The per-run plots (wheel loads; their PSDs when the loads vary) in ``<run dir>/plots``.
-
-    ``road`` (the run's ``road`` config) marks the road's band limit on the PSD plot. The
-    files are appended to ``out.artifacts`` and returned.
-    """
+    """The per-run plots (wheel loads; their PSDs when the loads vary) in ``<run dir>/plots``,
+    the road's band limit (``road``: the run's road config) marked; appended to
+    ``out.artifacts`` and returned."""
     from validate import plots
 
-    result, models = out.result, out.models
-    label = f"{ms_to_kmh(result.speed_m_s):.2f} km/h"
-    title = f"{models.vehicle.name} on {models.road.name or 'road'}, {label}"
-    drawn = [
-        plots.save(
-            plots.wheel_loads([result], [label], title), out.run_dir / "plots" / "wheel_loads.png"
-        )
-    ]
+    result, folder = out.result, out.run_dir / "plots"
+    speed_kmh = ms_to_kmh(result.speed_m_s)
+    label = f"{speed_kmh:.2f} km/h"
+    title = f"{out.models.vehicle.name} on {out.models.road.name or 'road'}, {label}"
+    drawn = [plots.save(plots.wheel_loads([result], [label], title), folder / "wheel_loads.png")]
     if any(result.dynamic_load_N(w).std() > 0 for w in result.wheel_ids):
-        drawn.append(
-            plots.save(
-                plots.wheel_load_psds(
-                    [result],
-                    [label],
-                    title,
-                    band_limits_hz=[plots.road_band_limit_hz(road, ms_to_kmh(result.speed_m_s))],
-                ),
-                out.run_dir / "plots" / "wheel_load_psd.png",
-            )
-        )
+        limits = [plots.road_band_limit_hz(road, speed_kmh)]
+        figure = plots.wheel_load_psds([result], [label], title, band_limits_hz=limits)
+        drawn.append(plots.save(figure, folder / "wheel_load_psd.png"))
     out.artifacts.extend(drawn)
     return drawn
