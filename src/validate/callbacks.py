@@ -2,18 +2,15 @@
 (:class:`validate.preflight.PreflightCallback`, re-exported here, where ``conf/config.yaml``
 names it).
 
-In the launching process, :meth:`MlflowSweepCallback.on_multirun_start` creates the store and
-the experiment once, opens the sweep's parent run and writes its id to
-``<sweep dir>/.mlflow_parent_run_id``; each job (in this process with the basic launcher, in a
-loky worker with joblib's) logs its simulation as a child of it
-(:func:`validate.tracking.current_parent_id`), prints one progress line to stderr and leaves a
-record in ``<sweep dir>/.sweep_jobs/``. ``on_multirun_end`` writes ``sweep_summary.csv`` (per
-child: the params that vary, the key metrics), logs it with ``multirun.yaml`` and the
-mean/min/max of each key metric over the FINISHED children, and ends the parent FINISHED when
-every job completed and every child FINISHED, else FAILED (tag ``error``: the first failed
-job's error). Hydra skips ``on_multirun_end`` when a job raises or the sweep is interrupted,
-so the parent, and any child a dead job left RUNNING, is also closed at interpreter exit:
-FAILED, or KILLED after SIGINT/SIGTERM.
+The launching process opens the sweep's parent run and writes its id to
+``<sweep dir>/.mlflow_parent_run_id``, where each job (here with the basic launcher, in a loky
+worker with joblib's) finds it to log its simulation as a child; each job prints one progress
+line and leaves a record in ``<sweep dir>/.sweep_jobs/``. At the end the parent gets
+``sweep_summary.csv``, ``multirun.yaml`` and the mean/min/max of the key metrics over the
+FINISHED children, and ends FINISHED when every job completed and every child FINISHED, else
+FAILED (tag ``error``: the first failed job's). Hydra skips ``on_multirun_end`` when a job
+raises or the sweep is interrupted, so the parent, and any child a dead job left RUNNING, is
+also closed at interpreter exit: FAILED, or KILLED after SIGINT/SIGTERM.
 """
 
 from __future__ import annotations
@@ -26,6 +23,7 @@ import json
 import math
 import os
 import signal
+import statistics
 import sys
 import time
 from collections.abc import Sequence
@@ -300,12 +298,8 @@ class MlflowSweepCallback(Callback):
             for key, value in run.data.metrics.items():
                 if self._key_metric(key):
                     values.setdefault(key, []).append(value)
-        out = {}
-        for key, series in values.items():
-            out[f"mean.{key}"] = math.fsum(series) / len(series)
-            out[f"min.{key}"] = min(series)
-            out[f"max.{key}"] = max(series)
-        return out
+        stats = (("mean", statistics.fmean), ("min", min), ("max", max))
+        return {f"{name}.{key}": f(series) for key, series in values.items() for name, f in stats}
 
     def _write_summary(self, sweep_dir: Path, children: list) -> Path:
         """``sweep_summary.csv``: per child its name, id, status, varying params, key metrics."""

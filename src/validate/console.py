@@ -31,12 +31,11 @@ class ConsoleFormatter(logging.Formatter):
     """Plain messages; warnings and errors prefixed ``warning:`` / ``error:``."""
 
     def format(self, record: logging.LogRecord) -> str:
-        text = super().format(record)
-        if record.levelno >= logging.ERROR:
-            return f"error: {text}"
-        if record.levelno >= logging.WARNING:
-            return f"warning: {text}"
-        return text
+        level = record.levelno
+        prefix = (
+            "error: " if level >= logging.ERROR else "warning: " if level >= logging.WARNING else ""
+        )
+        return prefix + super().format(record)
 
 
 class BelowWarning(logging.Filter):
@@ -106,15 +105,11 @@ def _number(value, fmt: str, missing: str = "-") -> str:
 
 def describe(cfg: Mapping) -> str:
     """What the run is: vehicle, road (and seed), bridge or rigid surface, speed."""
-    road = cfg.get("road") or {}
+    road, bridge, vehicle = (cfg.get(group) or {} for group in ("road", "bridge", "vehicle"))
     seed = f" (seed {road['seed']})" if road.get("seed") is not None else ""
-    bridge = cfg.get("bridge") or {}
-    where = (
-        "a rigid surface"
-        if bridge.get("model") == "rigid"
-        else f"bridge {bridge.get('name') or bridge.get('model')}"
-    )
-    vehicle = (cfg.get("vehicle") or {}).get("name") or (cfg.get("vehicle") or {}).get("model")
+    where = f"bridge {bridge.get('name') or bridge.get('model')}"
+    where = "a rigid surface" if bridge.get("model") == "rigid" else where
+    vehicle = vehicle.get("name") or vehicle.get("model")
     return (
         f"{vehicle} on road {road.get('name') or road.get('type')}{seed}, {where}, "
         f"{float(cfg.get('speed_kmh', math.nan)):g} km/h"

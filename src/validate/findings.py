@@ -109,12 +109,8 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) 
 
     rows = []
     for _, r in t3.iterrows():
-        if r["role"] == "calibration":
-            verdict = "calibration target"
-        else:
-            verdict = (
-                r["status"] if pd.isna(r["score"]) else _grade(r["score"], "agrees", "disagrees")
-            )
+        verdict = r["status"] if pd.isna(r["score"]) else _grade(r["score"], "agrees", "disagrees")
+        verdict = "calibration target" if r["role"] == "calibration" else verdict
         rows.append(
             [
                 r["column"],

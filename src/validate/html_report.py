@@ -150,16 +150,13 @@ def plot_links(
     links = {}
     for r in results:
         spec = specs.get(r.item_id) or {}
-        target = None
         number = re.match(r"F(\d+)", r.item_id)
-        if number:
-            n = int(number.group(1))
-            target = next(
-                (p for s, p in sorted(by_stem.items()) if re.match(rf"fig{n}(?!\d)", s)), None
-            )
+        figure = rf"fig{int(number.group(1))}(?!\d)" if number else None
+        target = next(
+            (p for s, p in sorted(by_stem.items()) if figure and re.match(figure, s)), None
+        )
         if target is None and isinstance(spec, Mapping):
-            stem = PLOT_OF_METRIC.get(spec.get("metric") or spec.get("signal") or "")
-            target = by_stem.get(stem)
+            target = by_stem.get(PLOT_OF_METRIC.get(spec.get("metric") or spec.get("signal") or ""))
         if target is not None:
             links[r.item_id] = "#" + figure_anchor(target)
     return links

@@ -41,15 +41,9 @@ adds about ``ROW_GROUP x n_columns x 8`` bytes (7 MB for 50 channels), not a cop
 
 
 def result_metrics(result: SimulationResult | CrossingMetrics) -> dict[str, float]:
-    """The crossing's metrics by key (``vbisim.result.crossing_metrics``, units in the keys).
-
-    ``static_kN.<wheel>``, ``static_kN.total``; per wheel over its window ``rms_kN.<wheel>``
-    (RMS of P - P_static), ``dlc.<wheel>`` (RMS / static), ``max_kN.<wheel>``,
-    ``min_kN.<wheel>``, ``domfreq_hz.<wheel>``; ``liftoff`` (1.0 or 0.0); per vehicle DOF
-    ``domfreq_hz.<dof>`` of its acceleration; per bridge response point
-    ``domfreq_hz.<id>`` of the dynamic midspan deflection and ``dif.<id>``; with three or
-    more girders ``dif_external.max``, ``dif_internal.max``, ``dif_external.mean``,
-    ``dif_internal.mean``.
+    """The crossing's metrics by key, units in the keys (``rms_kN.<wheel>``: RMS of
+    P - P_static over the window; ``dlc.<wheel>``: RMS / static; ``domfreq_hz.<dof>`` of its
+    acceleration, ``domfreq_hz.<girder>`` of the dynamic midspan deflection; ``liftoff`` 1 or 0).
     """
     m = crossing_metrics(result) if isinstance(result, SimulationResult) else result
     out: dict[str, float] = {}
@@ -92,10 +86,8 @@ def spectral_metrics(spectra: list[ChannelSpectrum]) -> dict[str, float]:
 
 
 def model_metrics(models: Models) -> dict[str, float]:
-    """The models' frequencies by key: ``vehicle_freq_hz.<mode>`` (undamped),
-    ``vehicle_damped_freq_hz.<mode>``, ``vehicle_damping_ratio.<mode>`` per vehicle mode
-    (named by its dominant DOF, ``vbisim.vehicle.modal``) and ``bridge_freq_hz.<k>``, k from
-    1, with a bridge [Hz]."""
+    """The models' frequencies [Hz] and damping ratios by key, a vehicle mode named by its
+    dominant DOF (``vbisim.vehicle.modal``), a bridge mode by its number from 1."""
     modes = models.modes
     out = {}
     for k, label in enumerate(modes.labels):

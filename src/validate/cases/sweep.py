@@ -1,11 +1,6 @@
-"""A case's simulations: plan, run, and collect into a table the suite can score.
-
-A case config (``conf/case/*.yaml``) names its speeds and roughness seeds; :func:`plan_sweep`
-expands them into one resolved config per simulation (speed x seed, plus any explicit
-``case.runs`` variants). :class:`SweepResults` holds every run's outputs and a DataFrame of
-their summary metrics (one row per simulation), from which :mod:`validate.cases.extract`
-forms the simulated value of each reference item.
-"""
+"""A case's simulations: :func:`plan_sweep` expands a case config (``conf/case/*.yaml``) into
+one resolved config per simulation; :class:`SweepResults` holds their outputs and a table of
+their summary metrics, from which :mod:`validate.cases.extract` forms each item's value."""
 
 from __future__ import annotations
 
@@ -235,15 +230,13 @@ class SweepResults:
 
     @property
     def table(self) -> pd.DataFrame:
-        """One row per simulation: labels (variant, speed_kmh, seed) and summary metrics.
-
-        Built once (a parametric case's items read it hundreds of times); a copy is returned,
-        so a caller that changes it changes only its own."""
+        """One row per simulation: labels and summary metrics. Built once (a parametric case's
+        items read it hundreds of times); each caller gets its own (shallow) copy."""
         if self._table is None:
-            rows = []
-            for sim, out in zip(self.sims, self.outputs, strict=True):
-                rows.append({"key": sim.key, **sim.labels, **out.summary, "seconds": out.seconds})
-            table = pd.DataFrame(rows)
+            table = pd.DataFrame(
+                {"key": sim.key, **sim.labels, **out.summary, "seconds": out.seconds}
+                for sim, out in zip(self.sims, self.outputs, strict=True)
+            )
             # Labels as Python objects, not Arrow-backed strings (pandas >= 3's default):
             # the items select rows of this table thousands of times, and every selection
             # of Arrow columns costs an Arrow take per column.
@@ -276,11 +269,8 @@ def run_sweep(
     stream=None,
     plan=None,
 ) -> SweepResults:
-    """Run (or reuse) every simulation into ``sims_dir/<key>/``, in parallel and resumable
-    (:mod:`validate.cases.runner`; ``case.n_jobs``, ``case.resume``, ``case.cache_dir``,
-    ``case.keep_results``, ``case.executor``, ``case.dask_address``); one progress line per
-    finished simulation. ``plan``: :func:`validate.cases.runner.plan_case` of ``sims``, if
-    the caller has it."""
+    """Run (or reuse) every simulation into ``sims_dir/<key>/`` with the runner's settings of
+    ``case`` (:mod:`validate.cases.runner`); ``plan``: its ``plan_case`` of ``sims``, if known."""
     from validate.cases.runner import run_simulations
 
     case = case or {}

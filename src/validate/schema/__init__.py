@@ -1,18 +1,11 @@
-"""Structured config schemas (registered in Hydra's ConfigStore) and physical range checks.
+"""Structured config schemas (registered in Hydra's ConfigStore) and the checks of a config.
 
-Types are enforced by the schemas at composition (``speed_kmh=abc`` is refused before anything
-runs); :func:`check_config` then refuses what composition lets through (keys added with
-``+key=``, instantiation keys, environment interpolations) and calls :func:`check_ranges`,
-which checks the resolved values: physical ranges, NaN/Inf anywhere, the keys a road type
-takes, and the limits that protect memory and time. Every check reports one line naming the
-key, the value and the allowed range (:mod:`validate.errors`). The app runs
-:func:`check_config` from a Hydra callback before the run directory exists
-(:mod:`validate.preflight`); :func:`check_command_line` before Hydra composes.
-
-Modules: :mod:`~validate.schema.schemas` (the dataclasses and :func:`register`),
-:mod:`~validate.schema.ranges` (physical ranges, road keys), :mod:`~validate.schema.composition`
-(undeclared and instantiation keys, environment interpolations, tracking URI, command line),
-:mod:`~validate.schema.limits` (memory and time), :mod:`~validate.schema.files` (input files).
+The schemas type the keys at composition (``speed_kmh=abc`` is refused before anything runs);
+:func:`check_config` refuses what composition lets through and checks the resolved values
+(:func:`check_ranges`), each refusal one line naming the key, the value and the allowed range.
+Submodules: ``schemas`` (the dataclasses), ``composition`` (undeclared keys, instantiation
+keys, environment interpolations, tracking URI, command line), ``ranges`` (physical ranges,
+road keys), ``limits`` (memory and time), ``files`` (input files).
 """
 
 from validate.schema.composition import UNTYPED_KEYS, check_command_line, check_config

@@ -45,13 +45,9 @@ _ENV_INTERPOLATION = re.compile(r"\$\{\s*oc\.env\s*:")
 
 
 def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
-    """Every check of a composed config that needs no model; raise :class:`ConfigError`.
-
-    ``cfg`` is the config Hydra composed (with or without its ``hydra`` node). Refuses keys
-    that no schema declares (``+solver.dts=0.001``, ``+foo=1``: composition adds them), any
-    instantiation key (:data:`INSTANTIATION_KEYS`) outside ``hydra``, ``${oc.env:...}`` in
-    :data:`ENV_FREE` groups, then resolves and runs :func:`check_ranges` and
-    :func:`check_files`, and (``check_tracking``) :func:`check_tracking_uri`.
+    """Every check of a composed config (with or without its ``hydra`` node) that needs no
+    model; raise :class:`ConfigError`. Keys that composition adds (``+solver.dts=0.001``) are
+    refused here, as are instantiation keys outside ``hydra`` and environment interpolations.
     """
     raw = {k: v for k, v in OmegaConf.to_container(cfg, resolve=False).items() if k != "hydra"}
     for key, value in _leaves(raw):

@@ -117,14 +117,9 @@ def _leaves(node: Any, prefix: str = "", lists: bool = False):
 
 
 def check_ranges(cfg: Mapping) -> None:
-    """Raise :class:`ConfigError` for the first value of the resolved config that is refused.
-
-    ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``). Checks,
-    in order: no number anywhere is NaN or infinite (the ``case`` node included); each
-    numeric value satisfies the first rule of :data:`RULES` matching its key; the road keys
-    that are set apply to ``road.type``; the memory and time the simulation needs are
-    within :data:`MAX_RESULT_BYTES` and :data:`MAX_STEPS` (:func:`check_limits`).
-    """
+    """Raise :class:`ConfigError` for the first refused value of the resolved config (plain
+    containers): NaN or Inf anywhere, a value outside its rule, a road key its type does not
+    take, a simulation beyond the memory and time limits (:func:`check_limits`)."""
     for key, value in _leaves({k: v for k, v in cfg.items() if k != "hydra"}, lists=True):
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
@@ -197,10 +192,8 @@ def _check_sweep_list(key: str, values, ok, allowed: str) -> None:
 
 
 def _check_case_lists(case: Mapping) -> None:
-    """``case.name`` a plain name (:data:`CASE_NAME`); ``case.speeds_kmh`` and ``case.seeds``
-    (and those of each of ``case.runs``) non-empty lists of distinct speeds within the range
-    of ``speed_kmh`` and integers >= 0; the gates' types; ``case.n_jobs`` null, ``all`` or an
-    integer; ``case.executor`` and ``case.resume`` one of their values."""
+    """The case's own keys: its name, its (and its runs') speeds and seeds, the gates, the
+    runner's settings."""
     name = case.get("name")
     text = str(name) if _is_int(name) else name  # case.name=2024 comes as an integer
     if name is not None and (

@@ -1,11 +1,9 @@
 """The structured config schemas, registered in Hydra's ConfigStore.
 
-A schema types a group's keys (``speed_kmh=abc`` is refused at composition) and lists the
-keys a group takes (:func:`validate.schema.check_known_keys`). The values of the solver and
-scenario groups and of ``speed_kmh`` are written once, in the YAML of ``conf/`` (the app's
-single home for its defaults): their fields here are ``MISSING``, so a value the YAML does
-not give is an error, not a second default. The ``output`` node has no YAML group; its
-defaults are the ones below.
+A schema types a group's keys and lists the keys it takes. The defaults of the solver and
+scenario groups and of ``speed_kmh`` live once, in the YAML of ``conf/``: their fields here are
+``MISSING`` (a value the YAML does not give is an error, not a second default). The ``output``
+node has no YAML group; its defaults are the ones below.
 """
 
 from __future__ import annotations
