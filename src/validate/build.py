@@ -68,14 +68,11 @@ def _bridge(cfg: Mapping):
 
 
 def _scenario(cfg: Mapping, bridge) -> Scenario:
-    sc = dict(cfg["scenario"])
-    solver = cfg["solver"]
-    dt_s = solver["dt_s"]
-    if is_auto(dt_s):
-        dt_s = 1e-3  # placeholder: replaced once the road is known (build_models)
-    run_m = float(sc["run_m"])
-    if bridge is not None:
-        run_m = float(bridge.span_m)  # on a bridge the evaluation window is the span
+    sc, solver = dict(cfg["scenario"]), cfg["solver"]
+    # auto: a placeholder, chosen once the road is known (choose_time_step)
+    dt_s = 1e-3 if is_auto(solver["dt_s"]) else solver["dt_s"]
+    # on a bridge the evaluation window is the span
+    run_m = float(bridge.span_m) if bridge is not None else float(sc["run_m"])
     try:
         return Scenario(
             speed_m_s=kmh_to_ms(float(cfg["speed_kmh"])),

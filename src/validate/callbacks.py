@@ -96,13 +96,6 @@ def _outcome_tags(
     return tags
 
 
-def _format_seconds(seconds: float) -> str:
-    if seconds < 60:
-        return f"{seconds:.1f} s"
-    minutes, rest = divmod(seconds, 60)
-    return f"{int(minutes)} min {rest:.0f} s"
-
-
 class MlflowSweepCallback(Callback):
     """One MLflow parent run per Hydra multirun sweep, plus one progress line per job.
 
@@ -219,11 +212,9 @@ class MlflowSweepCallback(Callback):
             total = _read_json(jobs_dir.parent / SWEEP_FILE).get("total_jobs") or "?"
             outcome = f"FAILED ({record['error']})" if failed else "done"
             line = " ".join(record["overrides"]) or f"job {num}"
-            print(
-                f"[{done}/{total}] {line} {outcome} in {_format_seconds(seconds)}",
-                file=sys.stderr,
-                flush=True,
-            )
+            minutes, rest = divmod(seconds, 60)
+            took = f"{seconds:.1f} s" if seconds < 60 else f"{int(minutes)} min {rest:.0f} s"
+            print(f"[{done}/{total}] {line} {outcome} in {took}", file=sys.stderr, flush=True)
 
     def _on_signal(self, signum: int, frame: Any) -> None:
         self._interrupted = True
@@ -260,8 +251,7 @@ class MlflowSweepCallback(Callback):
             if child.info.status == "RUNNING":
                 tracker.client.set_terminated(child.info.run_id, abandoned)
         children = tracker.children(parent_id)
-        folder = sweep_dir / JOBS_DIR
-        records = [_read_json(p) for p in sorted(folder.glob("*.json"))] if folder.is_dir() else []
+        records = [_read_json(p) for p in sorted((sweep_dir / JOBS_DIR).glob("*.json"))]
         records = sorted((r for r in records if r), key=lambda r: r.get("num", 0))
         jobs_failed = sum(r.get("status") != COMPLETED for r in records)
         total = sweep.get("total_jobs")
@@ -289,14 +279,11 @@ class MlflowSweepCallback(Callback):
         tracker.log_files(parent_id, artifacts)
         tracker.end(parent_id, status)
 
-    def _key_metric(self, key: str) -> bool:
-        return key.startswith(self.summary_prefixes)
-
     def _aggregate(self, runs: list) -> dict[str, float]:
         values: dict[str, list[float]] = {}
         for run in runs:
             for key, value in run.data.metrics.items():
-                if self._key_metric(key):
+                if key.startswith(self.summary_prefixes):
                     values.setdefault(key, []).append(value)
         stats = (("mean", statistics.fmean), ("min", min), ("max", max))
         return {f"{name}.{key}": f(series) for key, series in values.items() for name, f in stats}
@@ -305,7 +292,10 @@ class MlflowSweepCallback(Callback):
         """``sweep_summary.csv``: per child its name, id, status, varying params, key metrics."""
         param_keys = sorted({k for c in children for k in c.data.params})
         varying = [k for k in param_keys if len({c.data.params.get(k) for c in children}) > 1]
-        metric_keys = sorted({k for c in children for k in c.data.metrics if self._key_metric(k)})
+        prefixes = self.summary_prefixes
+        metric_keys = sorted(
+            {k for c in children for k in c.data.metrics if k.startswith(prefixes)}
+        )
         path = sweep_dir / SUMMARY_FILE
         with open(path, "w", newline="") as handle:
             writer = csv.writer(handle)

@@ -45,10 +45,7 @@ class UnknownKeyError(ConfigError):
         parent = key.rsplit(".", 1)[0] if "." in key else "the root config"
         allowed = f"a key of {parent}: {', '.join(self.allowed_keys)}"
         super().__init__(key, None, allowed)
-        self.args = (f"{key} is not a config key; allowed: {allowed}",)
-
-    def __str__(self) -> str:
-        return self.args[0]
+        self.args = (f"{key} is not a config key; allowed: {allowed}",)  # what str() shows
 
     def __reduce__(self):
         return (type(self), (self.key, self.allowed_keys))
@@ -133,7 +130,7 @@ def _unknown_key(cause, key: str) -> UnknownKeyError | None:
 
     if not key or not isinstance(cause, ConfigAttributeError | ConfigKeyError):
         return None
-    if " not in " not in str(cause):
+    if " not in " not in str(cause):  # not "Key 'x' not in 'Schema'"
         return None
     schema = getattr(cause, "object_type", None)
     if isinstance(schema, type) and dataclasses.is_dataclass(schema):

@@ -105,7 +105,13 @@ def _fmt(x, digits: int = 3) -> str:
 
 
 def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) -> list[str]:
-    from validate.cases.parametric.tables import DIF_READINGS, dif_reading_scores
+    from validate.cases.parametric.tables import (
+        DIF_READINGS,
+        dif_reading_scores,
+        mass_reading_markdown,
+    )
+
+    masses_text = mass_reading_markdown(masses)
 
     rows = []
     for _, r in t3.iterrows():
@@ -144,7 +150,9 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) 
         " inequality).",
         "",
         *_unit_reading_lines(t3, card),
-        *_mass_reading_lines(masses),
+        # the 8-DOF body-mass reading against Table 4, its sections one level down
+        *("#" + line if line.startswith("## ") else line for line in masses_text.splitlines()),
+        "",
     ]
 
 
@@ -213,14 +221,6 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
         " item by item, are in the readings section.",
         "",
     ]
-
-
-def _mass_reading_lines(masses: pd.DataFrame) -> list[str]:
-    """The 8-DOF body-mass reading against Table 4 (``table4_mass_readings.csv``)."""
-    from validate.cases.parametric.tables import mass_reading_markdown
-
-    text = mass_reading_markdown(masses)
-    return ["#" + line if line.startswith("## ") else line for line in text.splitlines()] + [""]
 
 
 def _table4_section(t4: pd.DataFrame) -> list[str]:
@@ -312,23 +312,19 @@ def _claims_section(card: pd.DataFrame) -> list[str]:
     ]
 
 
-def _readings_section(folder: Path) -> list[str]:
-    """The readings of the paper's ambiguities, each item beside its alternative."""
-    from validate.cases.parametric import readings
-
-    pairs = pd.read_csv(folder / "readings.csv", keep_default_na=False, na_values=[""])
-    runs = pd.read_csv(folder / "reading_runs.csv")
-    return [readings.readings_markdown(pairs, readings.verdicts(pairs), runs), ""]
-
-
 def render(folder: Path, source: dict) -> str:
     """``docs/findings.md`` from the files in ``folder`` (see :data:`FILES`)."""
+    from validate.cases.parametric import readings
+
     folder = Path(folder)
     card = pd.read_csv(folder / "scorecard.csv")
     t3 = pd.read_csv(folder / "table3.csv")
     t4 = pd.read_csv(folder / "table4.csv")
     s51 = pd.read_csv(folder / "section5_1.csv")
     masses = pd.read_csv(folder / "table4_mass_readings.csv")
+    # the readings of the paper's ambiguities, each item beside its alternative
+    pairs = pd.read_csv(folder / "readings.csv", keep_default_na=False, na_values=[""])
+    runs = pd.read_csv(folder / "reading_runs.csv")
     counted = card[card["status"].isin(["scored", "invalid"]) & (card["weight"] > 0)]
     alternatives = int(card["id"].str.contains(".reading_", regex=False).sum())
     unweighted = int((card["status"].isin(["scored", "invalid"]) & (card["weight"] == 0)).sum())
@@ -354,7 +350,8 @@ def render(folder: Path, source: dict) -> str:
         *_table4_section(t4),
         *_s51_section(s51, card),
         *_claims_section(card),
-        *_readings_section(folder),
+        readings.readings_markdown(pairs, readings.verdicts(pairs), runs),
+        "",
     ]
     return "\n".join(lines)
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import base64
 import functools
 import html
+import itertools
 import math
 import re
 from collections import Counter
@@ -85,6 +86,10 @@ def _cells(line: str, tag: str) -> str:
     return "<tr>" + "".join(f"<{tag}>{_inline(c)}</{tag}>" for c in cells) + "</tr>"
 
 
+def _kind(line: str) -> str:
+    return next((kind for kind in ("#", "|", "- ") if line.startswith(kind)), "")
+
+
 def markdown_to_html(text: str):
     """The subset of markdown that the case's tables and findings are written in: ``#``
     headings (one level deeper on the page), paragraphs, ``-`` lists, pipe tables, ``code``
@@ -92,29 +97,19 @@ def markdown_to_html(text: str):
     from markupsafe import Markup
 
     out: list[str] = []
-    # blocks: runs of table rows, runs of list items, headings, paragraphs
     for block in re.split(r"\n\s*\n", text.strip()):
         lines = [line.strip() for line in block.splitlines() if line.strip()]
-        while lines:
-            kind = "|" if lines[0].startswith("|") else "-" if lines[0].startswith("- ") else ""
-            if lines[0].startswith("#"):
-                level = min(len(lines[0]) - len(lines[0].lstrip("#")) + 1, 6)
-                out.append(f"<h{level}>{_inline(lines.pop(0).lstrip('#').strip())}</h{level}>")
-                continue
-            run = []
-            while lines and (
-                lines[0].startswith("|")
-                if kind == "|"
-                else lines[0].startswith("- ")
-                if kind == "-"
-                else not lines[0].startswith(("#", "|", "- "))
-            ):
-                run.append(lines.pop(0))
-            if kind == "|":
+        for kind, group in itertools.groupby(lines, key=_kind):
+            run = list(group)
+            if kind == "#":
+                for line in run:
+                    level = min(len(line) - len(line.lstrip("#")) + 1, 6)
+                    out.append(f"<h{level}>{_inline(line.lstrip('#').strip())}</h{level}>")
+            elif kind == "|":
                 rows = [r for r in run if not re.fullmatch(r"[\s|:\-]+", r)] or ["|"]
                 body = [_cells(rows[0], "th"), *(_cells(r, "td") for r in rows[1:])]
                 out.append('<table class="md">' + "".join(body) + "</table>")
-            elif kind == "-":
+            elif kind == "- ":
                 out.append("<ul>" + "".join(f"<li>{_inline(r[2:])}</li>" for r in run) + "</ul>")
             else:
                 out.append(f"<p>{_inline(' '.join(run))}</p>")

@@ -201,10 +201,6 @@ def write_timeseries(result: SimulationResult, directory, dtype: str = "float64"
     return _replace_atomically(Path(directory) / TIMESERIES_FILE, write)
 
 
-def _psd_channel(spectrum: ChannelSpectrum) -> str:
-    return f"{'P' if spectrum.kind == WHEEL_LOAD else 'w'}_{spectrum.id}"
-
-
 def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
     """``psd.parquet`` of the channels that have a PSD (float32), one row per frequency:
     ``channel`` (``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]), ``f_hz`` [Hz], ``psd``."""
@@ -212,9 +208,10 @@ def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
     import pyarrow.parquet as pq
 
     kept = [s for s in spectra if s.psd is not None]
+    channel = [f"{'P' if s.kind == WHEEL_LOAD else 'w'}_{s.id}" for s in kept for _ in s.freq_hz]
     table = pa.table(
         {
-            "channel": pa.array([_psd_channel(s) for s in kept for _ in s.freq_hz], pa.string()),
+            "channel": pa.array(channel, pa.string()),
             "f_hz": np.concatenate([s.freq_hz for s in kept] or [[]]).astype(np.float32),
             "psd": np.concatenate([s.psd for s in kept] or [[]]).astype(np.float32),
         }

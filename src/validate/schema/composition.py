@@ -57,15 +57,15 @@ def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
             raise ConfigError(
                 where, value, "no instantiation keys", f"{part} would name code to run"
             )
-        if key.split(".", 1)[0] in ENV_FREE and isinstance(value, str):
-            if _ENV_INTERPOLATION.search(value):
-                raise ConfigError(
-                    key,
-                    value,
-                    "a literal value",
-                    "${oc.env:...} reads the environment, so the logged config would not "
-                    "reproduce the run",
-                )
+        env_free = key.split(".", 1)[0] in ENV_FREE
+        if env_free and isinstance(value, str) and _ENV_INTERPOLATION.search(value):
+            raise ConfigError(
+                key,
+                value,
+                "a literal value",
+                "${oc.env:...} reads the environment, so the logged config would not "
+                "reproduce the run",
+            )
     check_known_keys(cfg)
     plain = {}
     for key in (k for k in cfg if k != "hydra"):
@@ -73,7 +73,9 @@ def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
             plain[key] = plain_value(cfg, key)
         except Exception as exc:  # noqa: BLE001 - an interpolation that cannot resolve
             where = getattr(exc, "full_key", None) or str(key)
-            raise ConfigError(where, None, "a resolvable value", _first_line(exc)) from None
+            first = str(exc).strip().splitlines()
+            detail = " ".join(first[0].split()) if first else type(exc).__name__
+            raise ConfigError(where, None, "a resolvable value", detail) from None
     check_ranges(plain)
     check_files(plain)
     if check_tracking:
@@ -100,11 +102,6 @@ def check_tracking_uri(cfg: Mapping) -> None:
             "URI, or unset (the embedded store)",
             detail,
         ) from None
-
-
-def _first_line(exc: BaseException) -> str:
-    text = str(exc).strip().splitlines()
-    return " ".join(text[0].split()) if text else type(exc).__name__
 
 
 def check_command_line(args: list[str]) -> None:

@@ -31,9 +31,7 @@ def estimate_steps(cfg: Mapping) -> int:
 
     Distance = approach + window (the span on a bridge) + exit + vehicle length [m].
     """
-    sc = cfg.get("scenario") or {}
-    bridge = cfg.get("bridge") or {}
-    vehicle = cfg.get("vehicle") or {}
+    sc, bridge, vehicle = (cfg.get(group) or {} for group in ("scenario", "bridge", "vehicle"))
     geom = vehicle.get("geometry_m") or {}
     length = sum(float(geom.get(k) or 0.0) for k in ("lambda_x1", "lambda_x2", "lambda_x3"))
     run = bridge.get("span_m") if bridge.get("model", "rigid") != "rigid" else sc.get("run_m")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import fnmatch
 import functools
+import itertools
 import math
 import re
 from collections import Counter
@@ -161,15 +162,11 @@ def _is_number(value) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-def _is_speed(value) -> bool:
-    return _is_number(value) and 0 < value <= 300
-
-
-def _is_seed(value) -> bool:
-    return _is_int(value) and value >= 0
-
-
-SPEEDS, SEEDS = "speeds 0 < v <= 300 [km/h]", "integers >= 0"
+#: The sweep lists of a case and of each of its runs: key, test of a value, what is allowed.
+SWEEP_LISTS = (
+    ("speeds_kmh", lambda v: _is_number(v) and 0 < v <= 300, "speeds 0 < v <= 300 [km/h]"),
+    ("seeds", lambda v: _is_int(v) and v >= 0, "integers >= 0"),
+)
 
 
 def _check_sweep_list(key: str, values, ok, allowed: str) -> None:
@@ -206,16 +203,15 @@ def _check_case_lists(case: Mapping) -> None:
         for i, run in enumerate(runs)
         if isinstance(run, Mapping)
     ]
-    for where, node in nodes:
-        _check_sweep_list(f"{where}.speeds_kmh", node.get("speeds_kmh"), _is_speed, SPEEDS)
-        _check_sweep_list(f"{where}.seeds", node.get("seeds"), _is_seed, SEEDS)
+    for (where, node), (key, ok, allowed) in itertools.product(nodes, SWEEP_LISTS):
+        _check_sweep_list(f"{where}.{key}", node.get(key), ok, allowed)
     _check_gates(case.get("gates"))
     if case.get("executor", "local") not in (None, "local", "dask"):
         raise ConfigError("case.executor", case.get("executor"), "local | dask")
     if not isinstance(case.get("resume", True), bool):
         raise ConfigError("case.resume", case.get("resume"), "true | false")
     n_jobs = case.get("n_jobs")
-    if n_jobs not in (None, "all") and (isinstance(n_jobs, bool) or not isinstance(n_jobs, int)):
+    if n_jobs not in (None, "all") and not _is_int(n_jobs):
         raise ConfigError(
             "case.n_jobs",
             n_jobs,
@@ -238,9 +234,7 @@ def _check_gates(gates) -> None:
     if not isinstance(gates.get("allow_invalid", False), bool):
         raise ConfigError("case.gates.allow_invalid", gates["allow_invalid"], "true | false")
     hard = gates.get("hard")
-    if hard is not None and not (
-        isinstance(hard, Mapping) and all(_is_number(v) for v in hard.values())
-    ):
+    if hard is not None and not (isinstance(hard, Mapping) and all(map(_is_number, hard.values()))):
         raise ConfigError("case.gates.hard", hard, "{item_id: min_score}")
 
 
