@@ -1,13 +1,10 @@
 """What a single run shows its user: staged progress while it works, a summary when it ends.
 
-:class:`Progress` writes one line when a stage starts ("simulating 10371 steps ...") and one
-every ``every_s`` seconds while it lasts: the simulation is one call into a compiled kernel that
-cannot report from inside, so the stage line gives its size instead of a bar. The lines go
-through the ``validate`` logger, to the console (stdout; stderr is kept for warnings and the
-one-line error of bad input) and the run's ``app.log`` (``conf/hydra/job_logging/vbisim.yaml``).
-:func:`summary_lines` and :func:`tracking_lines` print the results and where MLflow holds them;
-the caller passes the experiment id, nothing here reads the store. Commands printed for a user
-to paste are shell-quoted: a store path with a space or a ``;`` pastes as one argument.
+A simulation is one call into a compiled kernel that cannot report from inside, so a stage's
+line gives its size (steps, modes) and :class:`Progress` repeats it every few seconds. The lines
+go through the ``validate`` logger to stdout (stderr is kept for warnings and the one-line error
+of bad input) and the run's ``app.log``. Nothing here reads the tracking store; a command
+printed for a user to paste is shell-quoted.
 """
 
 from __future__ import annotations
@@ -127,27 +124,20 @@ COLUMNS = (
 
 
 def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list[str]:
-    """The end-of-run summary: a wheel table, DIF per girder, lift-off.
-
-    A run whose wheel loads do not vary (a smooth road on a rigid surface) says so and what
-    to change, instead of printing zero RMS values and undefined dominant frequencies.
-    """
+    """The end-of-run summary: a wheel table, DIF per girder, lift-off; a run whose wheel loads
+    do not vary says so and what to change, instead of zero RMS values."""
     lines = ["wheel  static kN   rms kN  max kN  min kN  dominant Hz"]
     for i in wheel_ids:
         cells = [_number(summary.get(f"{k}.{i}"), f"{w}.{d}f").rjust(w) for k, w, d in COLUMNS]
         lines.append(f"{i:<5} " + " ".join(cells))
     if all(_number(summary.get(f"rms_kN.{w}"), "g", "0") in ("0", "-0") for w in wheel_ids):
-        rigid = (cfg.get("bridge") or {}).get("model") == "rigid"
-        lines.append(
-            "no dynamic wheel load: the wheel loads stay static"
-            + (
-                " (a smooth road on a rigid surface); for a dynamic response choose a rough "
-                "road (road=scr, road=iso8608 road.iso_class=B) or a bridge "
-                "(bridge=pc_18m, bridge=umeda_steel_40m)"
-                if rigid
-                else ""
-            )
+        hint = (
+            " (a smooth road on a rigid surface); for a dynamic response choose a rough "
+            "road (road=scr, road=iso8608 road.iso_class=B) or a bridge "
+            "(bridge=pc_18m, bridge=umeda_steel_40m)"
         )
+        rigid = (cfg.get("bridge") or {}).get("model") == "rigid"
+        lines.append("no dynamic wheel load: the wheel loads stay static" + (hint if rigid else ""))
     if girder_ids:
         difs = "  ".join(f"{g} {_number(summary.get(f'dif.{g}'), '.3f')}" for g in girder_ids)
         lines.append(f"DIF per girder: {difs}")
@@ -228,10 +218,8 @@ class _Echo:
 
 @contextlib.contextmanager
 def echo_to_log() -> Iterator[None]:
-    """Within the block, what is printed to stdout and stderr also goes to the job's log file
-    (Hydra's ``app.log``), so a case's progress lines and scorecard are there like a single
-    run's log lines. An exception leaving the block is written there as the one line the
-    command line shows (:func:`validate.errors.one_line`), unless it is an exit."""
+    """Within the block, stdout and stderr also go to the job's ``app.log``, and an exception
+    leaving it (but an exit) is written there as the one line the command line shows."""
     handlers = logging.getLogger().handlers
     handler = next((h for h in handlers if isinstance(h, logging.FileHandler)), None)
     if handler is None:

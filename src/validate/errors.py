@@ -14,11 +14,8 @@ EXIT_INTERNAL = 3
 
 
 class ConfigError(ValueError):
-    """A config value outside its allowed range, or an unusable input file.
-
-    ``key`` is the dotted config key, ``value`` the offending value, ``allowed`` a short
-    statement of the allowed range or choices.
-    """
+    """A config value outside its allowed range, or an unusable input file: the dotted
+    ``key``, the offending ``value``, a short statement of what is ``allowed``."""
 
     def __init__(self, key: str, value, allowed: str, detail: str = ""):
         self.key, self.value, self.allowed, self.detail = key, value, allowed, detail
@@ -34,11 +31,8 @@ class ConfigError(ValueError):
 
 
 class UnknownKeyError(ConfigError):
-    """A config key no schema knows (a typo, or a key of another option of the group).
-
-    The message is the same whether the key came as ``key=value`` (refused by Hydra when it
-    composes) or ``+key=value`` (refused by :func:`validate.schema.check_config`).
-    """
+    """A config key no schema knows, with the same message whether it came as ``key=value``
+    (refused by Hydra when it composes) or ``+key=value`` (by the config check)."""
 
     def __init__(self, key: str, allowed_keys):
         self.allowed_keys = tuple(sorted(str(k) for k in allowed_keys))
@@ -67,13 +61,8 @@ class TrackingFailed(RuntimeError):
 
 
 class Refused(BaseException):  # noqa: N818 - not an error of its own: a carrier
-    """Carries a :class:`ConfigError` out of a Hydra callback.
-
-    Hydra's callback runner turns every ``Exception`` a callback raises into a warning and
-    goes on; input checks that run in a callback (before the run directory exists) must stop
-    the run, so they raise this ``BaseException``; ``python -m validate`` prints
-    ``error`` as one line and exits 2.
-    """
+    """Carries a :class:`ConfigError` out of a Hydra callback: Hydra turns every ``Exception``
+    a callback raises into a warning and goes on, and the input checks must stop the run."""
 
     def __init__(self, error: ConfigError):
         super().__init__(str(error))

@@ -117,17 +117,10 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) 
     for _, r in t3.iterrows():
         verdict = r["status"] if pd.isna(r["score"]) else _grade(r["score"], "agrees", "disagrees")
         verdict = "calibration target" if r["role"] == "calibration" else verdict
-        rows.append(
-            [
-                r["column"],
-                r["quantity"],
-                _fmt(r["paper"]),
-                f"{_fmt(r['ours_mean'])} [{_fmt(r['ours_min'])}, {_fmt(r['ours_max'])}]",
-                _fmt(r["score"], 2),
-                verdict,
-                _reason(r["item"]) if verdict in ("disagrees", "partly") else "",
-            ]
-        )
+        ours = f"{_fmt(r['ours_mean'])} [{_fmt(r['ours_min'])}, {_fmt(r['ours_max'])}]"
+        why = _reason(r["item"]) if verdict in ("disagrees", "partly") else ""
+        score = _fmt(r["score"], 2)
+        rows.append([r["column"], r["quantity"], _fmt(r["paper"]), ours, score, verdict, why])
     scores = {k: v for k, v in dif_reading_scores(t3).items() if k in DIF_READINGS}
     if scores["A"] == scores["B"]:
         leaning = "The scores are equal: the simulation cannot tell the readings apart."
@@ -188,20 +181,12 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
             gd = float(load_preset("road", key)["gd_n0_m3"]) * factor**2
             rms = float(cell(road, "rear axle: mean RMS [kN]")["ours_mean"]) * factor
             dif = cell(road, "mean DIF")
+            tonne_force = str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-"))
+            ours = f"{float(dif['ours_mean']):.3f}" if factor == 1.0 else tonne_force
             iso = iso8608_class(gd)
-            rows.append(
-                [
-                    reading,
-                    road,
-                    f"{gd:.3g}",
-                    iso + (" (as read)" if iso == expected[road] else ""),
-                    f"{100 * rms / rear_static_kN:.1f} %",
-                    f"{float(dif['ours_mean']):.3f}"
-                    if factor == 1.0
-                    else str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-")),
-                    f"{float(dif['paper']):g}",
-                ]
-            )
+            iso += " (as read)" if iso == expected[road] else ""
+            dlc = f"{100 * rms / rear_static_kN:.1f} %"
+            rows.append([reading, road, f"{gd:.3g}", iso, dlc, ours, f"{float(dif['paper']):g}"])
     header = "reading|road|Gd(n0) [m^3]|ISO 8608 class|rear DLC|mean DIF|paper's DIF".split("|")
     return [
         "### The unit of the RMS values: kN as printed, or tonne-force",
@@ -224,19 +209,12 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
 
 
 def _table4_section(t4: pd.DataFrame) -> list[str]:
-    rows = [
-        [
-            r["vehicle"],
-            r["motion"],
-            _fmt(r["paper_hz"]),
-            f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
-            f"{r['eigen_hz']:.2f}",
-            ""
-            if pd.isna(r["paper_hz"])
-            else f"{100 * (r['psd_median_hz'] - r['paper_hz']) / r['paper_hz']:+.0f} %",
-        ]
-        for _, r in t4.iterrows()
-    ]
+    rows = []
+    for _, r in t4.iterrows():
+        paper, ours = r["paper_hz"], r["psd_median_hz"]
+        rel = "" if pd.isna(paper) else f"{100 * (ours - paper) / paper:+.0f} %"
+        spread = f"{ours:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]"
+        rows.append([r["vehicle"], r["motion"], _fmt(paper), spread, f"{r['eigen_hz']:.2f}", rel])
     header = "vehicle|motion|paper|ours: response PSD|ours: eigen|PSD vs paper".split("|")
     return [
         "## Table 4: typical dominant frequencies of vehicle motion [Hz]",
@@ -251,15 +229,10 @@ def _table4_section(t4: pd.DataFrame) -> list[str]:
 
 
 def _s51_section(s51: pd.DataFrame, card: pd.DataFrame) -> list[str]:
-    rows = [
-        [
-            r["vehicle"],
-            r["surface"],
-            _fmt(r["paper_kN"]),
-            f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]",
-        ]
-        for _, r in s51.iterrows()
-    ]
+    rows = []
+    for _, r in s51.iterrows():
+        ours = f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]"
+        rows.append([r["vehicle"], r["surface"], _fmt(r["paper_kN"]), ours])
     claims = card[card["id"].str.startswith("S5.1.claim.rigid_rms_gt_bridge")]
     return [
         "## Section 5.1: rigid surface vs bridge",
@@ -293,17 +266,11 @@ def _claim_numbers(row) -> str:
 
 
 def _claims_section(card: pd.DataFrame) -> list[str]:
-    rows = [
-        [
-            f"`{c['id']}`",
-            _fmt(c["score"], 2),
-            c["status"]
-            if c["status"] != "scored"
-            else _grade(c["score"], "holds", "does not hold"),
-            _claim_numbers(c),
-        ]
-        for _, c in card[card["kind"] == "CLAIM"].iterrows()
-    ]
+    rows = []
+    for _, c in card[card["kind"] == "CLAIM"].iterrows():
+        graded = c["status"] == "scored"
+        verdict = _grade(c["score"], "holds", "does not hold") if graded else c["status"]
+        rows.append([f"`{c['id']}`", _fmt(c["score"], 2), verdict, _claim_numbers(c)])
     return [
         "## The paper's stated trends (claims)",
         "",

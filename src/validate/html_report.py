@@ -54,11 +54,8 @@ def _part_key(label: str) -> tuple:
 
 
 def summary(card: Scorecard, items: Iterable) -> list[dict]:
-    """Per part of the paper, in reading order: ``{"label", "counts", "n"}``, ``counts``
-    holding the number of items in each of :data:`CATEGORIES`.
-
-    An item's part is its first source (``ReferenceItem.source_group``: "Table 3", "Fig. 12",
-    "Section 5.2"; an item not among ``items`` goes by its id's first component). Items of
+    """Per part of the paper (an item's first source, else its id's first component), in
+    reading order: ``{"label", "counts", "n"}``, ``counts`` per :data:`CATEGORIES`. Items of
     weight 0 (alternative readings) are left out, as the total leaves them out."""
     parts = {item.id: item.source_group for item in items}
     counts: dict[str, Counter] = {}
@@ -136,11 +133,8 @@ def figure_anchor(path: Path) -> str:
 def plot_links(
     results: Iterable[ItemResult], specs: Mapping, plots: Sequence[Path]
 ) -> dict[str, str]:
-    """``{item_id: "#fig-..."}``: each item's plot among ``plots``, where one exists.
-
-    An item formed from a metric or signal the case plots (``case.items.<id>.metric``) links
-    to that plot; a figure item ``F<n>...`` links to the first plot named ``fig<n>...`` (the
-    parametric case's figures), else by its metric."""
+    """``{item_id: "#fig-..."}``: a figure item ``F<n>...`` links to the first plot named
+    ``fig<n>...``, else an item links to the plot of its metric or signal, where one exists."""
     by_stem = {Path(p).stem: p for p in plots}
     links = {}
     for r in results:

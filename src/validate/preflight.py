@@ -1,11 +1,9 @@
 """Input checks before anything exists (:class:`PreflightCallback`), and the jobs a basic
 sweep will launch.
 
-The callback checks the composed config (:func:`validate.schema.check_config`) before Hydra
-creates the run directory, and every job of a sweep before the sweep directory or any tracking
-record exists, so bad input exits 2 leaving nothing behind. Input found bad only while a single
-run runs (a malformed profile file) still exits 2, and the app removes the run directory Hydra
-made for it (:func:`remove_run_dir`).
+The config of a run, or of every job of a sweep, is checked before Hydra creates a directory or
+a tracking record exists, so bad input exits 2 leaving nothing behind; a run whose input turns
+out bad only while it runs has its new run directory removed (:func:`remove_run_dir`).
 """
 
 from __future__ import annotations
@@ -31,13 +29,12 @@ def _task_overrides(config: DictConfig) -> list[str]:
 
 
 def job_overrides(config: DictConfig) -> list[list[str]] | None:
-    """The task overrides of every job the basic sweeper will launch (``hydra.sweeper.params``
-    first, the command line after; the last override of a key wins), or None when they cannot
+    """The task overrides of every job the basic sweeper will launch, or None when they cannot
     be known here (another sweeper, a glob or interval sweep, an override Hydra will refuse).
 
-    Hydra hands a callback no sweep's jobs before they launch (``on_multirun_start`` gets the
-    config only), so they are formed here with the public override parser, as the basic
-    sweeper forms its cartesian product of the swept keys.
+    Hydra hands a callback no sweep's jobs before they launch, so they are formed here with the
+    public override parser, as the basic sweeper forms them (``hydra.sweeper.params`` first,
+    the last override of a key wins, the cartesian product of the swept keys).
     """
     from hydra.core.override_parser.overrides_parser import OverridesParser
 
@@ -70,12 +67,9 @@ _RUN_DIR: dict[str, Path | None] = {}
 
 
 def remove_run_dir() -> None:
-    """Remove what a single run that failed on bad input created in its run directory.
-
-    If the directory did not exist before the run, it goes entirely, with the parent folders
-    the run created while they are empty (never a folder another process has written to
-    meanwhile); if it existed, only Hydra's ``.hydra/`` files of this run are removed.
-    """
+    """Remove what a single run that failed on bad input created: its run directory and the
+    parent folders it made while they are empty, or, if the directory existed before, only
+    Hydra's ``.hydra/`` files of this run."""
     run_dir, first_new = _RUN_DIR.get("path"), _RUN_DIR.get("first_new")
     if run_dir is None or not run_dir.exists():
         return

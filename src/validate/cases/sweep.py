@@ -196,11 +196,9 @@ def build_all(sims: Sequence[Simulation], done: Sequence[bool] = ()) -> None:
     so bad input stops the case before anything runs or is tracked.
 
     The models are built once per group of simulations that differ only in the road's seed
-    (:func:`_model_group`); the others build theirs on first use (the runner's workers build
-    their own). ``done[i]`` marks a simulation the runner reuses from its cache: its config
-    was checked when the entry was made (the whole config is the entry's key), so it is not
-    checked again. The ``case`` node, the same in every simulation, is checked once, with the
-    first simulation's config.
+    (:func:`_model_group`); the others build theirs on first use. ``done[i]`` marks one the
+    runner reuses from its cache, whose config was checked when the entry was made. The
+    ``case`` node, the same in every simulation, is checked once.
     """
     done = list(done) + [False] * (len(sims) - len(done))
     built: set[str] = set()

@@ -105,14 +105,11 @@ def check_tracking_uri(cfg: Mapping) -> None:
 
 
 def check_command_line(args: list[str]) -> None:
-    """Checks of the raw command line that must come before Hydra composes anything.
-
-    Refuses any override whose key or value holds an instantiation key (Hydra instantiates
-    ``hydra.callbacks`` and launchers before any check of the app can run, so
-    ``+hydra.callbacks.x._target_=os.system`` must be stopped here), and config files under
-    ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra would fail with a
-    bare ``UnicodeDecodeError`` naming no file). Arguments Hydra itself will refuse pass.
-    """
+    """Checks of the raw command line that must come before Hydra composes anything: an
+    instantiation key in an override (Hydra instantiates ``hydra.callbacks`` before any check
+    of the app runs: ``+hydra.callbacks.x._target_=os.system``), and config files under
+    ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra's bare
+    ``UnicodeDecodeError`` names no file). Arguments Hydra itself will refuse pass."""
     from hydra._internal.utils import get_args_parser
 
     try:

@@ -60,11 +60,8 @@ class MovingForceConfig:
 
 @dataclass
 class RoadConfig:
-    """Any road source of ``vbisim.road.make_profile``; unused keys stay ``None``.
-
-    One schema serves every road type (the dispatcher refuses keys a type does not take), so
-    that a user can switch ``road=...`` and override any key from the command line.
-    """
+    """Any road source of ``vbisim.road.make_profile``, unused keys ``None``: one schema for
+    every road type, so that a user can switch ``road=...`` and override any key."""
 
     type: str = MISSING
     name: str | None = None
