@@ -10,15 +10,7 @@ from typing import Any
 from validate.errors import ConfigError
 from validate.schema.limits import is_auto
 from vbisim.road.profile import RoadProfile
-from vbisim.solve import Scenario, checks
-from vbisim.solve.timestep import (
-    AUTO_MAX_DT_S,
-    STEPS_PER_PERIOD,
-    TimeStepAdvice,
-    TimeStepError,
-    auto_time_step,
-    time_step_advice,
-)
+from vbisim.solve import Scenario, checks, timestep
 from vbisim.units import kmh_to_ms
 from vbisim.vehicle import BUILDERS, Vehicle, build_vehicle, vehicle_modes
 from vbisim.vehicle.modal import VehicleModes
@@ -33,7 +25,7 @@ class Models:
     road: RoadProfile
     bridge: Any
     scenario: Scenario
-    time_step: TimeStepAdvice | None = None
+    time_step: timestep.TimeStepAdvice | None = None
 
 
 def _vehicle(cfg: Mapping) -> Vehicle:
@@ -125,8 +117,7 @@ def vehicle_track_m(vehicle: Vehicle) -> float:
 
 
 def check_on_deck(vehicle: Vehicle, bridge, lateral_offset_m: float) -> None:
-    """Refuse a lateral position that puts a wheel off the deck: the physics check of
-    :func:`vbisim.solve.checks.check_on_deck`, reported as a ConfigError on its key."""
+    """vbisim's refusal of a wheel off the deck, as a ConfigError on its key."""
     try:
         checks.check_on_deck(vehicle, bridge, lateral_offset_m)
     except checks.OffDeckError as exc:
@@ -138,23 +129,23 @@ def check_on_deck(vehicle: Vehicle, bridge, lateral_offset_m: float) -> None:
 
 def choose_time_step(
     cfg: Mapping, modes: VehicleModes, bridge, road: RoadProfile, scenario: Scenario
-) -> tuple[Scenario, TimeStepAdvice]:
+) -> tuple[Scenario, timestep.TimeStepAdvice]:
     """The scenario with its time step (``solver.dt_s``, or chosen for ``auto``) and the
     advice on it; ConfigError only for an unstable conditionally stable rule."""
     solver = cfg["solver"]
-    steps = float(solver.get("min_steps_per_period", STEPS_PER_PERIOD))
+    steps = float(solver.get("min_steps_per_period", timestep.STEPS_PER_PERIOD))
     auto = is_auto(solver["dt_s"])
     reason = ""
     if auto:
         kwargs = {}
         if solver.get("auto_bridge_cutoff_hz") is not None:
             kwargs["bridge_cutoff_hz"] = float(solver["auto_bridge_cutoff_hz"])
-        dt, reason = auto_time_step(
+        dt, reason = timestep.auto_time_step(
             modes.freq_hz, bridge, road, scenario.speed_m_s, steps_per_period=steps, **kwargs
         )
         scenario = dataclasses.replace(scenario, dt_s=dt)
     try:
-        advice = time_step_advice(
+        advice = timestep.time_step_advice(
             scenario.dt_s,
             modes.freq_hz,
             modes.labels,
@@ -165,7 +156,7 @@ def choose_time_step(
             auto=auto,
             reason=reason,
         )
-    except TimeStepError as exc:
+    except timestep.TimeStepError as exc:
         raise ConfigError(
             "solver.dt_s", solver["dt_s"], "a step within the stability limit", str(exc)
         ) from None
@@ -182,7 +173,7 @@ def build_models(cfg: Mapping) -> Models:
         check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
     x_from, x_to = scenario.road_range(vehicle.length_m)
     if is_auto(cfg["solver"]["dt_s"]):
-        x_to += scenario.speed_m_s * AUTO_MAX_DT_S  # covers the last step of any auto step
+        x_to += scenario.speed_m_s * timestep.AUTO_MAX_DT_S  # covers the last step of any auto step
     road = _road(cfg, x_from, x_to, vehicle)
     scenario, advice = choose_time_step(cfg, modes, bridge, road, scenario)
     return Models(vehicle, modes, road, bridge, scenario, advice)

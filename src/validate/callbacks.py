@@ -3,14 +3,11 @@
 names it).
 
 The launching process opens the sweep's parent run and writes its id to
-``<sweep dir>/.mlflow_parent_run_id``, where each job (here with the basic launcher, in a loky
-worker with joblib's) finds it to log its simulation as a child; each job prints one progress
-line and leaves a record in ``<sweep dir>/.sweep_jobs/``. At the end the parent gets
-``sweep_summary.csv``, ``multirun.yaml`` and the mean/min/max of the key metrics over the
-FINISHED children, and ends FINISHED when every job completed and every child FINISHED, else
-FAILED (tag ``error``: the first failed job's). Hydra skips ``on_multirun_end`` when a job
-raises or the sweep is interrupted, so the parent, and any child a dead job left RUNNING, is
-also closed at interpreter exit: FAILED, or KILLED after SIGINT/SIGTERM.
+``<sweep dir>/.mlflow_parent_run_id``, where each job finds it to log its simulation as a child.
+The parent ends FINISHED when every job completed and every child FINISHED, else FAILED (tag
+``error``: the first failed job's). Hydra skips ``on_multirun_end`` when a job raises or the
+sweep is interrupted, so the parent, and any child a dead job left RUNNING, is also closed at
+interpreter exit: FAILED, or KILLED after SIGINT/SIGTERM.
 """
 
 from __future__ import annotations
@@ -135,10 +132,9 @@ class MlflowSweepCallback(Callback):
         self._reset()
         sweep_dir = Path(str(config.hydra.sweep.dir)).resolve()
         jobs_dir = sweep_dir / JOBS_DIR
-        sweep_dir.mkdir(parents=True, exist_ok=True)
+        jobs_dir.mkdir(parents=True, exist_ok=True)
         for stale in [sweep_dir / tracking.PARENT_ID_FILE, *jobs_dir.glob("*")]:
             stale.unlink(missing_ok=True)
-        jobs_dir.mkdir(exist_ok=True)
         sweep: dict[str, Any] = {"total_jobs": count_jobs(config), "parent_run_id": None}
         _write_atomic(sweep_dir / SWEEP_FILE, json.dumps(sweep))
         if not OmegaConf.select(config, "tracking.enabled", default=False):
@@ -148,8 +144,7 @@ class MlflowSweepCallback(Callback):
         experiment = tracking.experiment_name(config)
         case = OmegaConf.select(config, "case")
         overrides = " ".join(_task_overrides(config))
-        launcher = str(OmegaConf.select(config, "hydra.launcher._target_") or "")
-        launcher = launcher.rsplit(".", 1)[-1]
+        launcher = str(OmegaConf.select(config, "hydra.launcher._target_") or "").rsplit(".")[-1]
         jobs = f"{sweep['total_jobs']} jobs" if sweep["total_jobs"] is not None else "its jobs"
         tags = {
             **tracking.case_tags({"case": OmegaConf.to_container(case)} if case else {}),

@@ -1,11 +1,6 @@
-"""A composed config as plain Python (the app's one "make plain" helper), and the project's
-root and commit.
-
-Hydra hands the app an OmegaConf ``DictConfig``; the checks, the models, the run directory's
-``config_resolved.yaml`` and the MLflow params want plain containers with every interpolation
-resolved (:func:`to_plain`; :func:`plain_value` for one top-level key, so that a caller can
-name the key whose interpolation does not resolve).
-"""
+"""A composed config as plain Python, interpolations resolved (the app's one "make plain"
+helper: :func:`to_plain`; :func:`plain_value` for one top-level key, so that a caller can name
+the key whose interpolation does not resolve), and the project's root and commit."""
 
 from __future__ import annotations
 
@@ -86,8 +81,7 @@ def project_root() -> Path:
 
 @lru_cache(maxsize=1)
 def git_commit() -> str:
-    """The commit of the code that runs (``git rev-parse HEAD`` beside this package), or
-    "unknown": the provenance the app's runs carry."""
+    """The commit of the code that runs (the provenance of the app's runs), or "unknown"."""
     try:
         done = subprocess.run(
             ["git", "rev-parse", "HEAD"],

@@ -69,8 +69,7 @@ class Progress:
 
     @contextlib.contextmanager
     def stage(self, text: str) -> Iterator[None]:
-        """``with progress.stage("simulating ..."):`` one line now, then one every
-        :attr:`every_s` seconds until the block ends."""
+        """One line now, then one every :attr:`every_s` seconds until the block ends."""
         if not self.enabled:
             yield
             return
@@ -161,8 +160,7 @@ def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list
 def tracking_lines(
     tracking_uri: str, experiment: str, run_id: str | None, experiment_id: str | None = None
 ) -> list[str]:
-    """Where the run went in MLflow and how to open it: run id, ``mlflow ui`` command, link
-    (the run's own link only with ``experiment_id``)."""
+    """Where the run went in MLflow and how to open it (:func:`experiment_lines`)."""
     if not run_id:
         return []
     return [f"MLflow run {run_id} (experiment {experiment!r})"] + experiment_lines(
@@ -176,9 +174,8 @@ def experiment_lines(
     experiment_id: str | None = None,
     run_id: str | None = None,
 ) -> list[str]:
-    """How to open an experiment's runs (and one run) in the MLflow UI: the ``mlflow ui``
-    command for a store that is not a server, the runs page (``<id>`` in it when
-    ``experiment_id`` is not known) and, with both ids, the run's page."""
+    """How to open an experiment's runs in the MLflow UI: ``mlflow ui`` for a store that is not
+    a server, the runs page (``<id>`` for an unknown id) and, with both ids, the run's page."""
     lines = []
     if tracking_uri.startswith(("http://", "https://")):
         base = tracking_uri.rstrip("/")

@@ -1,9 +1,6 @@
-"""Bad input, reported as one line: the key, the value and what is allowed.
-
-Exit codes of ``python -m validate``: 0 success (gates passed), 1 an acceptance gate failed,
-2 bad input (config or data file), 3 an unexpected internal error. Set
-``HYDRA_FULL_ERROR=1`` to get the full traceback instead of the one-line message.
-"""
+"""Bad input, reported as one line: the key, the value and what is allowed. Exit codes: 0
+success, 1 a gate failed, 2 bad input, 3 an internal error (``HYDRA_FULL_ERROR=1``: the
+traceback instead of the one line)."""
 
 from __future__ import annotations
 

@@ -26,15 +26,9 @@ import pandas as pd
 
 from validate.text import markdown_table
 
-FILES = (
-    "scorecard.csv",
-    "table3.csv",
-    "table4.csv",
-    "table4_mass_readings.csv",
-    "section5_1.csv",
-    "readings.csv",
-    "reading_runs.csv",
-)
+#: What the page is made from: tables of the parametric case's output directory.
+TABLES = "scorecard table3 table4 table4_mass_readings section5_1 readings reading_runs"
+FILES = tuple(f"{name}.csv" for name in TABLES.split())
 #: Where ``python -m validate +case=parametric`` writes its runs (Hydra's ``hydra.run.dir``
 #: default, ``outputs/<case>/<date_time>``), relative to the working directory.
 OUTPUTS = Path("outputs") / "parametric"
@@ -70,8 +64,7 @@ def _grade(score: float, agrees: str, disagrees: str) -> str:
 
 
 def newest_run(outputs: Path = OUTPUTS) -> Path:
-    """The newest run under ``outputs`` that holds a ``scorecard.csv`` (by its directory's
-    name, Hydra's ``<date_time>``)."""
+    """The newest run (by Hydra's ``<date_time>`` name) under ``outputs`` with a scorecard."""
     runs = sorted(path.parent for path in Path(outputs).glob("*/scorecard.csv"))
     if not runs:
         raise SystemExit(
@@ -82,8 +75,7 @@ def newest_run(outputs: Path = OUTPUTS) -> Path:
 
 
 def from_dir(src: Path, dest: Path) -> dict:
-    """Copy the files of a parametric case's output directory into ``dest``; return the
-    source record (the run directory, relative to the working directory when inside it)."""
+    """Copy the :data:`FILES` of a parametric case's run into ``dest``; return its source record."""
     src = Path(src)
     missing = [name for name in FILES if not (src / name).is_file()]
     if missing:

@@ -1,12 +1,8 @@
 """``report.html``: a case's validation report as one self-contained HTML page.
 
-Logged on the case's parent run, where MLflow's artifact viewer renders it in a sandboxed
-``<iframe>``, so the page needs neither the network nor scripts: CSS inline, plots as base64
-``data:`` URIs. The page is the Jinja2 template ``templates/report.html.j2`` (autoescaped: an
-id, a case name or a note is text, never markup); this module gathers what it shows: the
-verdict, the summary per part of the paper (:func:`summary`), the gates, the scorecard with a
-link from each item to its plot, the readings of ambiguous source statements, the findings
-(the parametric case: :func:`validate.findings.render` of its own tables) and the figures.
+MLflow's artifact viewer renders it in a sandboxed ``<iframe>``, so the page needs neither the
+network nor scripts: CSS inline, plots as base64 ``data:`` URIs. The page is the autoescaped
+Jinja2 template ``templates/report.html.j2``; this module gathers what it shows.
 """
 
 from __future__ import annotations
@@ -152,8 +148,7 @@ def plot_links(
 
 
 def _reading_tables(out_dir: Path) -> list:
-    """The parametric case's reading tables (Table 3's DIF row, the 8-DOF body mass), when
-    it wrote them."""
+    """The parametric case's reading tables (Table 3's DIF row, the 8-DOF body mass)."""
     sections = []
     for name, heading in (
         ("table3.md", "## The two readings of the 'mean of DIF' row"),
@@ -242,8 +237,7 @@ def write(
     out_dir: Path,
     files: Iterable[Path] = (),
 ) -> Path:
-    """Write ``<out_dir>/report.html`` with the PNGs among ``files`` (and under
-    ``<out_dir>/plots``) embedded; return its path."""
+    """Write ``<out_dir>/report.html``, the PNGs among ``files`` and in ``plots/`` embedded."""
     out_dir = Path(out_dir)
     plots = [Path(f) for f in files if str(f).endswith(".png")]
     extra = sorted((out_dir / "plots").rglob("*.png")) if (out_dir / "plots").is_dir() else ()

@@ -1,11 +1,9 @@
 """SIGINT, SIGTERM and SIGHUP as an orderly stop: the invocation's runs end KILLED, exit 130.
 
-A ``KeyboardInterrupt`` raised inside a call into a numba-compiled kernel can surface as
-``SystemError: CPUDispatcher(...) returned a result with an exception set``, which would read
-as an internal error and a FAILED run. So while a :func:`deferred` block runs (a simulation)
-the handler only records the signal, and raises ``KeyboardInterrupt`` when the block ends;
-outside such blocks it raises at once. While the app ends its runs (:func:`ignored`) a further
-signal is noted and ignored, so that the runs still end KILLED.
+A ``KeyboardInterrupt`` inside a numba-compiled kernel can surface as a ``SystemError`` (an
+internal error, a FAILED run), so inside a :func:`deferred` block (a simulation) the handler
+records the signal and raises when the block ends; outside, at once. While the app ends its runs
+(:func:`ignored`) a further signal is noted and ignored, so that the runs still end KILLED.
 """
 
 from __future__ import annotations

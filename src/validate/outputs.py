@@ -1,11 +1,9 @@
 """A simulation's outputs as the app names and stores them (docs/architecture.md, File contract).
 
-vbisim returns typed results; this module is the one home of what the app makes of them: the
-metric keys of ``summary.json`` and MLflow (:func:`run_summary`) and the models' tags
-(:func:`model_tags`); the run directory's ``timeseries.parquet``, ``summary.json`` and
-``psd.parquet``; and the lossless, pickle-free form of a whole result (``result.parquet`` and
-``result.json``, :func:`save_result` / :func:`load_result`) that the simulation cache keeps.
-Every file is written under a temporary name and renamed: a reader sees a whole file or none.
+The one home of the metric keys (:func:`run_summary`) and tags (:func:`model_tags`), the run
+directory's files, and the lossless, pickle-free form of a whole result that the simulation
+cache keeps (:func:`save_result`). Every file is written under a temporary name and renamed, so
+a reader sees a whole file or none.
 """
 
 from __future__ import annotations
@@ -120,8 +118,7 @@ def model_tags(models: Models) -> dict[str, str]:
 def run_summary(
     models: Models, result: SimulationResult, spectra: list[ChannelSpectrum]
 ) -> dict[str, float]:
-    """``summary.json``: :func:`result_metrics`, :func:`spectral_metrics` of ``spectra``,
-    :func:`model_metrics`, ``speed_kmh`` and ``dt_s`` (the run's step [s])."""
+    """``summary.json``: the result's, spectra's and models' metrics, ``speed_kmh``, ``dt_s``."""
     summary = result_metrics(result)
     summary.update(spectral_metrics(spectra))
     summary.update(model_metrics(models))
@@ -156,8 +153,7 @@ def _jsonable(value):
 
 
 def summary_json(summary: Mapping) -> str:
-    """The text of ``summary.json``: sorted keys, two-space indent, non-finite values as
-    ``null``."""
+    """The text of ``summary.json``: sorted keys, indent 2, non-finite values as ``null``."""
     return json.dumps(_jsonable(dict(summary)), indent=2, sort_keys=True)
 
 
@@ -308,8 +304,7 @@ def _numpy_copy(values, dtype: np.dtype) -> np.ndarray:
 
 
 def load_result(directory) -> SimulationResult:
-    """The :class:`SimulationResult` that :func:`save_result` stored in ``directory``: every
-    field as it was (arrays of the same dtype, shape and values, writable)."""
+    """The :class:`SimulationResult` :func:`save_result` stored, every field as it was."""
     import pyarrow.parquet as pq
 
     directory = Path(directory)

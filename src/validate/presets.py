@@ -1,9 +1,6 @@
-"""The published parameter sets of ``conf/`` as plain data, for notebooks and scripts.
-
-``load_preset("vehicle", "tno_7dof")`` returns the option's mapping without its Hydra schema
-reference (``defaults``), ready for ``vbisim.vehicle.build_vehicle`` /
-``vbisim.bridge.build_bridge`` / ``vbisim.road.make_profile``.
-"""
+"""The published parameter sets of ``conf/`` as plain data, for notebooks and scripts:
+``load_preset("vehicle", "tno_7dof")`` is ready for ``vbisim.vehicle.build_vehicle`` (and the
+bridge and road builders)."""
 
 from __future__ import annotations
 

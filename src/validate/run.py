@@ -52,17 +52,15 @@ def simulate_config(
     models: Models | None = None,
     progress=None,
 ) -> RunOutput:
-    """Run the simulation described by the resolved config ``cfg`` into ``run_dir``.
-
-    ``make_plots`` draws the per-run plots right away (unless ``output.plots`` is false). The
-    files are written once the metrics exist, so a run that fails or is interrupted before
-    leaves none. ``progress`` (a :class:`validate.console.Progress`) reports the stages.
-    """
+    """Run the simulation of the resolved config ``cfg`` into ``run_dir`` (``make_plots``: the
+    per-run plots now, unless ``output.plots`` is false; ``progress``: a
+    :class:`validate.console.Progress`). The files are written once the metrics exist, so a run
+    that fails or is interrupted before leaves none."""
     t0 = time.perf_counter()
     models = models or build_models(cfg)
     stage = progress.stage if progress is not None else lambda text: contextlib.nullcontext()
     run_dir = Path(run_dir)
-    output = cfg.get("output") or {}
+    keep = cfg.get("output") or {}  # what the run directory keeps
     # simulate() runs BLAS on one thread itself; an interrupt is deferred to the end of the
     # simulation: no KeyboardInterrupt inside a compiled kernel.
     with interrupts.deferred():
@@ -70,24 +68,24 @@ def simulate_config(
             result = simulate(models.vehicle, models.road, models.scenario, bridge=models.bridge)
     with stage("computing the metrics and spectra"):
         # a channel at a time; of the spectra only what psd.parquet stores is kept
-        spectra = channel_spectra(result, PSD_MAX_HZ if output.get("psd", False) else None)
+        spectra = channel_spectra(result, PSD_MAX_HZ if keep.get("psd", False) else None)
         summary = run_summary(models, result, spectra)
     with stage("writing the run directory"):
         artifacts = []
-        if output.get("timeseries", True):
+        if keep.get("timeseries", True):
             # the window and a little of the approach, not the whole run-up
-            kept = result.cropped(-float(output.get("record_before_m", 20.0)))
-            dtype = str(output.get("timeseries_dtype", "float64"))
+            kept = result.cropped(-float(keep.get("record_before_m", 20.0)))
+            dtype = str(keep.get("timeseries_dtype", "float64"))
             artifacts.append(write_timeseries(kept, run_dir, dtype))
             del kept
         artifacts.append(write_summary(run_dir, summary))
         config_path = run_dir / "config_resolved.yaml"
         config_path.write_text(yaml.safe_dump(to_plain(cfg), sort_keys=False))
         artifacts.append(config_path)
-        if output.get("psd", False):
+        if keep.get("psd", False):
             artifacts.append(write_psds(spectra, run_dir / PSD_FILE))
     out = RunOutput(run_dir, result, summary, models, artifacts, 0.0)
-    if make_plots and output.get("plots") is not False:
+    if make_plots and keep.get("plots") is not False:
         draw_run_plots(out, cfg.get("road"))
     out.seconds = time.perf_counter() - t0
     return out

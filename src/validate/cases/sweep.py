@@ -53,19 +53,14 @@ RUN_KEYS = frozenset("name group presets set labels speeds_kmh seeds rigid_twins
 def plan_sweep(cfg: Mapping) -> list[Simulation]:
     """Speeds x seeds x runs of ``case``.
 
-    ``case.runs`` is a list of ``{name, group, presets: {group: option}, set: {dotted.key:
-    value}}``: each run starts from the composed config, replaces whole config groups by the
-    named presets of ``conf/`` (``presets: {vehicle: dump_8dof}``), then applies the settings
-    of its ``group`` (``case.run_groups[group]``, which may carry ``presets`` too) and its own
-    ``set``. Without ``runs`` there is one variant, the composed config. A run's ``labels``
-    are added to its simulations' labels, which the case's items select by. A run may narrow
-    the sweep for itself (``speeds_kmh``, ``seeds``, ``rigid_twins: false``: the bridge side of
-    each pair only) and scale numbers of its config (``scale: {road.gd_n0_m3: 96.17}``, after
-    the presets and ``set``).
-
-    ``case.rigid_twins: true`` pairs every simulation on a bridge with one on the rigid surface
-    over the bridge's span, on the same road realisation (:func:`_twins`). ``case.approach_s``
-    sets ``scenario.approach_m`` to the distance covered in that time at each speed (the
+    Each of ``case.runs`` (``{name, group, presets: {group: option}, set: {dotted.key:
+    value}}``; without runs, the composed config) replaces whole config groups by presets of
+    ``conf/``, then applies the settings of its ``group`` (``case.run_groups[group]``, which may
+    carry presets too) and its own ``set``; its ``labels`` are added to its simulations', which
+    the items select by. A run may narrow the sweep (``speeds_kmh``, ``seeds``, ``rigid_twins:
+    false``) and scale numbers of its config (``scale: {road.gd_n0_m3: 96.17}``).
+    ``case.rigid_twins: true`` pairs every bridge run with a rigid-surface twin (:func:`_twins`);
+    ``case.approach_s`` sets ``scenario.approach_m`` to the distance covered in that time (the
     transient of a lightly damped vehicle decays in time, not in distance).
     """
     case = cfg["case"]
@@ -163,10 +158,8 @@ def _scaled(cfg: dict, dotted: str, factor, run_name: str) -> float:
 
 
 def _twins(key: str, cfg: dict, labels: dict, preset) -> list[tuple[str, dict, dict]]:
-    """The bridge run (key ``<key>-B``) and its rigid-surface twin (``<key>-R``: bridge
-    ``rigid``, ``scenario.run_m`` = the span, the same road, approach and exit, so the same
-    road realisation under the wheels); labels ``surface`` (bridge / rigid), ``bridge`` (the
-    preset, or rigid), ``span`` (the bridge preset of the pair) and ``run_m``."""
+    """The bridge run (``<key>-B``) and its rigid-surface twin over the span (``<key>-R``, the
+    same road realisation under the wheels), labelled ``surface``, ``bridge``, ``span``."""
     bridge = cfg["bridge"]
     span = bridge.get("span_m")
     if span is None:
@@ -182,8 +175,7 @@ def _twins(key: str, cfg: dict, labels: dict, preset) -> list[tuple[str, dict, d
 
 
 def _model_group(cfg: Mapping) -> str:
-    """What the models of a simulation depend on, but for the road's seed: the simulations
-    of one group differ only in the road realisation, which cannot make a build fail."""
+    """What a simulation's models depend on but the road's seed (which cannot fail a build)."""
     road = cfg.get("road")
     keyed = {k: v for k, v in cfg.items() if k not in ("case", "road")}
     if isinstance(road, Mapping):

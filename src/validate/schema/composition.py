@@ -138,10 +138,8 @@ def check_command_line(args: list[str]) -> None:
 
 
 def check_known_keys(cfg: DictConfig) -> None:
-    """Refuse keys no schema declares: typed nodes against their dataclass's fields, the
-    untyped nodes (``tracking``, ``case``, ``case.gates``) against :data:`UNTYPED_KEYS`.
-    Free-form mappings inside a schema (``vehicle.mass_kg``, the girder sections) are checked
-    by the vbisim builders."""
+    """Refuse keys no schema declares (typed nodes by their dataclass, the others by
+    :data:`UNTYPED_KEYS`); free-form mappings inside a schema are the vbisim builders' to check."""
 
     def walk(node: Any, prefix: str) -> None:
         if not isinstance(node, DictConfig):

@@ -13,8 +13,7 @@ ROAD_FILE = "an existing regular CSV or ERD profile file"
 
 def check_road_path(path) -> Path:
     """``road.path`` as a path, if it names a regular file; else :class:`ConfigError` with the
-    reason (missing, a directory, a FIFO, a device ...: ``vbisim.road.reading.file_problem``,
-    which never opens the file, so a FIFO does not block the check)."""
+    reason (``vbisim.road.reading.file_problem`` never opens the file: a FIFO cannot block)."""
     from vbisim.road.reading import file_problem
 
     if not path:
@@ -27,9 +26,8 @@ def check_road_path(path) -> Path:
 
 
 def check_files(cfg: Mapping) -> None:
-    """Refuse input files that are missing, not regular files, not UTF-8 text, or binary,
-    naming the key and file (the road profile of ``road=file``, the reference directories of
-    a case)."""
+    """Refuse input files (``road=file``'s profile, a case's reference directories) that are
+    missing, not regular files or not UTF-8 text, naming the key and the file."""
     road = cfg.get("road") or {}
     if road.get("type") == "file":
         check_text_file("road.path", check_road_path(road.get("path")))
@@ -56,8 +54,7 @@ MAX_TEXT_FILE_BYTES = 512 * 2**20
 
 
 def check_text_file(key: str, path: Path) -> None:
-    """Refuse ``path`` unless it is a regular file of UTF-8 text, read through a block at a
-    time (``vbisim.road.reading.check_text``: memory follows the block, not the file); the
+    """Refuse ``path`` unless it is a regular file of UTF-8 text (read a block at a time); the
     message names the key and the file and never echoes its bytes."""
     from vbisim.road.reading import ProfileFileError, check_text
 

@@ -53,10 +53,9 @@ def estimate_steps(cfg: Mapping) -> int:
 
 
 def _step_estimate(cfg: Mapping, speed_m_s: float) -> float:
-    """The time step [s]: ``solver.dt_s``, or for ``auto`` (chosen later from the models, see
-    :func:`vbisim.solve.timestep.auto_time_step`) a lower bound from what the config says:
-    the bridge cut-off frequency, 25 Hz for the vehicles' axle modes, and the road's content
-    at the speed (``v n_max``, ``v / wavelength``)."""
+    """The time step [s]: ``solver.dt_s``, or for ``auto`` (chosen later from the models) a
+    lower bound from the config: the bridge cut-off, 25 Hz for the vehicles' axle modes, the
+    road's content at the speed (``v n_max``, ``v / wavelength``)."""
     solver = cfg.get("solver") or {}
     dt = solver.get("dt_s")
     if not is_auto(dt):
@@ -76,12 +75,10 @@ def _step_estimate(cfg: Mapping, speed_m_s: float) -> float:
 def estimate_memory(cfg: Mapping, steps: int | None = None) -> tuple[int, int]:
     """``(bytes, channels)``: memory of one simulation's time histories [bytes].
 
-    Channels per step: the vehicle's DOFs (displacement, velocity, acceleration), the bridge's
-    modal coordinates (the same three), per wheel its road input, slope, contact force and
-    load with their copies (12), modal vectors along every wheel's path (2 x wheels x modes,
-    the coupled solver's largest array), the girders' midspan responses. Doubled for the
-    copies made by post-processing. ``benchmarks/bench_memory_estimate.py`` compares it with
-    the peak a simulation allocates (estimate/peak 0.8-1.9 on the configurations it runs).
+    Channels per step: 3 per vehicle DOF and per bridge mode, 12 per wheel (road input, slope,
+    contact force, load and copies), 2 per wheel and mode (the modal vectors along the wheel
+    paths), 4 per girder, 8 more; doubled for post-processing's copies. Estimate/peak 0.8-1.9
+    (``benchmarks/bench_memory_estimate.py``).
     """
     steps = estimate_steps(cfg) if steps is None else steps
     vehicle = cfg.get("vehicle") or {}

@@ -182,9 +182,8 @@ class OutputConfig:
 
 @dataclass
 class GatesConfig:
-    """A case's acceptance gates (``case.gates``; ``validate.scoring.gates``): every key is
-    there, so ``case.gates.allow_invalid=true`` overrides it as written. ``None``: no such
-    gate."""
+    """A case's acceptance gates (``validate.scoring.gates``), every key there so that
+    ``case.gates.allow_invalid=true`` overrides it as written; ``None``: no such gate."""
 
     min_total: float | None = None  # the weighted total must reach it
     hard: dict[str, float] = field(default_factory=dict)  # {item_id: min_score}
