@@ -17,6 +17,7 @@ from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
+from validate.outputs import replace_atomically
 from validate.scoring import GateReport, ItemResult, Scorecard
 from validate.scoring.formats import PASS_AT, anchor, verdict
 
@@ -240,10 +241,6 @@ def write(
     """Write ``<out_dir>/report.html``, the PNGs among ``files`` and in ``plots/`` embedded."""
     out_dir = Path(out_dir)
     plots = [Path(f) for f in files if str(f).endswith(".png")]
-    extra = sorted((out_dir / "plots").rglob("*.png")) if (out_dir / "plots").is_dir() else ()
-    plots += [p for p in extra if p not in plots]
-    path = out_dir / REPORT_NAME
-    tmp = path.with_suffix(".html.tmp")
-    tmp.write_text(render(cfg, card, gates, items, out_dir, plots), encoding="utf-8")
-    tmp.replace(path)
-    return path
+    plots += [p for p in sorted((out_dir / "plots").rglob("*.png")) if p not in plots]
+    page = render(cfg, card, gates, items, out_dir, plots)
+    return replace_atomically(out_dir / REPORT_NAME, lambda tmp: tmp.write_text(page, "utf-8"))

@@ -127,7 +127,7 @@ def run_summary(
     return summary
 
 
-def _replace_atomically(path: Path, write) -> Path:
+def replace_atomically(path: Path, write) -> Path:
     """``write(tmp)`` into a temporary name beside ``path``, then renamed to ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
@@ -160,7 +160,7 @@ def summary_json(summary: Mapping) -> str:
 def write_summary(directory, summary: Mapping) -> Path:
     """``summary.json`` (:func:`summary_json`) in ``directory`` (created if needed)."""
     path = Path(directory) / SUMMARY_FILE
-    return _replace_atomically(path, lambda tmp: tmp.write_text(summary_json(summary)))
+    return replace_atomically(path, lambda tmp: tmp.write_text(summary_json(summary)))
 
 
 def _arrow_array(values: np.ndarray):
@@ -194,7 +194,7 @@ def write_timeseries(result: SimulationResult, directory, dtype: str = "float64"
             for start in range(ROW_GROUP, n, ROW_GROUP):
                 writer.write_table(table(result.columns(dtype, slice(start, start + ROW_GROUP))))
 
-    return _replace_atomically(Path(directory) / TIMESERIES_FILE, write)
+    return replace_atomically(Path(directory) / TIMESERIES_FILE, write)
 
 
 def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
@@ -212,7 +212,7 @@ def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
             "psd": np.concatenate([s.psd for s in kept] or [[]]).astype(np.float32),
         }
     )
-    return _replace_atomically(Path(path), lambda tmp: pq.write_table(table, tmp))
+    return replace_atomically(Path(path), lambda tmp: pq.write_table(table, tmp))
 
 
 def read_psds(path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -278,7 +278,7 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
         else:
             fields[f.name] = {"value": _encode(value)}
     directory = Path(directory)
-    arrays = _replace_atomically(
+    arrays = replace_atomically(
         directory / RESULT_ARRAYS_FILE,
         lambda tmp: pq.write_table(
             pa.Table.from_arrays(columns, names=names), tmp, use_dictionary=False
@@ -287,7 +287,7 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
     text = json.dumps({"fields": fields}, indent=1, allow_nan=False)
     return [
         arrays,
-        _replace_atomically(directory / RESULT_FIELDS_FILE, lambda t: t.write_text(text)),
+        replace_atomically(directory / RESULT_FIELDS_FILE, lambda t: t.write_text(text)),
     ]
 
 
