@@ -3,23 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
-import pickle
-from collections import OrderedDict
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from validate.errors import ConfigError
+from validate.schema.limits import is_auto
 from vbisim.road.profile import RoadProfile
-from vbisim.solve import Scenario, checks
-from vbisim.solve.timestep import (
-    AUTO_MAX_DT_S,
-    STEPS_PER_PERIOD,
-    TimeStepAdvice,
-    TimeStepError,
-    auto_time_step,
-    time_step_advice,
-)
+from vbisim.solve import Scenario, checks, timestep
 from vbisim.units import kmh_to_ms
 from vbisim.vehicle import BUILDERS, Vehicle, build_vehicle, vehicle_modes
 from vbisim.vehicle.modal import VehicleModes
@@ -34,7 +25,7 @@ class Models:
     road: RoadProfile
     bridge: Any
     scenario: Scenario
-    time_step: TimeStepAdvice | None = None
+    time_step: timestep.TimeStepAdvice | None = None
 
 
 def _vehicle(cfg: Mapping) -> Vehicle:
@@ -49,36 +40,6 @@ def _vehicle(cfg: Mapping) -> Vehicle:
         raise ConfigError(
             "vehicle", params.get("name", model), "physical parameters", str(exc)
         ) from None
-
-
-_VEHICLES: OrderedDict[bytes, tuple[Vehicle, VehicleModes]] = OrderedDict()
-"""Vehicles built in this process and their modes, by the pickle of their parameters: a
-case's simulations use a handful of trucks (a worker process builds each once). The models
-are never changed once built, so the simulations that share parameters share them."""
-_VEHICLES_MAX = 16
-
-
-def _vehicle_and_modes(cfg: Mapping) -> tuple[Vehicle, VehicleModes]:
-    """:func:`_vehicle` and its :func:`vbisim.vehicle.vehicle_modes`, kept per process."""
-    params = dict(cfg["vehicle"])
-    params.pop("defaults", None)
-    try:
-        key = pickle.dumps(params, protocol=pickle.HIGHEST_PROTOCOL)
-    except Exception:  # noqa: BLE001 - not picklable: built every time
-        key = None
-    if key is not None and b"omegaconf" in key:
-        key = None  # an OmegaConf node may interpolate other keys: built every time
-    hit = _VEHICLES.get(key) if key is not None else None
-    if hit is not None:
-        _VEHICLES.move_to_end(key)
-        return hit
-    vehicle = _vehicle(cfg)
-    built = vehicle, vehicle_modes(vehicle)
-    if key is not None:
-        _VEHICLES[key] = built
-        if len(_VEHICLES) > _VEHICLES_MAX:
-            _VEHICLES.popitem(last=False)
-    return built
 
 
 def _bridge(cfg: Mapping):
@@ -98,20 +59,12 @@ def _bridge(cfg: Mapping):
         ) from None
 
 
-def is_auto(dt_s) -> bool:
-    """True for ``solver.dt_s: auto``."""
-    return isinstance(dt_s, str) and dt_s.strip().lower() == "auto"
-
-
 def _scenario(cfg: Mapping, bridge) -> Scenario:
-    sc = dict(cfg["scenario"])
-    solver = cfg["solver"]
-    dt_s = solver["dt_s"]
-    if is_auto(dt_s):
-        dt_s = 1e-3  # placeholder: replaced once the road is known (build_models)
-    run_m = float(sc["run_m"])
-    if bridge is not None:
-        run_m = float(bridge.span_m)  # on a bridge the evaluation window is the span
+    sc, solver = dict(cfg["scenario"]), cfg["solver"]
+    # auto: a placeholder, chosen once the road is known (choose_time_step)
+    dt_s = 1e-3 if is_auto(solver["dt_s"]) else solver["dt_s"]
+    # on a bridge the evaluation window is the span
+    run_m = float(bridge.span_m) if bridge is not None else float(sc["run_m"])
     try:
         return Scenario(
             speed_m_s=kmh_to_ms(float(cfg["speed_kmh"])),
@@ -164,8 +117,7 @@ def vehicle_track_m(vehicle: Vehicle) -> float:
 
 
 def check_on_deck(vehicle: Vehicle, bridge, lateral_offset_m: float) -> None:
-    """Refuse a lateral position that puts a wheel off the deck: the physics check of
-    :func:`vbisim.solve.checks.check_on_deck`, reported as a ConfigError on its key."""
+    """vbisim's refusal of a wheel off the deck, as a ConfigError on its key."""
     try:
         checks.check_on_deck(vehicle, bridge, lateral_offset_m)
     except checks.OffDeckError as exc:
@@ -177,23 +129,23 @@ def check_on_deck(vehicle: Vehicle, bridge, lateral_offset_m: float) -> None:
 
 def choose_time_step(
     cfg: Mapping, modes: VehicleModes, bridge, road: RoadProfile, scenario: Scenario
-) -> tuple[Scenario, TimeStepAdvice]:
+) -> tuple[Scenario, timestep.TimeStepAdvice]:
     """The scenario with its time step (``solver.dt_s``, or chosen for ``auto``) and the
     advice on it; ConfigError only for an unstable conditionally stable rule."""
     solver = cfg["solver"]
-    steps = float(solver.get("min_steps_per_period", STEPS_PER_PERIOD))
+    steps = float(solver.get("min_steps_per_period", timestep.STEPS_PER_PERIOD))
     auto = is_auto(solver["dt_s"])
     reason = ""
     if auto:
         kwargs = {}
         if solver.get("auto_bridge_cutoff_hz") is not None:
             kwargs["bridge_cutoff_hz"] = float(solver["auto_bridge_cutoff_hz"])
-        dt, reason = auto_time_step(
+        dt, reason = timestep.auto_time_step(
             modes.freq_hz, bridge, road, scenario.speed_m_s, steps_per_period=steps, **kwargs
         )
         scenario = dataclasses.replace(scenario, dt_s=dt)
     try:
-        advice = time_step_advice(
+        advice = timestep.time_step_advice(
             scenario.dt_s,
             modes.freq_hz,
             modes.labels,
@@ -204,7 +156,7 @@ def choose_time_step(
             auto=auto,
             reason=reason,
         )
-    except TimeStepError as exc:
+    except timestep.TimeStepError as exc:
         raise ConfigError(
             "solver.dt_s", solver["dt_s"], "a step within the stability limit", str(exc)
         ) from None
@@ -213,14 +165,15 @@ def choose_time_step(
 
 def build_models(cfg: Mapping) -> Models:
     """Build vehicle, bridge, road and scenario; raise ConfigError on any bad input."""
-    vehicle, modes = _vehicle_and_modes(cfg)
+    vehicle = _vehicle(cfg)
+    modes = vehicle_modes(vehicle)
     bridge = _bridge(cfg)
     scenario = _scenario(cfg, bridge)
     if bridge is not None:
         check_on_deck(vehicle, bridge, scenario.lateral_offset_m)
     x_from, x_to = scenario.road_range(vehicle.length_m)
     if is_auto(cfg["solver"]["dt_s"]):
-        x_to += scenario.speed_m_s * AUTO_MAX_DT_S  # covers the last step of any auto step
+        x_to += scenario.speed_m_s * timestep.AUTO_MAX_DT_S  # covers the last step of any auto step
     road = _road(cfg, x_from, x_to, vehicle)
     scenario, advice = choose_time_step(cfg, modes, bridge, road, scenario)
     return Models(vehicle, modes, road, bridge, scenario, advice)

@@ -1,9 +1,6 @@
-"""Bad input, reported as one line: the key, the value and what is allowed.
-
-Exit codes of ``python -m validate``: 0 success (gates passed), 1 an acceptance gate failed,
-2 bad input (config or data file), 3 an unexpected internal error. Set
-``HYDRA_FULL_ERROR=1`` to get the full traceback instead of the one-line message.
-"""
+"""Bad input, reported as one line: the key, the value and what is allowed. Exit codes: 0
+success, 1 a gate failed, 2 bad input, 3 an internal error (``HYDRA_FULL_ERROR=1``: the
+traceback instead of the one line)."""
 
 from __future__ import annotations
 
@@ -14,11 +11,8 @@ EXIT_INTERNAL = 3
 
 
 class ConfigError(ValueError):
-    """A config value outside its allowed range, or an unusable input file.
-
-    ``key`` is the dotted config key, ``value`` the offending value, ``allowed`` a short
-    statement of the allowed range or choices.
-    """
+    """A config value outside its allowed range, or an unusable input file: the dotted
+    ``key``, the offending ``value``, a short statement of what is ``allowed``."""
 
     def __init__(self, key: str, value, allowed: str, detail: str = ""):
         self.key, self.value, self.allowed, self.detail = key, value, allowed, detail
@@ -34,21 +28,15 @@ class ConfigError(ValueError):
 
 
 class UnknownKeyError(ConfigError):
-    """A config key no schema knows (a typo, or a key of another option of the group).
-
-    The message is the same whether the key came as ``key=value`` (refused by Hydra when it
-    composes) or ``+key=value`` (refused by :func:`validate.schema.check_config`).
-    """
+    """A config key no schema knows, with the same message whether it came as ``key=value``
+    (refused by Hydra when it composes) or ``+key=value`` (by the config check)."""
 
     def __init__(self, key: str, allowed_keys):
         self.allowed_keys = tuple(sorted(str(k) for k in allowed_keys))
         parent = key.rsplit(".", 1)[0] if "." in key else "the root config"
         allowed = f"a key of {parent}: {', '.join(self.allowed_keys)}"
         super().__init__(key, None, allowed)
-        self.args = (f"{key} is not a config key; allowed: {allowed}",)
-
-    def __str__(self) -> str:
-        return self.args[0]
+        self.args = (f"{key} is not a config key; allowed: {allowed}",)  # what str() shows
 
     def __reduce__(self):
         return (type(self), (self.key, self.allowed_keys))
@@ -70,13 +58,8 @@ class TrackingFailed(RuntimeError):
 
 
 class Refused(BaseException):  # noqa: N818 - not an error of its own: a carrier
-    """Carries a :class:`ConfigError` out of a Hydra callback.
-
-    Hydra's callback runner turns every ``Exception`` a callback raises into a warning and
-    goes on; input checks that run in a callback (before the run directory exists) must stop
-    the run, so they raise this ``BaseException``; ``python -m validate`` prints
-    ``error`` as one line and exits 2.
-    """
+    """Carries a :class:`ConfigError` out of a Hydra callback: Hydra turns every ``Exception``
+    a callback raises into a warning and goes on, and the input checks must stop the run."""
 
     def __init__(self, error: ConfigError):
         super().__init__(str(error))
@@ -101,61 +84,47 @@ def one_line(exc: BaseException) -> tuple[int, str]:
     if isinstance(exc, TrackingFailed):
         return EXIT_INTERNAL, f"error: {flat(str(exc))[:500]}"
     if isinstance(exc, MissingConfigException):
-        first = str(exc).strip().splitlines()[0]
-        options = getattr(exc, "options", None)
-        options = sorted(o for o in options or () if not o.endswith("_schema"))
+        options = sorted(o for o in exc.options or () if not o.endswith("_schema"))
         hint = f"; available: {', '.join(options)}" if options else ""
-        return EXIT_BAD_INPUT, f"error: {flat(first)}{hint}"
-    cause = exc.__cause__ if isinstance(exc.__cause__, OmegaConfBaseException) else None
-    if isinstance(exc, OmegaConfBaseException):
-        cause = exc
-    if cause is not None:
+        return EXIT_BAD_INPUT, f"error: {flat(str(exc).strip().splitlines()[0])}{hint}"
+    cause = exc if isinstance(exc, OmegaConfBaseException) else exc.__cause__
+    if isinstance(cause, OmegaConfBaseException):
         key = getattr(cause, "full_key", None) or ""
         unknown = _unknown_key(cause, key)
         if unknown is not None:
             return EXIT_BAD_INPUT, f"error: {unknown}"
-        msg = (getattr(cause, "msg", None) or str(cause)).strip().splitlines()[0]
-        allowed = describe_allowed(key)
-        text = f"error: {key}: {flat(msg)}" if key else f"error: {flat(msg)}"
-        if allowed:
-            text += f"; allowed: {allowed}"
-        return EXIT_BAD_INPUT, text
+        from validate.schema import allowed_range
+
+        msg = flat((getattr(cause, "msg", None) or str(cause)).strip().splitlines()[0])
+        allowed = allowed_range(key)
+        text = f"error: {key}: {msg}" if key else f"error: {msg}"
+        return EXIT_BAD_INPUT, text + (f"; allowed: {allowed}" if allowed else "")
     if isinstance(exc, HydraException):
         hint = _append_hint(str(exc))
-        if hint is not None:
-            return EXIT_BAD_INPUT, f"error: {hint}"
-        return EXIT_BAD_INPUT, f"error: {flat(str(exc).strip().splitlines()[0])}"
+        return EXIT_BAD_INPUT, f"error: {hint or flat(str(exc).strip().splitlines()[0])}"
     return EXIT_INTERNAL, (
         f"error: unexpected {type(exc).__name__}: {flat(str(exc))[:300]} "
         "(set HYDRA_FULL_ERROR=1 for the traceback)"
     )
 
 
-def describe_allowed(key: str) -> str:
-    """The documented range of a config key, if the schema knows it."""
-    from validate.schema import allowed_range
-
-    return allowed_range(key) or ""
-
-
-def _unknown_key(cause, key: str):
+def _unknown_key(cause, key: str) -> UnknownKeyError | None:
     """The :class:`UnknownKeyError` for OmegaConf's "Key 'x' not in 'Schema'", else None."""
+    import dataclasses
+
     from omegaconf.errors import ConfigAttributeError, ConfigKeyError
 
     if not key or not isinstance(cause, ConfigAttributeError | ConfigKeyError):
         return None
-    if " not in " not in str(cause):
+    if " not in " not in str(cause):  # not "Key 'x' not in 'Schema'"
         return None
-    import dataclasses
-
     schema = getattr(cause, "object_type", None)
     if isinstance(schema, type) and dataclasses.is_dataclass(schema):
         return UnknownKeyError(key, [f.name for f in dataclasses.fields(schema)])
     if "not in struct" not in str(cause):
         return None
-    # A node without a schema in struct mode: the keys it takes (a case's settings, tracking,
-    # validate.schema.UNTYPED_KEYS), else its keys as composed (a mapping in a case, e.g. one
-    # run of case.runs).
+    # A node without a schema in struct mode: the keys it takes (validate.schema.UNTYPED_KEYS),
+    # else its keys as composed (a mapping in a case, e.g. one run of case.runs).
     from validate.schema import UNTYPED_KEYS
 
     node = key.rsplit(".", 1)[0] if "." in key else ""

@@ -1,19 +1,8 @@
 """``report.html``: a case's validation report as one self-contained HTML page.
 
-Written into the case's output directory and logged on the case's parent run, where MLflow's
-artifact viewer shows it (the viewer fetches the file and renders it in a sandboxed
-``<iframe>`` from a blob URL, so the page must not need the network or scripts). Everything is
-inline: CSS in a ``<style>`` element, plots as base64 ``data:image/png`` URIs, no JavaScript.
-
-The page is the Jinja2 template ``templates/report.html.j2`` (autoescaped: an id, a case name
-or a note is text, never markup); this module gathers what it shows. Sections: the verdict
-(total score, gates); the summary, per part of the paper, of the items that agree, partly
-agree, disagree or are not scored (:func:`summary`), as a bar chart drawn in CSS; the gates
-with their thresholds; the scorecard (coloured by verdict, the paper's value beside ours with
-units and tolerance, a link from each item to its plot); the readings of ambiguous source
-statements (items tagged ``reading`` / ``derived_reading``, and the parametric case's readings
-of Table 3's DIF row and of the 8-DOF body mass); the findings (the parametric case:
-:func:`validate.findings.render` of the case's own tables) and the figures.
+MLflow's artifact viewer renders it in a sandboxed ``<iframe>``, so the page needs neither the
+network nor scripts: CSS inline, plots as base64 ``data:`` URIs. The page is the autoescaped
+Jinja2 template ``templates/report.html.j2``; this module gathers what it shows.
 """
 
 from __future__ import annotations
@@ -21,12 +10,14 @@ from __future__ import annotations
 import base64
 import functools
 import html
+import itertools
 import math
 import re
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
+from validate.outputs import replace_atomically
 from validate.scoring import GateReport, ItemResult, Scorecard
 from validate.scoring.formats import PASS_AT, anchor, verdict
 
@@ -44,24 +35,13 @@ PLOT_OF_METRIC = {
     "psd": "wheel_load_psd",
 }
 
-#: The summary's categories (key: CSS class, value: the word on the page), from the
-#: scorecard's verdicts (:func:`validate.scoring.formats.verdict`): ``pass`` agrees,
-#: ``partial`` partly, ``fail`` (a score of 0, or invalid) disagrees, anything else - the
-#: statuses the total leaves out - is not scored.
-CATEGORIES = {
-    "agree": "agree",
-    "partly": "partly",
-    "disagree": "disagree",
-    "unscored": "not scored",
-}
+#: The summary's categories (key: CSS class, value: the word on the page), by the scorecard's
+#: verdict (:func:`validate.scoring.formats.verdict`); any other verdict (the statuses the
+#: total leaves out) is not scored.
+CATEGORIES = dict(agree="agree", partly="partly", disagree="disagree", unscored="not scored")
 _CATEGORY_OF_VERDICT = {"pass": "agree", "partial": "partly", "fail": "disagree"}
 #: The parts of the paper in reading order (then by number).
 PART_KINDS = ("Section", "Table", "Fig.", "Conclusion")
-
-
-def category(result: ItemResult) -> str:
-    """The summary category of one result (a key of :data:`CATEGORIES`)."""
-    return _CATEGORY_OF_VERDICT.get(verdict(result), "unscored")
 
 
 def _part_key(label: str) -> tuple:
@@ -71,25 +51,20 @@ def _part_key(label: str) -> tuple:
 
 
 def summary(card: Scorecard, items: Iterable) -> list[dict]:
-    """Per part of the paper, in reading order: ``{"label", "counts", "n"}``, ``counts``
-    holding the number of items in each of :data:`CATEGORIES`.
-
-    An item's part is its first source (``ReferenceItem.source_group``: "Table 3", "Fig. 12",
-    "Section 5.2"; an item not among ``items`` goes by its id's first component). Items of
+    """Per part of the paper (an item's first source, else its id's first component), in
+    reading order: ``{"label", "counts", "n"}``, ``counts`` per :data:`CATEGORIES`. Items of
     weight 0 (alternative readings) are left out, as the total leaves them out."""
     parts = {item.id: item.source_group for item in items}
     counts: dict[str, Counter] = {}
     for r in card.results:
         if r.weight > 0:
             part = parts.get(r.item_id) or r.item_id.split(".")[0]
-            counts.setdefault(part, Counter())[category(r)] += 1
+            category = _CATEGORY_OF_VERDICT.get(verdict(r), "unscored")
+            counts.setdefault(part, Counter())[category] += 1
     return [
         {"label": label, "counts": {k: c[k] for k in CATEGORIES}, "n": sum(c.values())}
         for label, c in sorted(counts.items(), key=lambda kv: _part_key(kv[0]))
     ]
-
-
-# ----------------------------------------------------------------------------- markdown
 
 
 def _inline(text: str) -> str:
@@ -105,6 +80,10 @@ def _cells(line: str, tag: str) -> str:
     return "<tr>" + "".join(f"<{tag}>{_inline(c)}</{tag}>" for c in cells) + "</tr>"
 
 
+def _kind(line: str) -> str:
+    return next((kind for kind in ("#", "|", "- ") if line.startswith(kind)), "")
+
+
 def markdown_to_html(text: str):
     """The subset of markdown that the case's tables and findings are written in: ``#``
     headings (one level deeper on the page), paragraphs, ``-`` lists, pipe tables, ``code``
@@ -112,29 +91,19 @@ def markdown_to_html(text: str):
     from markupsafe import Markup
 
     out: list[str] = []
-    # blocks: runs of table rows, runs of list items, headings, paragraphs
     for block in re.split(r"\n\s*\n", text.strip()):
         lines = [line.strip() for line in block.splitlines() if line.strip()]
-        while lines:
-            kind = "|" if lines[0].startswith("|") else "-" if lines[0].startswith("- ") else ""
-            if lines[0].startswith("#"):
-                level = min(len(lines[0]) - len(lines[0].lstrip("#")) + 1, 6)
-                out.append(f"<h{level}>{_inline(lines.pop(0).lstrip('#').strip())}</h{level}>")
-                continue
-            run = []
-            while lines and (
-                lines[0].startswith("|")
-                if kind == "|"
-                else lines[0].startswith("- ")
-                if kind == "-"
-                else not lines[0].startswith(("#", "|", "- "))
-            ):
-                run.append(lines.pop(0))
-            if kind == "|":
+        for kind, group in itertools.groupby(lines, key=_kind):
+            run = list(group)
+            if kind == "#":
+                for line in run:
+                    level = min(len(line) - len(line.lstrip("#")) + 1, 6)
+                    out.append(f"<h{level}>{_inline(line.lstrip('#').strip())}</h{level}>")
+            elif kind == "|":
                 rows = [r for r in run if not re.fullmatch(r"[\s|:\-]+", r)] or ["|"]
                 body = [_cells(rows[0], "th"), *(_cells(r, "td") for r in rows[1:])]
                 out.append('<table class="md">' + "".join(body) + "</table>")
-            elif kind == "-":
+            elif kind == "- ":
                 out.append("<ul>" + "".join(f"<li>{_inline(r[2:])}</li>" for r in run) + "</ul>")
             else:
                 out.append(f"<p>{_inline(' '.join(run))}</p>")
@@ -154,9 +123,6 @@ def _md_section(text: str, heading_start: str) -> str:
     return ""
 
 
-# ----------------------------------------------------------------------------- pieces
-
-
 def figure_anchor(path: Path) -> str:
     return "fig-" + re.sub(r"[^A-Za-z0-9_.-]", "_", Path(path).stem)
 
@@ -164,33 +130,26 @@ def figure_anchor(path: Path) -> str:
 def plot_links(
     results: Iterable[ItemResult], specs: Mapping, plots: Sequence[Path]
 ) -> dict[str, str]:
-    """``{item_id: "#fig-..."}``: each item's plot among ``plots``, where one exists.
-
-    An item formed from a metric or signal the case plots (``case.items.<id>.metric``) links
-    to that plot; a figure item ``F<n>...`` links to the first plot named ``fig<n>...`` (the
-    parametric case's figures), else by its metric."""
+    """``{item_id: "#fig-..."}``: a figure item ``F<n>...`` links to the first plot named
+    ``fig<n>...``, else an item links to the plot of its metric or signal, where one exists."""
     by_stem = {Path(p).stem: p for p in plots}
     links = {}
     for r in results:
         spec = specs.get(r.item_id) or {}
-        target = None
         number = re.match(r"F(\d+)", r.item_id)
-        if number:
-            n = int(number.group(1))
-            target = next(
-                (p for s, p in sorted(by_stem.items()) if re.match(rf"fig{n}(?!\d)", s)), None
-            )
+        figure = rf"fig{int(number.group(1))}(?!\d)" if number else None
+        target = next(
+            (p for s, p in sorted(by_stem.items()) if figure and re.match(figure, s)), None
+        )
         if target is None and isinstance(spec, Mapping):
-            stem = PLOT_OF_METRIC.get(spec.get("metric") or spec.get("signal") or "")
-            target = by_stem.get(stem)
+            target = by_stem.get(PLOT_OF_METRIC.get(spec.get("metric") or spec.get("signal") or ""))
         if target is not None:
             links[r.item_id] = "#" + figure_anchor(target)
     return links
 
 
 def _reading_tables(out_dir: Path) -> list:
-    """The parametric case's reading tables (Table 3's DIF row, the 8-DOF body mass), when
-    it wrote them."""
+    """The parametric case's reading tables (Table 3's DIF row, the 8-DOF body mass)."""
     sections = []
     for name, heading in (
         ("table3.md", "## The two readings of the 'mean of DIF' row"),
@@ -232,9 +191,6 @@ def _template():
     )
     env.filters.update(anchor=anchor, verdict=verdict)
     return env.get_template(TEMPLATE)
-
-
-# ----------------------------------------------------------------------------- page
 
 
 def render(
@@ -282,14 +238,9 @@ def write(
     out_dir: Path,
     files: Iterable[Path] = (),
 ) -> Path:
-    """Write ``<out_dir>/report.html`` with the PNGs among ``files`` (and under
-    ``<out_dir>/plots``) embedded; return its path."""
+    """Write ``<out_dir>/report.html``, the PNGs among ``files`` and in ``plots/`` embedded."""
     out_dir = Path(out_dir)
     plots = [Path(f) for f in files if str(f).endswith(".png")]
-    extra = sorted((out_dir / "plots").rglob("*.png")) if (out_dir / "plots").is_dir() else ()
-    plots += [p for p in extra if p not in plots]
-    path = out_dir / REPORT_NAME
-    tmp = path.with_suffix(".html.tmp")
-    tmp.write_text(render(cfg, card, gates, items, out_dir, plots), encoding="utf-8")
-    tmp.replace(path)
-    return path
+    plots += [p for p in sorted((out_dir / "plots").rglob("*.png")) if p not in plots]
+    page = render(cfg, card, gates, items, out_dir, plots)
+    return replace_atomically(out_dir / REPORT_NAME, lambda tmp: tmp.write_text(page, "utf-8"))

@@ -1,19 +1,9 @@
 """A simulation's outputs as the app names and stores them (docs/architecture.md, File contract).
 
-vbisim returns typed results (:class:`vbisim.result.SimulationResult`,
-:class:`vbisim.result.CrossingMetrics`, :class:`vbisim.spectral.ChannelSpectrum`, the
-models' frequencies); this module is the one home of what the app makes of them:
-
-- the metric keys of ``summary.json`` and MLflow (:func:`run_summary`: :func:`result_metrics`,
-  :func:`spectral_metrics`, :func:`model_metrics`) and the models' tags (:func:`model_tags`);
-- the run directory's files: ``timeseries.parquet`` (:func:`write_timeseries`),
-  ``summary.json`` (:func:`write_summary`), ``psd.parquet`` (:func:`write_psds`,
-  :func:`read_psds`);
-- the lossless, pickle-free form of a whole result, ``result.parquet`` and ``result.json``
-  (:func:`save_result`, :func:`load_result`), which the simulation cache keeps.
-
-Every file is written under a temporary name in its directory and renamed, so a reader sees
-a whole file or none.
+The one home of the metric keys (:func:`run_summary`) and tags (:func:`model_tags`), the run
+directory's files, and the lossless, pickle-free form of a whole result that the simulation
+cache keeps (:func:`save_result`). Every file is written under a temporary name and renamed, so
+a reader sees a whole file or none.
 """
 
 from __future__ import annotations
@@ -44,22 +34,14 @@ PSD_MAX_HZ = 30.0
 """The band of the spectra stored in ``psd.parquet`` (``output.psd``) [Hz]."""
 
 ROW_GROUP = 16_384
-"""Rows per row group of ``timeseries.parquet``: the table is converted and written one row
-group at a time, so writing adds about ``ROW_GROUP x n_columns x 8`` bytes (some 7 MB for 50
-channels), not a copy of the whole table."""
+"""Rows per row group of ``timeseries.parquet``, converted and written one at a time: writing
+adds about ``ROW_GROUP x n_columns x 8`` bytes (7 MB for 50 channels), not a copy of the table."""
 
 
-# -- metric keys and tags -------------------------------------------------------------------
 def result_metrics(result: SimulationResult | CrossingMetrics) -> dict[str, float]:
-    """The crossing's metrics by key (``vbisim.result.crossing_metrics``, units in the keys).
-
-    ``static_kN.<wheel>``, ``static_kN.total``; per wheel over its window ``rms_kN.<wheel>``
-    (RMS of P - P_static), ``dlc.<wheel>`` (RMS / static), ``max_kN.<wheel>``,
-    ``min_kN.<wheel>``, ``domfreq_hz.<wheel>``; ``liftoff`` (1.0 or 0.0); per vehicle DOF
-    ``domfreq_hz.<dof>`` of its acceleration; per bridge response point
-    ``domfreq_hz.<id>`` of the dynamic midspan deflection and ``dif.<id>``; with three or
-    more girders ``dif_external.max``, ``dif_internal.max``, ``dif_external.mean``,
-    ``dif_internal.mean``.
+    """The crossing's metrics by key, units in the keys (``rms_kN.<wheel>``: RMS of
+    P - P_static over the window; ``dlc.<wheel>``: RMS / static; ``domfreq_hz.<dof>`` of its
+    acceleration, ``domfreq_hz.<girder>`` of the dynamic midspan deflection; ``liftoff`` 1 or 0).
     """
     m = crossing_metrics(result) if isinstance(result, SimulationResult) else result
     out: dict[str, float] = {}
@@ -102,10 +84,8 @@ def spectral_metrics(spectra: list[ChannelSpectrum]) -> dict[str, float]:
 
 
 def model_metrics(models: Models) -> dict[str, float]:
-    """The models' frequencies by key: ``vehicle_freq_hz.<mode>`` (undamped),
-    ``vehicle_damped_freq_hz.<mode>``, ``vehicle_damping_ratio.<mode>`` per vehicle mode
-    (named by its dominant DOF, ``vbisim.vehicle.modal``) and ``bridge_freq_hz.<k>``, k from
-    1, with a bridge [Hz]."""
+    """The models' frequencies [Hz] and damping ratios by key, a vehicle mode named by its
+    dominant DOF (``vbisim.vehicle.modal``), a bridge mode by its number from 1."""
     modes = models.modes
     out = {}
     for k, label in enumerate(modes.labels):
@@ -113,21 +93,18 @@ def model_metrics(models: Models) -> dict[str, float]:
         out[f"vehicle_damped_freq_hz.{label}"] = float(modes.damped_freq_hz[k])
         out[f"vehicle_damping_ratio.{label}"] = float(modes.damping_ratio[k])
     if models.bridge is not None:
-        for k, f in enumerate(models.bridge.freq_hz):
-            out[f"bridge_freq_hz.{k + 1}"] = float(f)
+        for k, f in enumerate(models.bridge.freq_hz, start=1):
+            out[f"bridge_freq_hz.{k}"] = float(f)
     return out
 
 
 def model_tags(models: Models) -> dict[str, str]:
     """The models' run tags: ``bridge_mode_type.<k>`` (k from 1: ``bending``, ``torsion``
-    ...) with a bridge that types its modes; ``dt_s``, ``dt_auto`` (``true``/``false``) and,
-    when there are, ``dt_reason`` and ``dt_warning`` of the time-step advice
-    (``vbisim.solve.timestep.TimeStepAdvice``)."""
-    tags = {}
-    bridge = getattr(models, "bridge", None)
-    for k, kind in enumerate(getattr(bridge, "mode_types", None) or ()):
-        tags[f"bridge_mode_type.{k + 1}"] = kind
-    advice = getattr(models, "time_step", None)
+    ...) with a bridge; ``dt_s``, ``dt_auto`` (``true``/``false``) and, when there are,
+    ``dt_reason`` and ``dt_warning`` of the time-step advice."""
+    modes = models.bridge.mode_types if models.bridge is not None else ()
+    tags = {f"bridge_mode_type.{k}": kind for k, kind in enumerate(modes, start=1)}
+    advice = models.time_step
     if advice is not None:
         tags["dt_s"] = f"{advice.dt_s:.6g}"
         tags["dt_auto"] = "true" if advice.auto else "false"
@@ -141,9 +118,7 @@ def model_tags(models: Models) -> dict[str, str]:
 def run_summary(
     models: Models, result: SimulationResult, spectra: list[ChannelSpectrum]
 ) -> dict[str, float]:
-    """``summary.json``: :func:`result_metrics`, :func:`spectral_metrics` of ``spectra``
-    (``vbisim.spectral.channel_spectra`` of the result), :func:`model_metrics`,
-    ``speed_kmh`` and ``dt_s`` (the run's step [s])."""
+    """``summary.json``: the result's, spectra's and models' metrics, ``speed_kmh``, ``dt_s``."""
     summary = result_metrics(result)
     summary.update(spectral_metrics(spectra))
     summary.update(model_metrics(models))
@@ -152,8 +127,7 @@ def run_summary(
     return summary
 
 
-# -- the run directory's files --------------------------------------------------------------
-def _replace_atomically(path: Path, write) -> Path:
+def replace_atomically(path: Path, write) -> Path:
     """``write(tmp)`` into a temporary name beside ``path``, then renamed to ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
@@ -179,15 +153,14 @@ def _jsonable(value):
 
 
 def summary_json(summary: Mapping) -> str:
-    """The text of ``summary.json``: sorted keys, two-space indent, non-finite values as
-    ``null``."""
+    """The text of ``summary.json``: sorted keys, indent 2, non-finite values as ``null``."""
     return json.dumps(_jsonable(dict(summary)), indent=2, sort_keys=True)
 
 
 def write_summary(directory, summary: Mapping) -> Path:
     """``summary.json`` (:func:`summary_json`) in ``directory`` (created if needed)."""
     path = Path(directory) / SUMMARY_FILE
-    return _replace_atomically(path, lambda tmp: tmp.write_text(summary_json(summary)))
+    return replace_atomically(path, lambda tmp: tmp.write_text(summary_json(summary)))
 
 
 def _arrow_array(values: np.ndarray):
@@ -202,11 +175,10 @@ def _arrow_array(values: np.ndarray):
 
 
 def write_timeseries(result: SimulationResult, directory, dtype: str = "float64") -> Path:
-    """``timeseries.parquet`` of ``result`` in ``directory`` (created if needed): the
-    columns of :meth:`SimulationResult.columns` (``dtype``: ``float64`` or ``float32`` for
-    every channel but ``t_s`` and ``x_m``), a row group of :data:`ROW_GROUP` rows at a
-    time, without dictionary encoding (the channels are floating-point histories, whose
-    dictionaries grow to the page limit and are abandoned)."""
+    """``timeseries.parquet`` of ``result`` in ``directory``: the columns of
+    :meth:`SimulationResult.columns` (``dtype`` float64 or float32 for all but ``t_s``, ``x_m``),
+    without dictionary encoding (a float history's dictionary grows to the page limit and is
+    abandoned)."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -222,30 +194,25 @@ def write_timeseries(result: SimulationResult, directory, dtype: str = "float64"
             for start in range(ROW_GROUP, n, ROW_GROUP):
                 writer.write_table(table(result.columns(dtype, slice(start, start + ROW_GROUP))))
 
-    return _replace_atomically(Path(directory) / TIMESERIES_FILE, write)
-
-
-def _psd_channel(spectrum: ChannelSpectrum) -> str:
-    return f"{'P' if spectrum.kind == WHEEL_LOAD else 'w'}_{spectrum.id}"
+    return replace_atomically(Path(directory) / TIMESERIES_FILE, write)
 
 
 def write_psds(spectra: list[ChannelSpectrum], path) -> Path:
     """``psd.parquet`` of the channels that have a PSD (float32), one row per frequency:
-    columns ``channel`` (``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]), ``f_hz``
-    [Hz] and ``psd``. The spectra are kept up to what ``vbisim.spectral.channel_spectra``
-    was asked for (:data:`PSD_MAX_HZ` in a run)."""
+    ``channel`` (``P_<wheel>`` [kN^2/Hz] or ``w_<girder>`` [mm^2/Hz]), ``f_hz`` [Hz], ``psd``."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     kept = [s for s in spectra if s.psd is not None]
+    channel = [f"{'P' if s.kind == WHEEL_LOAD else 'w'}_{s.id}" for s in kept for _ in s.freq_hz]
     table = pa.table(
         {
-            "channel": pa.array([_psd_channel(s) for s in kept for _ in s.freq_hz], pa.string()),
+            "channel": pa.array(channel, pa.string()),
             "f_hz": np.concatenate([s.freq_hz for s in kept] or [[]]).astype(np.float32),
             "psd": np.concatenate([s.psd for s in kept] or [[]]).astype(np.float32),
         }
     )
-    return _replace_atomically(Path(path), lambda tmp: pq.write_table(table, tmp))
+    return replace_atomically(Path(path), lambda tmp: pq.write_table(table, tmp))
 
 
 def read_psds(path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -259,7 +226,6 @@ def read_psds(path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     return {str(c): (f[channels == c], psd[channels == c]) for c in dict.fromkeys(channels)}
 
 
-# -- a whole result, lossless ---------------------------------------------------------------
 def _encode(value):
     """A field's value in JSON, tagged where JSON alone would lose it (tuples, non-finite
     floats); refuses anything it cannot give back as it was."""
@@ -292,11 +258,9 @@ def _decode(value):
 
 
 def save_result(result: SimulationResult, directory) -> list[Path]:
-    """Store every field of ``result`` in ``directory`` (created if needed), losslessly and
-    without pickle: its arrays in ``result.parquet`` (one column per array, holding the
-    array's values in C order as one list; float64 stays bit for bit), the other fields
-    (scalars, names, ``meta``) and each array's shape and dtype in ``result.json``. Returns
-    the two paths; :func:`load_result` reads them back."""
+    """Store every field of ``result`` in ``directory``, losslessly and without pickle: each
+    array as one list column of ``result.parquet`` (C order, bit for bit), the other fields
+    and each array's shape and dtype in ``result.json``. Returns the two paths."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -314,7 +278,7 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
         else:
             fields[f.name] = {"value": _encode(value)}
     directory = Path(directory)
-    arrays = _replace_atomically(
+    arrays = replace_atomically(
         directory / RESULT_ARRAYS_FILE,
         lambda tmp: pq.write_table(
             pa.Table.from_arrays(columns, names=names), tmp, use_dictionary=False
@@ -323,7 +287,7 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
     text = json.dumps({"fields": fields}, indent=1, allow_nan=False)
     return [
         arrays,
-        _replace_atomically(directory / RESULT_FIELDS_FILE, lambda t: t.write_text(text)),
+        replace_atomically(directory / RESULT_FIELDS_FILE, lambda t: t.write_text(text)),
     ]
 
 
@@ -340,8 +304,7 @@ def _numpy_copy(values, dtype: np.dtype) -> np.ndarray:
 
 
 def load_result(directory) -> SimulationResult:
-    """The :class:`SimulationResult` that :func:`save_result` stored in ``directory``: every
-    field as it was (arrays of the same dtype, shape and values, writable)."""
+    """The :class:`SimulationResult` :func:`save_result` stored, every field as it was."""
     import pyarrow.parquet as pq
 
     directory = Path(directory)

@@ -23,30 +23,10 @@ INSTANTIATION_KEYS = ("_target_", "_args_", "_recursive_", "_convert_", "_partia
 #: ``cache_dir``, ``keep_results``, ``executor``, ``dask_address`` belong to the case runner
 #: (validate/cases/runner.py); ``study``, ``rigid_twins``, ``approach_s`` to the planner.
 TRACKING_KEYS = ("enabled", "uri", "experiment")
-CASE_KEYS = (
-    "name",
-    "suite",
-    "description",
-    "speeds_kmh",
-    "seeds",
-    "plots",
-    "items",
-    "gates",
-    "weights",
-    "runs",
-    "run_groups",
-    "catalogue_dir",
-    "digitised_dir",
-    "n_jobs",
-    "resume",
-    "cache_dir",
-    "keep_results",
-    "executor",
-    "dask_address",
-    "study",
-    "study_plots",
-    "rigid_twins",
-    "approach_s",
+CASE_KEYS = tuple(
+    "name suite description speeds_kmh seeds plots items gates weights runs run_groups"
+    " catalogue_dir digitised_dir n_jobs resume cache_dir keep_results executor dask_address"
+    " study study_plots rigid_twins approach_s".split()
 )
 #: The keys of the nodes no dataclass types, by node: what an unknown-key message lists
 #: (``validate.errors``) and :func:`check_known_keys` allows. ``case.gates`` is typed by
@@ -65,41 +45,37 @@ _ENV_INTERPOLATION = re.compile(r"\$\{\s*oc\.env\s*:")
 
 
 def check_config(cfg: DictConfig, check_tracking: bool = True) -> None:
-    """Every check of a composed config that needs no model; raise :class:`ConfigError`.
-
-    ``cfg`` is the config Hydra composed (with or without its ``hydra`` node). Refuses keys
-    that no schema declares (``+solver.dts=0.001``, ``+foo=1``: composition adds them), any
-    instantiation key (:data:`INSTANTIATION_KEYS`) outside ``hydra``, ``${oc.env:...}`` in
-    :data:`ENV_FREE` groups, then resolves and runs :func:`check_ranges` and
-    :func:`check_files`, and (``check_tracking``) :func:`check_tracking_uri`.
+    """Every check of a composed config (with or without its ``hydra`` node) that needs no
+    model; raise :class:`ConfigError`. Keys that composition adds (``+solver.dts=0.001``) are
+    refused here, as are instantiation keys outside ``hydra`` and environment interpolations.
     """
     raw = {k: v for k, v in OmegaConf.to_container(cfg, resolve=False).items() if k != "hydra"}
     for key, value in _leaves(raw):
-        if any(part in INSTANTIATION_KEYS for part in key.split(".")):
-            part = next(p for p in key.split(".") if p in INSTANTIATION_KEYS)
+        part = next((p for p in key.split(".") if p in INSTANTIATION_KEYS), None)
+        if part is not None:
             where = key[: key.index(part) + len(part)]
             raise ConfigError(
                 where, value, "no instantiation keys", f"{part} would name code to run"
             )
-        if key.split(".", 1)[0] in ENV_FREE and isinstance(value, str):
-            if _ENV_INTERPOLATION.search(value):
-                raise ConfigError(
-                    key,
-                    value,
-                    "a literal value",
-                    "${oc.env:...} reads the environment, so the logged config would not "
-                    "reproduce the run",
-                )
+        env_free = key.split(".", 1)[0] in ENV_FREE
+        if env_free and isinstance(value, str) and _ENV_INTERPOLATION.search(value):
+            raise ConfigError(
+                key,
+                value,
+                "a literal value",
+                "${oc.env:...} reads the environment, so the logged config would not "
+                "reproduce the run",
+            )
     check_known_keys(cfg)
     plain = {}
-    for key in cfg:
-        if key == "hydra":
-            continue
+    for key in (k for k in cfg if k != "hydra"):
         try:
             plain[key] = plain_value(cfg, key)
         except Exception as exc:  # noqa: BLE001 - an interpolation that cannot resolve
             where = getattr(exc, "full_key", None) or str(key)
-            raise ConfigError(where, None, "a resolvable value", _first_line(exc)) from None
+            first = str(exc).strip().splitlines()
+            detail = " ".join(first[0].split()) if first else type(exc).__name__
+            raise ConfigError(where, None, "a resolvable value", detail) from None
     check_ranges(plain)
     check_files(plain)
     if check_tracking:
@@ -128,20 +104,12 @@ def check_tracking_uri(cfg: Mapping) -> None:
         ) from None
 
 
-def _first_line(exc: BaseException) -> str:
-    text = str(exc).strip().splitlines()
-    return " ".join(text[0].split()) if text else type(exc).__name__
-
-
 def check_command_line(args: list[str]) -> None:
-    """Checks of the raw command line that must come before Hydra composes anything.
-
-    Refuses any override whose key or value holds an instantiation key (Hydra instantiates
-    ``hydra.callbacks`` and launchers before any check of the app can run, so
-    ``+hydra.callbacks.x._target_=os.system`` must be stopped here), and config files under
-    ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra would fail with a
-    bare ``UnicodeDecodeError`` naming no file). Arguments Hydra itself will refuse pass.
-    """
+    """Checks of the raw command line that must come before Hydra composes anything: an
+    instantiation key in an override (Hydra instantiates ``hydra.callbacks`` before any check
+    of the app runs: ``+hydra.callbacks.x._target_=os.system``), and config files under
+    ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra's bare
+    ``UnicodeDecodeError`` names no file). Arguments Hydra itself will refuse pass."""
     from hydra._internal.utils import get_args_parser
 
     try:
@@ -170,10 +138,8 @@ def check_command_line(args: list[str]) -> None:
 
 
 def check_known_keys(cfg: DictConfig) -> None:
-    """Refuse keys no schema declares: typed nodes against their dataclass's fields, the
-    untyped nodes (``tracking``, ``case``, ``case.gates``) against :data:`UNTYPED_KEYS`.
-    Free-form mappings inside a schema (``vehicle.mass_kg``, the girder sections) are checked
-    by the vbisim builders."""
+    """Refuse keys no schema declares (typed nodes by their dataclass, the others by
+    :data:`UNTYPED_KEYS`); free-form mappings inside a schema are the vbisim builders' to check."""
 
     def walk(node: Any, prefix: str) -> None:
         if not isinstance(node, DictConfig):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import fnmatch
 import functools
+import itertools
 import math
 import re
 from collections import Counter
@@ -12,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from validate.errors import ConfigError
-from validate.schema.limits import check_limits
+from validate.schema.limits import check_limits, is_auto
 
 
 @dataclass(frozen=True)
@@ -33,10 +34,7 @@ def _ge(lo):
 
 
 def _between(lo, hi, lo_open=False, hi_open=False):
-    def ok(v):
-        return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
-
-    return ok
+    return lambda v: (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
 
 
 RULES: tuple[Rule, ...] = (
@@ -120,14 +118,9 @@ def _leaves(node: Any, prefix: str = "", lists: bool = False):
 
 
 def check_ranges(cfg: Mapping) -> None:
-    """Raise :class:`ConfigError` for the first value of the resolved config that is refused.
-
-    ``cfg`` is the resolved config as plain containers (``OmegaConf.to_container``). Checks,
-    in order: no number anywhere is NaN or infinite (the ``case`` node included); each
-    numeric value satisfies the first rule of :data:`RULES` matching its key; the road keys
-    that are set apply to ``road.type``; the memory and time the simulation needs are
-    within :data:`MAX_RESULT_BYTES` and :data:`MAX_STEPS` (:func:`check_limits`).
-    """
+    """Raise :class:`ConfigError` for the first refused value of the resolved config (plain
+    containers): NaN or Inf anywhere, a value outside its rule, a road key its type does not
+    take, a simulation beyond the memory and time limits (:func:`check_limits`)."""
     for key, value in _leaves({k: v for k, v in cfg.items() if k != "hydra"}, lists=True):
         if isinstance(value, bool) or not isinstance(value, int | float):
             continue
@@ -135,7 +128,7 @@ def check_ranges(cfg: Mapping) -> None:
             raise ConfigError(key, value, allowed_range(key) or "a finite number")
     for key, value in _leaves({k: v for k, v in cfg.items() if k not in ("hydra", "case")}):
         if key == "solver.dt_s" and isinstance(value, str):
-            if value.strip().lower() != "auto":
+            if not is_auto(value):
                 raise ConfigError(key, value, "auto, or 0 < dt_s <= 0.05 [s]")
             continue
         if key in CHOICES and value not in CHOICES[key]:
@@ -169,12 +162,11 @@ def _is_number(value) -> bool:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
-def _is_speed(value) -> bool:
-    return _is_number(value) and 0 < value <= 300
-
-
-def _is_seed(value) -> bool:
-    return _is_int(value) and value >= 0
+#: The sweep lists of a case and of each of its runs: key, test of a value, what is allowed.
+SWEEP_LISTS = (
+    ("speeds_kmh", lambda v: _is_number(v) and 0 < v <= 300, "speeds 0 < v <= 300 [km/h]"),
+    ("seeds", lambda v: _is_int(v) and v >= 0, "integers >= 0"),
+)
 
 
 def _check_sweep_list(key: str, values, ok, allowed: str) -> None:
@@ -182,49 +174,44 @@ def _check_sweep_list(key: str, values, ok, allowed: str) -> None:
     value twice (it would run the same simulations twice)."""
     if values is None:
         return
-    if not isinstance(values, list | tuple) or not values:
-        raise ConfigError(key, values, f"a non-empty list of distinct {allowed}")
-    for value in values:
-        if not ok(value):
-            raise ConfigError(key, values, f"a non-empty list of distinct {allowed}")
+    allowed = f"a non-empty list of distinct {allowed}"
+    if not isinstance(values, list | tuple) or not values or not all(map(ok, values)):
+        raise ConfigError(key, values, allowed)
     repeated = sorted(v for v, n in Counter(values).items() if n > 1)
     if repeated:
         raise ConfigError(
             key,
             values,
-            f"a non-empty list of distinct {allowed}",
+            allowed,
             f"{', '.join(f'{v:g}' for v in repeated)} given more than once would run the same "
             "simulations again",
         )
 
 
 def _check_case_lists(case: Mapping) -> None:
-    """``case.name`` a plain name (:data:`CASE_NAME`); ``case.speeds_kmh`` and ``case.seeds``
-    (and those of each of ``case.runs``) non-empty lists of distinct speeds within the range
-    of ``speed_kmh`` and integers >= 0; the gates' types; ``case.n_jobs`` null, ``all`` or an
-    integer; ``case.executor`` and ``case.resume`` one of their values."""
+    """The case's own keys: its name, its (and its runs') speeds and seeds, the gates, the
+    runner's settings."""
     name = case.get("name")
     text = str(name) if _is_int(name) else name  # case.name=2024 comes as an integer
     if name is not None and (
         not isinstance(text, str) or not CASE_NAME.fullmatch(text) or ".." in text
     ):
         raise ConfigError("case.name", name, CASE_NAME_ALLOWED)
-    speeds, seeds = "speeds 0 < v <= 300 [km/h]", "integers >= 0"
-    _check_sweep_list("case.speeds_kmh", case.get("speeds_kmh"), _is_speed, speeds)
-    _check_sweep_list("case.seeds", case.get("seeds"), _is_seed, seeds)
-    runs = case.get("runs")
-    for i, run in enumerate(runs if isinstance(runs, list | tuple) else []):
-        if isinstance(run, Mapping):
-            where = f"case.runs.{run.get('name') or i}"
-            _check_sweep_list(f"{where}.speeds_kmh", run.get("speeds_kmh"), _is_speed, speeds)
-            _check_sweep_list(f"{where}.seeds", run.get("seeds"), _is_seed, seeds)
+    runs = case.get("runs") if isinstance(case.get("runs"), list | tuple) else []
+    nodes = [("case", case)] + [
+        (f"case.runs.{run.get('name') or i}", run)
+        for i, run in enumerate(runs)
+        if isinstance(run, Mapping)
+    ]
+    for (where, node), (key, ok, allowed) in itertools.product(nodes, SWEEP_LISTS):
+        _check_sweep_list(f"{where}.{key}", node.get(key), ok, allowed)
     _check_gates(case.get("gates"))
     if case.get("executor", "local") not in (None, "local", "dask"):
         raise ConfigError("case.executor", case.get("executor"), "local | dask")
     if not isinstance(case.get("resume", True), bool):
         raise ConfigError("case.resume", case.get("resume"), "true | false")
     n_jobs = case.get("n_jobs")
-    if n_jobs not in (None, "all") and (isinstance(n_jobs, bool) or not isinstance(n_jobs, int)):
+    if n_jobs not in (None, "all") and not _is_int(n_jobs):
         raise ConfigError(
             "case.n_jobs",
             n_jobs,
@@ -247,9 +234,7 @@ def _check_gates(gates) -> None:
     if not isinstance(gates.get("allow_invalid", False), bool):
         raise ConfigError("case.gates.allow_invalid", gates["allow_invalid"], "true | false")
     hard = gates.get("hard")
-    if hard is not None and not (
-        isinstance(hard, Mapping) and all(_is_number(v) for v in hard.values())
-    ):
+    if hard is not None and not (isinstance(hard, Mapping) and all(map(_is_number, hard.values()))):
         raise ConfigError("case.gates.hard", hard, "{item_id: min_score}")
 
 

@@ -1,11 +1,9 @@
 """The structured config schemas, registered in Hydra's ConfigStore.
 
-A schema types a group's keys (``speed_kmh=abc`` is refused at composition) and lists the
-keys a group takes (:func:`validate.schema.check_known_keys`). The values of the solver and
-scenario groups and of ``speed_kmh`` are written once, in the YAML of ``conf/`` (the app's
-single home for its defaults): their fields here are ``MISSING``, so a value the YAML does
-not give is an error, not a second default. The ``output`` node has no YAML group; its
-defaults are the ones below.
+A schema types a group's keys and lists the keys it takes. The defaults of the solver and
+scenario groups and of ``speed_kmh`` live once, in the YAML of ``conf/``: their fields here are
+``MISSING`` (a value the YAML does not give is an error, not a second default). The ``output``
+node has no YAML group; its defaults are the ones below.
 """
 
 from __future__ import annotations
@@ -62,11 +60,8 @@ class MovingForceConfig:
 
 @dataclass
 class RoadConfig:
-    """Any road source of ``vbisim.road.make_profile``; unused keys stay ``None``.
-
-    One schema serves every road type (the dispatcher refuses keys a type does not take), so
-    that a user can switch ``road=...`` and override any key from the command line.
-    """
+    """Any road source of ``vbisim.road.make_profile``, unused keys ``None``: one schema for
+    every road type, so that a user can switch ``road=...`` and override any key."""
 
     type: str = MISSING
     name: str | None = None
@@ -187,9 +182,8 @@ class OutputConfig:
 
 @dataclass
 class GatesConfig:
-    """A case's acceptance gates (``case.gates``; ``validate.scoring.gates``): every key is
-    there, so ``case.gates.allow_invalid=true`` overrides it as written. ``None``: no such
-    gate."""
+    """A case's acceptance gates (``validate.scoring.gates``), every key there so that
+    ``case.gates.allow_invalid=true`` overrides it as written; ``None``: no such gate."""
 
     min_total: float | None = None  # the weighted total must reach it
     hard: dict[str, float] = field(default_factory=dict)  # {item_id: min_score}
