@@ -20,10 +20,10 @@ def plain_value(cfg: Mapping, key: str) -> Any:
     """The value of top-level ``key`` of ``cfg`` as plain Python, interpolations resolved
     (raises what OmegaConf raises for one that does not resolve)."""
     if isinstance(cfg, DictConfig):
-        node = cfg._get_node(key)
+        node = cfg[key]
         if isinstance(node, DictConfig | ListConfig):
             return OmegaConf.to_container(node, resolve=True, throw_on_missing=False)
-        return cfg[key]
+        return node
     return plain_copy(cfg[key])
 
 

@@ -104,20 +104,31 @@ def check_tracking_uri(cfg: Mapping) -> None:
         ) from None
 
 
+#: Hydra 1.3's command-line options that take a value (``--cfg job``, ``-cd DIR`` ...).
+HYDRA_OPTIONS_WITH_VALUE = frozenset(
+    {"--cfg", "-c", "--package", "-p", "--config-path", "-cp", "--config-name", "-cn",
+     "--config-dir", "-cd", "--experimental-rerun"}
+)  # fmt: skip
+
+
 def check_command_line(args: list[str]) -> None:
     """Checks of the raw command line that must come before Hydra composes anything: an
     instantiation key in an override (Hydra instantiates ``hydra.callbacks`` before any check
     of the app runs: ``+hydra.callbacks.x._target_=os.system``), and config files under
     ``--config-dir`` / ``hydra.searchpath`` that are not UTF-8 text (Hydra's bare
     ``UnicodeDecodeError`` names no file). Arguments Hydra itself will refuse pass."""
-    from hydra._internal.utils import get_args_parser
-
-    try:
-        ns = get_args_parser().parse_args(args)
-    except SystemExit:
-        return
-    folders = [ns.config_dir] if ns.config_dir else []
-    for override in ns.overrides or []:
+    overrides, config_dir, rest = [], None, iter(args)
+    for arg in rest:  # Hydra's own flags (hydra/_internal/utils.py) and the overrides
+        if not arg.startswith("-"):
+            overrides.append(arg)
+            continue
+        name, given, value = arg.partition("=")
+        if name in HYDRA_OPTIONS_WITH_VALUE and not given:
+            value = next(rest, "")
+        if name in ("--config-dir", "-cd"):
+            config_dir = value
+    folders = [config_dir] if config_dir else []
+    for override in overrides:
         key, _, value = override.partition("=")
         key = key.lstrip("+~")
         for name in INSTANTIATION_KEYS:
@@ -134,7 +145,7 @@ def check_command_line(args: list[str]) -> None:
         root = Path(folder).expanduser()
         if root.is_dir():
             for f in sorted(root.rglob("*.yaml")):
-                check_text_file("--config-dir" if folder == ns.config_dir else key, f)
+                check_text_file("--config-dir" if folder == config_dir else key, f)
 
 
 def check_known_keys(cfg: DictConfig) -> None:
@@ -153,8 +164,9 @@ def check_known_keys(cfg: DictConfig) -> None:
                 if key not in allowed:
                     raise UnknownKeyError(f"{prefix}{key}", allowed)
             for f in dataclasses.fields(schema):
-                if f.name in node and not (f.name == "hydra" and not prefix):
-                    walk(node._get_node(f.name), f"{prefix}{f.name}.")
+                inside = f.name in node and not (f.name == "hydra" and not prefix)
+                if inside and not OmegaConf.is_interpolation(node, f.name):
+                    walk(node[f.name], f"{prefix}{f.name}.")
 
     walk(cfg, "")
     for group, allowed in UNTYPED_KEYS.items():
