@@ -24,7 +24,7 @@ RESULTS=${VBISIM_RESULTS:-acceptance-results}
 
 if [ -z "${PYTHON:-}" ]; then
     VENV=${VENV:-.venv-acceptance}
-    python3 -m venv "$VENV" && "$VENV/bin/pip" install -q "${VBISIM_SPEC:-.}" || {
+    python3 -m venv "$VENV" && "$VENV/bin/pip" install -q -c constraints.txt "${VBISIM_SPEC:-.}" || {
         echo "acceptance: installing vbisim failed" >&2
         exit 3
     }

@@ -22,10 +22,10 @@ jobs:
 
       - uses: actions/setup-python@v5
         with:
-          python-version: "3.12"
+          python-version: "3.11"   # the version CI tests the constraints with
 
       - name: Install vbisim
-        run: python -m pip install .
+        run: python -m pip install -c constraints.txt .   # the versions CI tests
 
       - name: Case verify (closed-form and peer benchmarks)
         id: verify
