@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     except (Exception, Refused) as exc:  # noqa: BLE001 - the command line's last resort
         code, line = one_line(exc)
         if wants_traceback:
-            traceback.print_exception(exc)
+            traceback.print_exception(exc.error if isinstance(exc, Refused) else exc)
         print(line, file=sys.stderr)
         return code
     return 0

@@ -141,6 +141,10 @@ def main(cfg: DictConfig) -> None:
 
         remove_run_dir()
         raise Refused(exc) from None
+    except Exception as exc:
+        if HydraConfig.get().mode == RunMode.MULTIRUN:
+            raise
+        raise Refused(exc) from exc  # one line for it, not Hydra's report besides
 
 
 def _main(cfg: DictConfig) -> None:

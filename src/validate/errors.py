@@ -58,10 +58,12 @@ class TrackingFailed(RuntimeError):
 
 
 class Refused(BaseException):  # noqa: N818 - not an error of its own: a carrier
-    """Carries a :class:`ConfigError` out of a Hydra callback: Hydra turns every ``Exception``
-    a callback raises into a warning and goes on, and the input checks must stop the run."""
+    """Carries an error past Hydra, which turns every ``Exception`` a callback raises into a
+    warning and goes on (the input checks must stop the run), and reports a job's
+    ``Exception`` with a line of its own ("Error executing job ..."): the command line prints
+    the one line of :func:`one_line` for ``error`` instead."""
 
-    def __init__(self, error: ConfigError):
+    def __init__(self, error: BaseException):
         super().__init__(str(error))
         self.error = error
 
@@ -83,6 +85,8 @@ def one_line(exc: BaseException) -> tuple[int, str]:
         return EXIT_BAD_INPUT, f"error: {flat(str(exc))}"
     if isinstance(exc, TrackingFailed):
         return EXIT_INTERNAL, f"error: {flat(str(exc))[:500]}"
+    if isinstance(exc, OSError) and exc.filename and exc.strerror:  # a full disk, say
+        return EXIT_INTERNAL, f"error: cannot write {exc.filename}: {exc.strerror}"
     if isinstance(exc, MissingConfigException):
         options = sorted(o for o in exc.options or () if not o.endswith("_schema"))
         hint = f"; available: {', '.join(options)}" if options else ""

@@ -135,3 +135,16 @@ def test_a_full_disk_while_the_store_is_created_ends_with_exit_3(tmp_path, small
     leftovers = [p.name for p in store.parent.iterdir() if "creating" in p.name]
     assert leftovers == []
     shutil.rmtree(store.parent, ignore_errors=True)
+
+
+@pytest.mark.slow
+def test_a_full_disk_under_the_output_folder_names_it_and_leaves_no_scratch(tmp_path, small_disk):
+    """The case's own files cannot be written (its output folder's disk is full): exit 3
+    with one line naming the folder, no temporary file left beside the files written."""
+    out = small_disk / "out"
+    proc = _start(tmp_path, "+case=tno", "case.seeds=[1]", "tracking=off", f"hydra.run.dir={out}")
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 3, err
+    assert err.strip().splitlines()[-1] == f"error: cannot write {out}: No space left on device"
+    assert "Error executing job" not in err
+    assert [p for p in out.rglob("*") if "tmp" in p.name] == []

@@ -19,6 +19,7 @@ Exit code: 0 when every gate passes, 1 when one fails (the scorecard names it).
 
 from __future__ import annotations
 
+import contextlib
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -160,12 +161,13 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
         plots = parametric.start_plots(cfg, sweep, out_dir, figures)  # while items are scored
         extra = parametric.sources(items)
     values = simulated_values(sweep, case.get("items") or {}, extra=extra, digitised=digitised)
-    card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
-    study_metrics = {}
-    if study == "parametric":
-        study_files, study_metrics = parametric.report(cfg, sweep, items, card, out_dir, plots)
-        files += study_files
-        report.write_html(cfg, card, gates, items, out_dir, files)  # with the study's figures
+    with _writing(out_dir):
+        card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
+        study_metrics = {}
+        if study == "parametric":
+            study_files, study_metrics = parametric.report(cfg, sweep, items, card, out_dir, plots)
+            files += study_files
+            report.write_html(cfg, card, gates, items, out_dir, files)  # with the figures
     print(card.to_text(gates), flush=True)
     print(f"results in {out_dir}", file=sys.stderr)
     if session is not None:
@@ -185,6 +187,18 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
         )
         _point_at_runs_page(session)
     return EXIT_OK if gates.passed else EXIT_GATE_FAILED
+
+
+@contextlib.contextmanager
+def _writing(out_dir: Path):
+    """An error writing the case's files (a full disk) names the folder where the file did
+    not say."""
+    try:
+        yield
+    except OSError as exc:
+        if exc.filename is None:
+            raise OSError(exc.errno, exc.strerror or str(exc), str(out_dir)) from exc
+        raise
 
 
 def _point_at_runs_page(session) -> None:
