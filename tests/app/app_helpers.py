@@ -24,16 +24,18 @@ def run_validate(root: Path, *args: str, timeout: float = 300.0) -> subprocess.C
     )
 
 
-def start_validate(root: Path, *args: str) -> subprocess.Popen:
+def start_validate(root: Path, *args: str, new_session: bool = False, **env) -> subprocess.Popen:
     """``python -m validate *args`` started in ``root`` as :func:`run_validate` runs it, not
-    waited for (stdout discarded, stderr piped)."""
+    waited for (stdout discarded, stderr piped); ``new_session``: in a process group of its
+    own; ``env``: variables to set (``HYDRA_FULL_ERROR="1"`` ...)."""
     return subprocess.Popen(
         [sys.executable, "-m", "validate", *args],
         cwd=root,
-        env=_user_env(root),
+        env={**_user_env(root), **env},
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         text=True,
+        start_new_session=new_session,
     )
 
 

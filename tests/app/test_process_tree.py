@@ -11,31 +11,21 @@ import os
 import shutil
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import psutil
 import pytest
-from app_helpers import store_runs
+from app_helpers import start_validate, store_runs
+
+from disks import small_tmpfs
 
 #: A case whose simulations take about a second each (a long approach), on two workers.
 SLOW_CASE = ("+case=tno", "case.seeds=[1,2,3]", "scenario.approach_m=4000", "case.n_jobs=2")
 
 
-def _start(root: Path, *args: str, **env_extra) -> subprocess.Popen:
-    env = {**os.environ, "VBISIM_ROOT": str(root), **env_extra}
-    if "HYDRA_FULL_ERROR" not in env_extra:
-        env.pop("HYDRA_FULL_ERROR", None)
-    return subprocess.Popen(
-        [sys.executable, "-m", "validate", *args],
-        cwd=root,
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        text=True,
-        start_new_session=True,  # its own process group, as a terminal's job is
-    )
+def _start(root: Path, *args: str, **env) -> subprocess.Popen:
+    return start_validate(root, *args, new_session=True, **env)  # a job of its own, as in a shell
 
 
 def _until_a_simulation_runs(proc: subprocess.Popen, timeout: float = 120.0) -> list[int]:
@@ -96,18 +86,9 @@ def test_no_process_of_a_case_outlives_it(tmp_path, signals, code, status):
 
 @pytest.fixture
 def small_disk(tmp_path):
-    """A 2 MB tmpfs, where this process may mount one (root on Linux); else skipped."""
-    mount = tmp_path / "small"
-    mount.mkdir()
-    done = subprocess.run(
-        ["mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", str(mount)], capture_output=True
-    )
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a tmpfs here: {done.stderr.decode().strip()}")
-    try:
+    """A 256 kB tmpfs, where this process may mount one (root on Linux); else skipped."""
+    with small_tmpfs(tmp_path / "small", "256k") as mount:
         yield mount
-    finally:
-        subprocess.run(["umount", "-l", str(mount)], check=False)
 
 
 @pytest.mark.parametrize("full_error", ["", pytest.param("1", marks=pytest.mark.slow)])

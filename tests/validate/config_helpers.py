@@ -16,3 +16,17 @@ def composed(*overrides: str) -> dict:
     plain = OmegaConf.to_container(cfg, resolve=True)
     plain.pop("hydra", None)
     return plain
+
+
+#: A small case: a quarter car on an ISO road, three speeds x two seeds.
+SMALL = (
+    "vehicle=quarter_car",
+    "road=iso8608",
+    "road.iso_class=B",
+    "scenario.approach_m=5",
+    "scenario.run_m=20",
+    "tracking=off",
+    "+case.name=small",
+    "+case.speeds_kmh=[40,60,80]",
+    "+case.seeds=[1,2]",
+)

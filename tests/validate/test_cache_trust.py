@@ -11,28 +11,19 @@ import subprocess
 import sys
 
 import pytest
-from config_helpers import composed
+from config_helpers import SMALL, composed
 
 from validate.cases import cache as cache_module
 from validate.cases.sweep import build_all, plan_sweep, run_sweep
 
-SMALL = (
-    "vehicle=quarter_car",
-    "road=iso8608",
-    "road.iso_class=B",
-    "scenario.approach_m=5",
-    "scenario.run_m=20",
-    "tracking=off",
-    "+case.name=small",
-    "+case.speeds_kmh=[40,60]",
-    "+case.seeds=[1]",
-)
+#: two simulations of the runner tests' small case
+TWO = (*SMALL[:-2], "+case.speeds_kmh=[40,60]", "+case.seeds=[1]")
 
 
 @pytest.fixture
 def cached(tmp_path):
     """Two simulations run once into a cache: ``(sims, case, first sweep, entries)``."""
-    sims = plan_sweep(composed(*SMALL))
+    sims = plan_sweep(composed(*TWO))
     build_all(sims)
     case = {"n_jobs": 1, "cache_dir": str(tmp_path / "cache"), "keep_results": True}
     first = run_sweep(sims, tmp_path / "first", case=case)

@@ -12,24 +12,11 @@ import time
 from pathlib import Path
 
 import pytest
-from config_helpers import composed
+from config_helpers import SMALL, composed
 
 from validate.cases import cache as cache_module
 from validate.cases import runner
 from validate.cases.sweep import build_all, plan_sweep, run_sweep
-
-#: A small case: a quarter car on a sine road, three speeds x two seeds of an ISO road.
-SMALL = (
-    "vehicle=quarter_car",
-    "road=iso8608",
-    "road.iso_class=B",
-    "scenario.approach_m=5",
-    "scenario.run_m=20",
-    "tracking=off",
-    "+case.name=small",
-    "+case.speeds_kmh=[40,60,80]",
-    "+case.seeds=[1,2]",
-)
 
 
 @pytest.fixture
