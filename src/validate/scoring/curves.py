@@ -1,32 +1,16 @@
-"""Curve comparisons: ISO/TS 18571 rating, Sprague-Geers errors, log-spectral and pointwise.
+"""Curve comparisons: ISO/TS 18571 rating, Sprague-Geers errors, log-spectral and pointwise
+(formulas and cross-checks in docs/validation.md).
 
-ISO/TS 18571:2014 (:func:`iso18571`) for non-ambiguous signals, step for step as the
-reference implementation of TU Graz (PyPI objective-rating-metrics 1.3), so that both give the
-same numbers on the same samples (tests/validate/test_scoring_iso18571.py checks that
-package's published examples). Overall R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S of:
-
-- corridor Z on the unshifted curves: inner / outer half-widths a0, b0 x max |reference|
-  (0.05, 0.5), a point scoring ((b0 T - |C - T|) / ((b0 - a0) T))^2 in between;
-- phase E_P: the comparison shifted by up to 20 % of the samples, the shift of largest Pearson
-  correlation winning (on ties the smaller, left before right), E_P = 1 - shift / (0.2 N);
-- magnitude E_M: the shifted curves aligned by dynamic time warping (squared-difference cost,
-  Sakoe-Chiba band ceil(0.1 n) - 1, ties as the reference implementation),
-  E_M = 1 - ||C_w - T_w||_1 / ||T_w||_1 / 0.5;
-- slope E_S: central differences smoothed by a 9-point moving average (1, 3, 5, 7 points at
-  the ends), E_S = 1 - ||C' - T'||_1 / ||T'||_1 / 2.
-
-Deviation from the standard, in the sampling only: it asks for both signals at 10 kHz; our
-records are seconds long (10 kHz would make the DTW band hundreds of MB) and many x axes are
-not time, so :func:`common_grid` resamples both curves linearly onto ``n_samples`` uniform
-points (default 2000) over their overlap. Z and E_P converge quickly with n, E_M at first
-order; measured on a 3-s pair with 2.4 and 12 Hz content (docs/validation.md): overall 0.607 /
-0.624 / 0.632 / 0.631 at n = 500 / 1000 / 2000 / 4000. Curves already on one common uniform
-grid are used as they are (how the 10 kHz cross-check runs). The DTW fills only its band
-(memory n x 0.2 n), the same cells as a full n x n matrix.
-
-Sprague-Geers (:func:`sprague_geers`): M = sqrt(I_cc / I_mm) - 1, P = arccos(I_mc /
-sqrt(I_mm I_cc)) / pi, C = sqrt(M^2 + P^2), I_ab the trapezoidal integral of a b (m =
-reference, c = computed): a copy scaled by s gives M = s - 1, P = 0.
+:func:`iso18571` follows the reference implementation of TU Graz (PyPI
+objective-rating-metrics 1.3) step for step, so that both give the same numbers on the same
+samples (tests/validate/test_scoring_iso18571.py): R = 0.4 Z + 0.2 E_P + 0.2 E_M + 0.2 E_S
+(corridor, phase, magnitude, slope). It deviates from the standard in the
+sampling only: the standard asks for both signals at 10 kHz, but our records are seconds long
+(10 kHz would make the DTW band hundreds of MB) and many x axes are not time, so
+:func:`common_grid` resamples both curves linearly onto ``n_samples`` uniform points (default
+2000) over their overlap; at that n the overall rating is within about 0.01 of its
+fine-sampling value. Curves already on one common uniform grid are used as they are (how the
+10 kHz cross-check runs).
 """
 
 from __future__ import annotations
@@ -88,23 +72,18 @@ def common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples: int | None = None):
     return x, np.interp(x, rx, ry), np.interp(x, cx, cy)
 
 
-def normalise_peak(y: np.ndarray) -> np.ndarray:
-    """``y / max |y|`` (shape comparison when the two curves' quantities or units differ)."""
-    peak = float(np.max(np.abs(y)))
-    if peak == 0.0:
-        raise ValueError("cannot normalise an all-zero curve")
-    return y / peak
-
-
 def _on_common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples, normalise):
-    """:func:`common_grid`, then each curve divided by its own peak |y| for
-    ``normalise="peak"`` (shape-only comparison)."""
+    """:func:`common_grid`; ``normalise="peak"`` divides each curve by its own peak |y| (a shape
+    comparison when the two curves' quantities or units differ)."""
     x, ref, cmp = common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples)
-    if normalise == "peak":
-        return x, normalise_peak(ref), normalise_peak(cmp)
-    if normalise is not None:
+    if normalise is None:
+        return x, ref, cmp
+    if normalise != "peak":
         raise ValueError(f"unknown normalise {normalise!r}")
-    return x, ref, cmp
+    peaks = [float(np.max(np.abs(y))) for y in (ref, cmp)]
+    if 0.0 in peaks:
+        raise ValueError("cannot normalise an all-zero curve")
+    return x, ref / peaks[0], cmp / peaks[1]
 
 
 # ----------------------------------------------------------------------------- ISO/TS 18571
@@ -127,10 +106,6 @@ class Iso18571Parameters:
     w_m: float = 0.2
     w_s: float = 0.2
     dtw_band: float = 0.1
-
-    def __post_init__(self):
-        if not math.isclose(self.w_z + self.w_p + self.w_m + self.w_s, 1.0):
-            raise ValueError("ISO/TS 18571 weights must sum to 1")
 
 
 @dataclass(frozen=True)
@@ -168,28 +143,15 @@ def _corridor_rating(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters) ->
 
 
 def _best_shift(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters):
-    """(shift, rho, truncated ref, truncated cmp); shift > 0: comparison moved left."""
-    n = ref.size
-    max_shift = int(np.floor(n * round(p.eps_p, 2)))
-    best_rho, best_shift = pearson(ref, cmp), 0
-    best = (ref, cmp)
-    for k in range(1, max_shift + 1):
-        rho_left = pearson(ref[:-k], cmp[k:])
-        if rho_left > best_rho:  # strictly greater: the smallest shift wins a tie
-            best_rho, best_shift, best = rho_left, k, (ref[:-k], cmp[k:])
-        rho_right = pearson(ref[k:], cmp[:-k])
-        if rho_right > best_rho:
-            best_rho, best_shift, best = rho_right, -k, (ref[k:], cmp[:-k])
-    return best_shift, best_rho, best[0], best[1]
-
-
-def _phase_rating(shift: int, n: int, p: Iso18571Parameters) -> float:
-    threshold = n * round(p.eps_p, 2)
-    if shift == 0:
-        return 1.0
-    if abs(shift) >= threshold:
-        return 0.0
-    return float(((threshold - abs(shift)) / threshold) ** p.k_p)
+    """(shift, rho, truncated ref, truncated cmp) of the largest correlation; shift > 0: the
+    comparison moved left. ``max`` keeps the first maximum: on ties the smaller shift, left
+    before right."""
+    shifts = [(0, ref, cmp)]
+    for k in range(1, int(np.floor(ref.size * round(p.eps_p, 2))) + 1):
+        shifts += [(k, ref[:-k], cmp[k:]), (-k, ref[k:], cmp[:-k])]
+    rhos = [pearson(r, c) for _, r, c in shifts]
+    best = max(range(len(shifts)), key=rhos.__getitem__)
+    return shifts[best][0], rhos[best], shifts[best][1], shifts[best][2]
 
 
 #: The DTW steps back, in the order the backtrack prefers on ties: (i-1, j), (i, j-1), diagonal.
@@ -253,12 +215,6 @@ def _l1_rating(cmp: np.ndarray, ref: np.ndarray, eps: float, k: float = 1.0) -> 
     return 0.0 if error >= eps else float(((eps - error) / eps) ** k)
 
 
-def _magnitude_rating(ref: np.ndarray, cmp: np.ndarray, p: Iso18571Parameters) -> float:
-    band = int(np.ceil(p.dtw_band * cmp.size)) - 1
-    ic, ir = dtw_align(cmp, ref, band)
-    return _l1_rating(cmp[ic], ref[ir], p.eps_m, p.k_m)
-
-
 def _smoothed_derivative(y: np.ndarray, dx: float) -> np.ndarray:
     derivative = np.gradient(y, dx)
     smoothed = np.zeros_like(derivative)
@@ -267,10 +223,6 @@ def _smoothed_derivative(y: np.ndarray, dx: float) -> np.ndarray:
         smoothed[-index - 1] = np.mean(derivative[-width:])
     smoothed[4:-4] = np.convolve(derivative, np.ones(9) / 9.0, mode="valid")
     return smoothed
-
-
-def _slope_rating(ref: np.ndarray, cmp: np.ndarray, dx: float, p: Iso18571Parameters) -> float:
-    return _l1_rating(_smoothed_derivative(cmp, dx), _smoothed_derivative(ref, dx), p.eps_s)
 
 
 def iso18571_uniform(
@@ -292,10 +244,12 @@ def iso18571_uniform(
     if not (np.all(np.isfinite(ref)) and np.all(np.isfinite(cmp))):
         raise ValueError("curve contains NaN or Inf")
     corridor = _corridor_rating(ref, cmp, p)
-    shift, rho, ref_shifted, cmp_shifted = _best_shift(ref, cmp, p)
-    phase = _phase_rating(shift, ref.size, p)
-    magnitude = _magnitude_rating(ref_shifted, cmp_shifted, p)
-    slope = _slope_rating(ref_shifted, cmp_shifted, dx, p)
+    shift, rho, ref_s, cmp_s = _best_shift(ref, cmp, p)
+    threshold = ref.size * round(p.eps_p, 2)
+    phase = float(max(0.0, (threshold - abs(shift)) / threshold) ** p.k_p)
+    ic, ir = dtw_align(cmp_s, ref_s, int(np.ceil(p.dtw_band * cmp_s.size)) - 1)
+    magnitude = _l1_rating(cmp_s[ic], ref_s[ir], p.eps_m, p.k_m)
+    slope = _l1_rating(_smoothed_derivative(cmp_s, dx), _smoothed_derivative(ref_s, dx), p.eps_s)
     overall = p.w_z * corridor + p.w_p * phase + p.w_m * magnitude + p.w_s * slope
     return Iso18571Rating(corridor, phase, magnitude, slope, overall, shift, rho, ref.size)
 
@@ -334,8 +288,9 @@ class SpragueGeers:
 def sprague_geers(
     ref_x, ref_y, cmp_x, cmp_y, *, n_samples: int | None = None, normalise: str | None = None
 ) -> SpragueGeers:
-    """Sprague-Geers errors of the comparison curve against the reference on one grid
-    (:func:`_on_common_grid`)."""
+    """Sprague-Geers errors of the comparison curve c against the reference m on one grid:
+    M = sqrt(I_cc / I_mm) - 1, P = arccos(I_mc / sqrt(I_mm I_cc)) / pi, C = sqrt(M^2 + P^2),
+    I_ab the trapezoidal integral of a b."""
     x, m, c = _on_common_grid(ref_x, ref_y, cmp_x, cmp_y, n_samples, normalise)
     i_mm = np.trapezoid(m * m, x)
     i_cc = np.trapezoid(c * c, x)
