@@ -14,18 +14,26 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from validate.keys import mlflow_key
+from vbisim.signals import pearson
 from vbisim.units import unit_label
 
 KINDS = ("EXP", "ANAL", "MODEL", "CLAIM")
 ROLES = ("calibration", "validation")
 CURVE_RULES = ("curve_iso18571", "curve_sprague_geers", "curve_log_error", "pointwise")
 RULES = ("scalar", "range", "range_set", "trend", "comparison", *CURVE_RULES)
-#: How a figure item scored as a scalar reads its reference from the curves
-#: (validate.scoring.items.reduce_curve).
-REDUCERS = tuple(
-    "mean_x mean_y rms_y pearson_xy mean_abs_rel_diff_xy weighted_mean_x argmax_x".split()
-)
+#: How a figure item scored as a scalar reads its reference from a curve (docs/validation.md).
+REDUCERS = {
+    "mean_x": lambda c: float(np.mean(c.x)),
+    "mean_y": lambda c: float(np.mean(c.y)),
+    "rms_y": lambda c: float(np.sqrt(np.mean((c.y - np.mean(c.y)) ** 2))),
+    "pearson_xy": lambda c: pearson(c.x, c.y),
+    "mean_abs_rel_diff_xy": lambda c: float(np.mean(np.abs(c.y - c.x) / np.abs(c.x))),
+    "weighted_mean_x": lambda c: float(np.sum(c.x * c.y) / np.sum(c.y)),
+    "argmax_x": lambda c: float(c.x[int(np.argmax(c.y))]),
+}
 TOLERANCE_KEYS = ("abs", "rel", "resolution_multiple")
 
 #: MLflow metric keys may contain letters, digits, ``_ - . /`` and space only.

@@ -141,7 +141,7 @@ def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
             raise CatalogueError(f"{where}: figure_data.file must name a .csv file")
         reducer = figure_raw.get("reducer")
         if reducer is not None:
-            _one_of(reducer, REDUCERS, "reducer", where)
+            _one_of(reducer, tuple(REDUCERS), "reducer", where)
         figure = FigureData(
             file=figure_raw["file"],
             datasets=tuple(figure_raw.get("datasets") or ()),

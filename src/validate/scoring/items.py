@@ -33,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from validate.reference import CURVE_RULES, Curve, DigitisedFile, ReferenceItem
+from validate.reference.items import REDUCERS
 from validate.scoring import curves as curve_scores
 from validate.scoring.functions import (
     comparison_score,
@@ -58,7 +59,6 @@ from validate.scoring.results import (
     tolerance_text,
     unit_label,
 )
-from vbisim.signals import pearson
 
 
 class _Unscorable(Exception):
@@ -98,20 +98,9 @@ def _as_xy(value: Any, what: str) -> tuple[np.ndarray, np.ndarray]:
     raise _Unscorable(f"{what}: expected a Curve or an (x, y) pair, got {type(value).__name__}")
 
 
-_REDUCERS = {
-    "mean_x": lambda c: float(np.mean(c.x)),
-    "mean_y": lambda c: float(np.mean(c.y)),
-    "rms_y": lambda c: float(np.sqrt(np.mean((c.y - np.mean(c.y)) ** 2))),
-    "pearson_xy": lambda c: pearson(c.x, c.y),
-    "mean_abs_rel_diff_xy": lambda c: float(np.mean(np.abs(c.y - c.x) / np.abs(c.x))),
-    "weighted_mean_x": lambda c: float(np.sum(c.x * c.y) / np.sum(c.y)),
-    "argmax_x": lambda c: float(c.x[int(np.argmax(c.y))]),
-}
-
-
 def reduce_curve(reducer: str, curve: Curve) -> float:
-    """The reference scalar a figure item reads from a digitised curve (see REDUCERS)."""
-    value = _REDUCERS[reducer](curve)
+    """The reference scalar a figure item reads from a digitised curve."""
+    value = REDUCERS[reducer](curve)
     if not math.isfinite(value):
         raise ValueError(f"reducer {reducer} gives a non-finite value")
     return value
