@@ -1,10 +1,8 @@
 """The report forms of a scorecard: console text, markdown and JUnit XML, and the verdict
 and row anchor of each item that ``report.html`` (validate.html_report) colours and links.
 
-Every form shows the same columns: the item, its kind and status, the score, the paper's
-value and ours (both with their unit; a dimensionless quantity has none), the tolerance.
-Names are never shortened in the markdown form (nor in report.html); the console form wraps
-long cells onto continuation lines instead of cutting them.
+Every form shows the same columns (docs/validation.md, Outputs). Names are never shortened:
+the console form wraps long cells onto continuation lines instead of cutting them.
 """
 
 from __future__ import annotations
@@ -90,7 +88,9 @@ def to_text(card: Scorecard, gates=None, width: int = 30) -> str:
         )
         for r in card.results
     ]
-    wrapped = [[_wrap(c, width) if i >= 5 else [c] for i, c in enumerate(row)] for row in rows]
+    # the values and the tolerance wrap at spaces only (a name stays whole)
+    wrap = textwrap.TextWrapper(width, break_long_words=False, break_on_hyphens=False).wrap
+    wrapped = [[(wrap(c) or [""]) if i >= 5 else [c] for i, c in enumerate(row)] for row in rows]
     widths = [
         max([len(h)] + [len(line) for row in wrapped for line in row[i]])
         for i, h in enumerate(headers)
@@ -103,11 +103,6 @@ def to_text(card: Scorecard, gates=None, width: int = 30) -> str:
             out.append("  ".join(c.ljust(w) for c, w in zip(cells, widths, strict=True)).rstrip())
     out += [""] + summary_lines(card, report)
     return "\n".join(out) + "\n"
-
-
-def _wrap(text: str, width: int) -> list[str]:
-    """Lines of at most ``width`` characters, broken at spaces only (a name stays whole)."""
-    return textwrap.wrap(text, width, break_long_words=False, break_on_hyphens=False) or [""]
 
 
 # ----------------------------------------------------------------------------- markdown
@@ -138,11 +133,7 @@ def to_markdown(card: Scorecard, gates=None) -> str:
 
 def json_detail(detail: Mapping[str, Any]) -> str:
     def default(value):
-        if isinstance(value, np.generic):
-            return value.item()
-        if isinstance(value, np.ndarray):
-            return value.tolist()
-        return str(value)
+        return value.tolist() if isinstance(value, np.generic | np.ndarray) else str(value)
 
     return json.dumps(detail, default=default, sort_keys=True)
 
@@ -163,36 +154,32 @@ def to_junit_xml(card: Scorecard, gates=None) -> str:
     one per gate (failed when the gate fails). Names and messages are escaped by ElementTree;
     characters XML cannot hold are replaced (:func:`_xml`)."""
     report = _report(card, gates)
-    gate_results = report.gates if report is not None else ()
-    suite = ET.Element("testsuite", name=_xml(card.title))
-    failures = skipped = 0
+    cases = []  # (classname, name, outcome tag, its attributes or the text of system-out)
     for r in card.results:
-        case = ET.SubElement(
-            suite, "testcase", classname="validation.items", name=_xml(r.item_id), time="0"
-        )
         if r.status == INVALID:
-            failures += 1
-            ET.SubElement(case, "failure", message=_xml(r.message or "invalid"), type="invalid")
+            outcome = ("failure", {"message": r.message or "invalid", "type": "invalid"})
         elif not r.counted:
-            skipped += 1
-            ET.SubElement(case, "skipped", message=_xml(r.status))
+            outcome = ("skipped", {"message": r.status})
         else:
-            ET.SubElement(case, "system-out").text = _xml(
-                f"score={r.score:.4f} weight={r.weight:g} {json_detail(r.detail)}"
-            )
-    for g in gate_results:
-        case = ET.SubElement(
-            suite, "testcase", classname="validation.gates", name=_xml(g.name), time="0"
-        )
-        if not g.passed:
-            failures += 1
-            ET.SubElement(case, "failure", message=_xml(g.message), type="gate")
+            detail = json_detail(r.detail)
+            outcome = ("system-out", f"score={r.score:.4f} weight={r.weight:g} {detail}")
+        cases.append(("validation.items", r.item_id, *outcome))
+    for g in report.gates if report is not None else ():
+        outcome = ("failure", {"message": g.message, "type": "gate"})
+        outcome = ("system-out", g.message) if g.passed else outcome
+        cases.append(("validation.gates", g.name, *outcome))
+    suite = ET.Element("testsuite", name=_xml(card.title))
+    for classname, name, tag, content in cases:
+        case = ET.SubElement(suite, "testcase", classname=classname, name=_xml(name), time="0")
+        if isinstance(content, str):
+            ET.SubElement(case, tag).text = _xml(content)
         else:
-            ET.SubElement(case, "system-out").text = _xml(g.message)
-    suite.set("tests", str(len(card.results) + len(gate_results)))
-    suite.set("failures", str(failures))
+            ET.SubElement(case, tag, {k: _xml(v) for k, v in content.items()})
+    tags = [tag for _, _, tag, _ in cases]
+    suite.set("tests", str(len(cases)))
+    suite.set("failures", str(tags.count("failure")))
     suite.set("errors", "0")
-    suite.set("skipped", str(skipped))
+    suite.set("skipped", str(tags.count("skipped")))
     root = ET.Element("testsuites")
     root.append(suite)
     ET.indent(root)

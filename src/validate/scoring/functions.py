@@ -1,12 +1,7 @@
-"""Scalar, range, seed-spread, trend and comparison scores, each mapped to [0, 1].
+"""Scalar, range, seed-spread, trend and comparison scores in [0, 1] (docs/validation.md).
 
-Every function here is a pure function of numbers; the formulas are in docs/validation.md.
 Non-finite inputs raise ``ValueError`` (the scorecard turns that into a scored 0, status
 ``invalid``), so NaN or Inf can never pass.
-
-Common decay (:func:`decay`): with ``e`` the error in units of the tolerance,
-``s(e) = 1`` for ``e <= 1``, ``(k - e) / (k - 1)`` for ``1 < e < k``, ``0`` for ``e >= k``;
-``k`` is the item's ``zero_at`` (default 3: an error of three tolerances scores 0).
 """
 
 from __future__ import annotations
@@ -35,7 +30,8 @@ def _finite_array(values, name: str) -> np.ndarray:
 
 
 def decay(error_ratio: float, zero_at: float = 3.0) -> float:
-    """Score of an error of ``error_ratio`` tolerances: 1 up to 1, linear to 0 at ``zero_at``."""
+    """Score of an error of ``error_ratio`` tolerances: 1 up to 1, linear to 0 at ``zero_at``
+    (the common decay: ``(zero_at - e) / (zero_at - 1)`` in between)."""
     error_ratio = _finite(error_ratio, "error ratio")
     if zero_at <= 1.0:
         raise ValueError("zero_at must exceed 1")
@@ -52,12 +48,8 @@ def _interval_gap(a_lo: float, a_hi: float, b_lo: float, b_hi: float) -> float:
 def scalar_score(
     simulated: float, reference: float, tolerance: float, zero_at: float = 3.0
 ) -> float:
-    """Relative-error score of one simulated value against a reference value.
-
-    ``tolerance`` [unit of the values] is the absolute tolerance (the item's ``abs``, ``rel`` x
-    |reference| or a multiple of the printed resolution, whichever is largest). A zero
-    tolerance means exact: 1 if equal, else 0. Otherwise ``decay(|sim - ref| / tolerance)``.
-    """
+    """``decay(|simulated - reference| / tolerance)``; ``tolerance`` [unit of the values] is
+    absolute, and zero means exact (1 if equal, else 0)."""
     simulated = _finite(simulated, "simulated value")
     reference = _finite(reference, "reference value")
     tolerance = _finite(tolerance, "tolerance")
@@ -80,13 +72,8 @@ def seed_interval(values, central: float = 0.9) -> tuple[float, float]:
 def seed_spread_score(
     values, reference: float, tolerance: float, zero_at: float = 3.0, central: float = 0.9
 ) -> float:
-    """Score of a reference value against the spread of simulations over several seeds.
-
-    The reference is compared with the seeds' central interval [q_lo, q_hi]
-    (:func:`seed_interval`) widened by the tolerance on each side: inside -> 1; outside, with
-    ``d`` the distance to the widened interval, ``1 - d / ((zero_at - 1) * tolerance)``, i.e.
-    the :func:`decay` of ``1 + d / tolerance``. One seed reduces this to :func:`scalar_score`.
-    """
+    """``decay(d / tolerance)`` of the distance ``d`` from the reference to the seeds'
+    central interval (:func:`seed_interval`); one seed reduces this to :func:`scalar_score`."""
     reference = _finite(reference, "reference value")
     tolerance = _finite(tolerance, "tolerance")
     lo, hi = seed_interval(values, central)
@@ -111,14 +98,10 @@ def range_score(
     decay_width: float | None = None,
     log: bool = False,
 ) -> float:
-    """Score of a value (or a seed interval ``(lo, hi)``) against a reference range.
-
-    The range [lo, hi] (``None`` = open end) is first widened by ``widen`` on both sides (the
-    printed resolution). Inside (or, for an interval, overlapping) -> 1; outside, the score
-    falls linearly with the distance ``d`` to the widened range: ``1 - d / decay_width``.
-    ``decay_width`` defaults to half the range width (required for an open range). With
-    ``log=True`` everything (values, bounds, widen, decay_width) is in decades of log10.
-    """
+    """``max(0, 1 - d / decay_width)`` of the distance ``d`` from a value (or a seed interval
+    ``(lo, hi)``) to the range [lo, hi] (``None`` = open end) widened by ``widen``.
+    ``decay_width`` defaults to half the range width; with ``log=True`` everything is in
+    decades of log10."""
     if isinstance(simulated, tuple):
         s_lo, s_hi = (_finite(v, "simulated interval") for v in simulated)
     else:
@@ -151,15 +134,10 @@ def range_set_score(
     decay_width: float | None = None,
     log: bool = False,
 ) -> float:
-    """Mean :func:`range_score` of a set of values (e.g. every simulated dominant frequency).
-
-    For statements like "the dominant frequencies are scattered between 0.8 Hz and 3 Hz".
-    """
+    """Mean :func:`range_score` of a set of values (e.g. every simulated dominant frequency)."""
     array = _finite_array(values, "simulated values")
-    scores = [
-        range_score(float(v), lo, hi, widen=widen, decay_width=decay_width, log=log) for v in array
-    ]
-    return float(np.mean(scores))
+    kwargs = {"widen": widen, "decay_width": decay_width, "log": log}
+    return float(np.mean([range_score(float(v), lo, hi, **kwargs) for v in array]))
 
 
 @dataclass(frozen=True)
@@ -173,12 +151,8 @@ class TrendStatistic:
 
 
 def trend_statistic(x, y, statistic: str = "spearman") -> TrendStatistic:
-    """Strength of the association of ``y`` with ``x``.
-
-    ``spearman``: rank correlation rho; ``pearson``: correlation r; ``slope``: least-squares
-    slope over its standard error (a t statistic). At least 3 points; a constant series has
-    no trend and raises ``ValueError``.
-    """
+    """``spearman`` rho, ``pearson`` r or ``slope`` (least-squares slope over its standard
+    error, a t statistic) of ``y`` against ``x``; at least 3 points, neither constant."""
     x = _finite_array(x, "trend x")
     y = _finite_array(y, "trend y")
     if x.size != y.size:
@@ -202,13 +176,9 @@ def trend_statistic(x, y, statistic: str = "spearman") -> TrendStatistic:
 def trend_score(
     x, y, expected: str = "increasing", statistic: str = "spearman", full_strength: float = 0.5
 ) -> float:
-    """Score of a stated trend: sign and strength of :func:`trend_statistic`.
-
-    ``s = clip(sign * statistic / full_strength, 0, 1)`` with ``sign = +1`` for
-    ``expected="increasing"`` and ``-1`` for ``"decreasing"``: the wrong sign scores 0, a
-    statistic of ``full_strength`` or more in the stated direction scores 1 (defaults: rho 0.5
-    for Spearman; for ``slope`` a t of 2 is a natural choice).
-    """
+    """``clip(sign * statistic / full_strength, 0, 1)`` of :func:`trend_statistic`, sign +1
+    for ``expected="increasing"``, -1 for ``"decreasing"`` (for ``slope`` a t of 2 is a natural
+    ``full_strength``)."""
     if expected not in ("increasing", "decreasing"):
         raise ValueError("expected must be 'increasing' or 'decreasing'")
     if full_strength <= 0:
@@ -226,13 +196,9 @@ def comparison_score(
     scale: str = "relative",
     offset: float = 0.0,
 ) -> float:
-    """Score of a comparison claim "A > B" (or "A < B").
-
-    With ``a' = a - offset`` and ``b' = b - offset`` (``offset=1`` compares DIFs by their
-    dynamic increments), ``d = a' - b'`` (for ``<``: ``b' - a'``), divided by
-    ``max(|a'|, |b'|)`` when ``scale="relative"``. Then ``s = clip(0.5 + d / (2 margin), 0, 1)``:
-    1 when the claim holds by at least ``margin``, 0.5 at a tie, 0 when it fails by ``margin``.
-    """
+    """``clip(0.5 + d / (2 margin), 0, 1)`` of the claim "A > B" (or "A < B") with ``d = a' -
+    b'`` (``b' - a'``) of ``a' = a - offset``, ``b' = b - offset`` (``offset=1`` compares DIFs by
+    their dynamic increments), divided by ``max(|a'|, |b'|)`` when ``scale="relative"``."""
     a = _finite(a, "comparison operand a") - offset
     b = _finite(b, "comparison operand b") - offset
     if op not in (">", "<"):

@@ -1,11 +1,6 @@
-"""Acceptance gates of a scorecard: what decides a case's exit code (docs/validation.md).
-
-Gates come as a plain mapping (from a case's Hydra config, ``case.gates``, typed by
-``validate.schema.GatesConfig``): ``min_total`` (the weighted total must reach it), ``hard``
-(``{item_id: min_score}``), ``min_scored`` (at least this many items scored),
-``allow_invalid`` (default false: any ``invalid`` item fails the gate ``no_invalid``). A key
-that is absent or ``None`` sets no gate.
-"""
+"""Acceptance gates of a scorecard: what decides a case's exit code (docs/validation.md,
+Gates). They come as a plain mapping, a case's ``case.gates`` (``validate.schema.GatesConfig``);
+a key that is absent or ``None`` sets no gate."""
 
 from __future__ import annotations
 

@@ -18,16 +18,15 @@ curve rules       a Curve / ``(x, y)``, or ``{channel: Curve}`` for multi-datase
 Seeds: scalars and ranges use the seed-spread rule (:func:`seed_spread_score`; range: the
 seeds' central interval against the range); the other rules score each seed and average.
 
-Statuses (:mod:`validate.scoring.results`): ``scored``; ``invalid`` (the value could not be
-scored - NaN, Inf, too few points: score 0, counted in the total, and a failed gate);
-``no simulated value``; ``no reference data`` (a figure item whose digitised file is absent);
-``inconclusive``; ``calibration``. Only ``scored`` and ``invalid`` are counted.
+Statuses: :mod:`validate.scoring.results`; ``invalid`` (NaN, Inf, too few points) scores 0
+and is counted, as ``scored`` is; the others are not.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
@@ -66,11 +65,7 @@ class _Unscorable(Exception):
 
 
 class _Missing(Exception):
-    """Data needed for the score are absent; ``status`` says which."""
-
-    def __init__(self, status: str, message: str):
-        super().__init__(message)
-        self.status = status
+    """Data needed for the score are absent: ``args`` are the status and the message."""
 
 
 # ----------------------------------------------------------------------------- item scoring
@@ -106,9 +101,7 @@ def reduce_curve(reducer: str, curve: Curve) -> float:
     return value
 
 
-def _figure_file(
-    item: ReferenceItem, digitised: Mapping[str, DigitisedFile] | None
-) -> DigitisedFile:
+def _figure_file(item: ReferenceItem, digitised: Mapping | None) -> DigitisedFile:
     name = item.figure_data.file
     if not digitised or name not in digitised:
         raise _Missing(NO_REFERENCE, f"digitised file {name} not present")
@@ -137,8 +130,7 @@ def _match_channels(references: Mapping[str, Curve], simulated: Any):
     dataset (or a pooled one); a mapping is matched to the dataset names, case-insensitively.
     The channel of a single, unnamed pairing is ``None``.
     """
-    is_mapping = isinstance(simulated, Mapping)
-    if not is_mapping:
+    if not isinstance(simulated, Mapping):
         if len(references) != 1:
             raise _Unscorable(
                 f"the digitised file has datasets {list(references)}: pass {{channel: value}}"
@@ -271,14 +263,8 @@ def _score_trend(item, value, digitised):
 
     def one(v):
         x, y = _as_xy(v, "trend data")
-        stat = trend_statistic(x, y, statistic)
-        score = trend_score(x, y, item.expected, statistic, full)
-        return score, {
-            "statistic": statistic,
-            "value": stat.value,
-            "p_value": stat.p_value,
-            "n": stat.n,
-        }
+        detail = asdict(trend_statistic(x, y, statistic))  # statistic, value, p_value, n
+        return trend_score(x, y, item.expected, statistic, full), detail
 
     return _mean_over_seeds(value, one)
 
@@ -306,62 +292,39 @@ def _comparison_pairs(value: Any) -> list[tuple[float, float]]:
 def _score_comparison(item, value, digitised):
     params = item.scoring.params
     pairs = _comparison_pairs(value)
-    scores = [
-        comparison_score(
-            a,
-            b,
-            op=params["op"],
-            margin=float(params.get("margin", 0.1)),
-            scale=params.get("scale", "relative"),
-            offset=float(params.get("offset", 0.0)),
-        )
-        for a, b in pairs
-    ]
-    detail = {
-        "a": float(np.mean([p[0] for p in pairs])),
-        "b": float(np.mean([p[1] for p in pairs])),
-    }
-    if len(pairs) > 1:
-        detail["n_seeds"] = len(pairs)
+    margin, offset = float(params.get("margin", 0.1)), float(params.get("offset", 0.0))
+    scale = params.get("scale", "relative")
+    scores = [comparison_score(a, b, params["op"], margin, scale, offset) for a, b in pairs]
+    a, b = (float(np.mean(side)) for side in zip(*pairs, strict=True))
+    detail = {"a": a, "b": b} | ({"n_seeds": len(pairs)} if len(pairs) > 1 else {})
     return float(np.mean(scores)), detail
 
 
 def _curve_score(item: ReferenceItem, reference: Curve, simulated: Any) -> tuple[float, dict]:
-    rule = item.scoring.rule
-    params = item.scoring.params
-    x, y = _as_xy(simulated, "simulated curve")
-    normalise = params.get("normalise")
-    n_samples = params.get("n_samples")
-    if rule == "curve_iso18571":
-        rating = curve_scores.iso18571(
-            reference.x, reference.y, x, y, n_samples=n_samples, normalise=normalise
-        )
-        return rating.overall, rating.as_dict()
-    if rule == "curve_sprague_geers":
-        errors = curve_scores.sprague_geers(
-            reference.x, reference.y, x, y, n_samples=n_samples, normalise=normalise
-        )
-        tolerance = item.scoring.tolerance.absolute(0.0)
-        return decay(errors.comprehensive / tolerance, item.scoring.zero_at), errors.as_dict()
-    if rule == "curve_log_error":
-        error = curve_scores.log_spectral_error(
-            reference.x, reference.y, x, y, n_samples=int(n_samples or 200), normalise=normalise
-        )
-        tolerance = item.scoring.tolerance.absolute(0.0)
-        return decay(error / tolerance, item.scoring.zero_at), {"log10_rms_error": error}
-    if rule == "pointwise":
-        points = curve_scores.pointwise(reference.x, reference.y, x, y)
+    scoring = item.scoring
+    curves = (reference.x, reference.y, *_as_xy(simulated, "simulated curve"))
+    if scoring.rule == "pointwise":
+        points = curve_scores.pointwise(*curves)
         if points.x.size == 0:
             raise _Unscorable("no digitised point lies inside the simulated x range")
         scores = [
-            scalar_score(s, r, item.scoring.tolerance.absolute(r), item.scoring.zero_at)
+            scalar_score(s, r, scoring.tolerance.absolute(r), scoring.zero_at)
             for s, r in zip(points.simulated, points.reference, strict=True)
         ]
-        return float(np.mean(scores)), {
-            "n_points": int(points.x.size),
-            "n_outside": points.n_outside,
-        }
-    raise ValueError(f"not a curve rule: {rule}")
+        detail = {"n_points": int(points.x.size), "n_outside": points.n_outside}
+        return float(np.mean(scores)), detail
+    options = {k: scoring.params.get(k) for k in ("n_samples", "normalise")}
+    if scoring.rule == "curve_iso18571":
+        rating = curve_scores.iso18571(*curves, **options)
+        return rating.overall, rating.as_dict()
+    if scoring.rule == "curve_sprague_geers":
+        errors = curve_scores.sprague_geers(*curves, **options)
+        error, detail = errors.comprehensive, errors.as_dict()
+    else:  # curve_log_error
+        options["n_samples"] = int(options["n_samples"] or 200)
+        error = curve_scores.log_spectral_error(*curves, **options)
+        detail = {"log10_rms_error": error}
+    return decay(error / scoring.tolerance.absolute(0.0), scoring.zero_at), detail
 
 
 def _score_curve(item, value, digitised):
@@ -400,7 +363,6 @@ def score_item(
         "quantity": item.quantity,
         "unit": unit_label(item.unit),
     }
-    value_unit = item.unit
 
     def result(status, score, detail=None, message=""):
         detail = detail or {}
@@ -410,7 +372,7 @@ def score_item(
             score=score,
             detail=detail,
             message=message,
-            simulated=describe_value(simulated, value_unit, detail),
+            simulated=describe_value(simulated, item.unit, detail),
             tolerance=tolerance_text(item, detail),
         )
 
@@ -421,7 +383,8 @@ def score_item(
             raise _Missing(NO_SIMULATED, "no simulated value given")
         score, detail = _RULES[item.scoring.rule](item, simulated, digitised)
     except _Missing as missing:
-        return result(missing.status, None, message=str(missing))
+        status, message = missing.args
+        return result(status, None, message=message)
     except (_Unscorable, ValueError) as error:
         # The rules say "these data cannot be scored" with ValueError (too few points, NaN,
         # curves that do not overlap); any other exception inside a rule is a defect of the

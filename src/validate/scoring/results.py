@@ -1,11 +1,6 @@
 """What a score is made of: statuses, :class:`Seeds`, :class:`ItemResult`, and the texts of
-reference and simulated values that every report form shows (docs/validation.md).
-
-Texts carry their unit, never an ambiguous one: a dimensionless quantity (unit ``1``, ``-`` or
-empty in the catalogue) is written with no unit at all (``1.0482``, never ``1.0482 -``); a
-range or a set over seeds shows its numbers (``[0.82, 2.9] Hz over 5 seeds``); a curve shows
-its length and extent.
-"""
+reference and simulated values that every report form shows, each with its unit (none for a
+dimensionless quantity; docs/validation.md, Outputs)."""
 
 from __future__ import annotations
 
@@ -15,7 +10,6 @@ from typing import Any
 
 import numpy as np
 
-from validate.keys import mlflow_key
 from validate.reference import Curve, ReferenceItem
 from vbisim.units import unit_label
 
@@ -69,10 +63,6 @@ class ItemResult:
     quantity: str = ""
     unit: str = ""
     tolerance: str = ""
-
-    @property
-    def metric_key(self) -> str:
-        return f"score.{mlflow_key(self.item_id)}"
 
     @property
     def counted(self) -> bool:

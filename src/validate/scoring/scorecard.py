@@ -1,11 +1,5 @@
-"""Scorecard: reference items + simulated values -> per-item scores, total, gates, reports.
-
-Plain Python in, plain objects out: no Hydra, no MLflow. A case (written elsewhere) maps its
-simulations onto item quantities and passes ``{item_id: simulated value}``; the value's form
-per rule and the statuses are described in :mod:`validate.scoring.items`, the gates in
-:mod:`validate.scoring.gates`, the report forms (text, markdown, JUnit XML) in
-:mod:`validate.scoring.formats`.
-"""
+"""Scorecard: reference items + ``{item_id: simulated value}`` -> per-item scores, total,
+gates, reports (the value's form per rule: :mod:`validate.scoring.items`)."""
 
 from __future__ import annotations
 
@@ -63,9 +57,6 @@ class Scorecard:
     def __getitem__(self, item_id: str) -> ItemResult:
         return self._by_id[item_id]
 
-    def __len__(self) -> int:
-        return len(self.results)
-
     @property
     def counted(self) -> tuple[ItemResult, ...]:
         return tuple(r for r in self.results if r.counted)
@@ -97,39 +88,27 @@ class Scorecard:
     def metrics(self) -> dict[str, float]:
         """``{"score.<item>": s, "score.total": t}`` for the counted items (MLflow-safe keys),
         and ``score.claim.<item>`` once more for each counted claim (kind CLAIM)."""
-        metrics = {r.metric_key: float(r.score) for r in self.counted}
-        for r in self.counted:
-            if r.kind == "CLAIM":
-                metrics[f"score.claim.{mlflow_key(r.item_id)}"] = float(r.score)
+        metrics = {f"score.{mlflow_key(r.item_id)}": float(r.score) for r in self.counted}
+        claims = [r for r in self.counted if r.kind == "CLAIM"]
+        metrics |= {f"score.claim.{mlflow_key(r.item_id)}": float(r.score) for r in claims}
         if not math.isnan(self.total):
             metrics["score.total"] = self.total
         return metrics
 
-    def rows(self) -> list[dict[str, Any]]:
-        """One dict per item, the columns of ``scorecard.csv`` (:data:`COLUMNS`)."""
-        return [
+    def to_dataframe(self):
+        """One row per item, the columns of ``scorecard.csv`` (:data:`COLUMNS`)."""
+        import pandas as pd
+
+        return pd.DataFrame(
             {"id": r.item_id, **{c: getattr(r, c) for c in COLUMNS[1:-1]}}
             | {"detail": formats.json_detail(r.detail)}
             for r in self.results
-        ]
-
-    def to_dataframe(self):
-        """One row per item (pandas DataFrame)."""
-        import pandas as pd
-
-        return pd.DataFrame(self.rows())
+        )
 
     def to_csv(self, path) -> None:
         self.to_dataframe().to_csv(path, index=False)
 
-    def to_text(self, gates: Mapping[str, Any] | GateReport | None = None, width: int = 30) -> str:
-        """A fixed-width table for the terminal (long cells wrap), then the total and gates."""
-        return formats.to_text(self, gates, width)
-
-    def to_markdown(self, gates: Mapping[str, Any] | GateReport | None = None) -> str:
-        """A markdown table (reports, MLflow artifacts, CI job summaries)."""
-        return formats.to_markdown(self, gates)
-
-    def to_junit_xml(self, gates: Mapping[str, Any] | GateReport | None = None) -> str:
-        """JUnit XML: one testcase per item and one per gate."""
-        return formats.to_junit_xml(self, gates)
+    # each takes the gates as a mapping (evaluated here) or a GateReport
+    to_text = formats.to_text
+    to_markdown = formats.to_markdown
+    to_junit_xml = formats.to_junit_xml
