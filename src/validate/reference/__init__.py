@@ -2,18 +2,10 @@
 
 The catalogue (``validation/items/*.yaml``) holds one :class:`ReferenceItem` per numeric
 statement of Kawatani & Kim (2001): Tables 2-4, the numbers and stated trends of the text, and
-one item per figure panel whose curves were lost with the figures (docs/architecture.md,
-Validation). Figure items carry no value; they point at a WebPlotDigitizer CSV export expected
-under ``validation/reference/digitised/`` (see the README there).
-
-One module per concept: :mod:`~validate.reference.items` (items, catalogue queries),
-:mod:`~validate.reference.loading` (reading and validating the YAML),
-:mod:`~validate.reference.digitised` (WebPlotDigitizer curves), :mod:`~validate.reference.labels`
-(the paper's case labels ``7SSFR-R``, ``8 UMRRL-B``) and :mod:`~validate.reference.readme`
-(the generated block of ``validation/README.md``: ``python -m validate.reference
---write-readme``). An item's ``value``/``range`` is in its ``unit`` exactly as the paper
-prints it, so that the provenance stays readable; :func:`convert` takes a simulated SI value
-to it. Plain Python: no Hydra, no MLflow.
+one item per figure panel whose curves were lost with the figures; those point at a
+WebPlotDigitizer CSV export expected under ``validation/reference/digitised/``. An item's
+``value``/``range`` is in its ``unit`` exactly as the paper prints it, so that the provenance
+stays readable; :func:`convert` takes a simulated SI value to it.
 """
 
 from validate.reference.digitised import Curve, DigitisedFile, load_digitised, read_wpd_csv

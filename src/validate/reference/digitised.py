@@ -34,10 +34,6 @@ class Curve:
     def __len__(self) -> int:
         return self.x.size
 
-    def sorted(self) -> Curve:
-        order = np.argsort(self.x, kind="stable")
-        return Curve(self.x[order], self.y[order])
-
 
 @dataclass(frozen=True)
 class DigitisedFile:
@@ -61,10 +57,7 @@ class DigitisedFile:
             return self
         datasets = {n: Curve(c.x * fx, c.y * fy) for n, c in self.datasets.items()}
         return replace(
-            self,
-            datasets=datasets,
-            x_unit=x_unit or self.x_unit,
-            y_unit=y_unit or self.y_unit,
+            self, datasets=datasets, x_unit=x_unit or self.x_unit, y_unit=y_unit or self.y_unit
         )
 
     def dataset(self, name: str | None = None) -> Curve:
@@ -139,25 +132,21 @@ def read_wpd_csv(path: str | Path, default_name: str | None = None) -> Digitised
                 raise ValueError(f"{path.name} line {line_no}: non-numeric pair {pair}")
             points[dataset][0].append(float(pair[0]))
             points[dataset][1].append(float(pair[1]))
-    datasets = {
-        n: Curve(np.array(xs), np.array(ys)).sorted() for n, (xs, ys) in points.items() if xs
-    }
-    for dataset, curve in datasets.items():
-        if not (np.all(np.isfinite(curve.x)) and np.all(np.isfinite(curve.y))):
+    datasets = {}
+    for dataset, (xs, ys) in points.items():
+        if not xs:
+            continue
+        if not np.isfinite([xs, ys]).all():
             raise ValueError(f"{path.name}: dataset {dataset!r} has non-finite values")
+        order = np.argsort(xs, kind="stable")
+        datasets[dataset] = Curve(np.array(xs)[order], np.array(ys)[order])
     if not datasets:
         raise ValueError(f"{path.name}: no data points")
     meta: dict[str, Any] = {}
     sidecar = path.with_name(path.stem + ".meta.yaml")
     if sidecar.exists():
         meta = yaml.load(sidecar.read_text(encoding="utf-8"), Loader=_YAML_LOADER) or {}
-    return DigitisedFile(
-        path=path,
-        datasets=datasets,
-        x_unit=meta.get("x_unit"),
-        y_unit=meta.get("y_unit"),
-        meta=meta,
-    )
+    return DigitisedFile(path, datasets, meta.get("x_unit"), meta.get("y_unit"), meta)
 
 
 def load_digitised(directory: str | Path | None = None) -> dict[str, DigitisedFile]:

@@ -1,9 +1,5 @@
-"""What a reference item is, and queries over the catalogue of items.
-
-:class:`ReferenceItem` (with its :class:`Scoring`, :class:`Tolerance` and
-:class:`FigureData`) is one statement of the paper; :class:`Catalogue` selects and counts
-them. Reading and validating the YAML files is :mod:`validate.reference.loading`.
-"""
+"""What a reference item is (:class:`ReferenceItem`: one statement of the paper), and
+:class:`Catalogue`, the queries over them; the YAML is read by :mod:`validate.reference.loading`."""
 
 from __future__ import annotations
 
@@ -69,9 +65,7 @@ class Tolerance:
             if resolution is None:
                 raise ValueError("resolution_multiple tolerance needs the item's resolution")
             parts.append(self.resolution_multiple * resolution)
-        if not parts:
-            raise ValueError("empty tolerance")
-        return float(max(parts))
+        return float(max(parts))  # the catalogue gives at least one part
 
 
 @dataclass(frozen=True)

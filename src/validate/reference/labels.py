@@ -56,6 +56,3 @@ def parse_case_label(label: str) -> dict[str, Any]:
             raise ValueError(f"{label!r}: a girder label (-E/-I) names no wheel")
         result["girder_class"] = "external" if surface == "E" else "internal"
     return result
-
-
-# ----------------------------------------------------------------------------- README

@@ -142,11 +142,7 @@ def _build_item(raw: Mapping[str, Any], file: str) -> ReferenceItem:
         reducer = figure_raw.get("reducer")
         if reducer is not None:
             _one_of(reducer, tuple(REDUCERS), "reducer", where)
-        figure = FigureData(
-            file=figure_raw["file"],
-            datasets=tuple(figure_raw.get("datasets") or ()),
-            reducer=reducer,
-        )
+        figure = FigureData(figure_raw["file"], tuple(figure_raw.get("datasets") or ()), reducer)
     maps_to = raw.get("maps_to") or ()
     item = ReferenceItem(
         id=item_id,
@@ -180,7 +176,7 @@ def _check_rule_fields(item: ReferenceItem, where: str) -> None:
         raise CatalogueError(f"{where}: quantity missing")
     if item.weight < 0:
         raise CatalogueError(f"{where}: negative weight")
-    if rule in ("scalar",):
+    if rule == "scalar":
         has_ref = item.value is not None or (item.figure_data and item.figure_data.reducer)
         if not has_ref:
             raise CatalogueError(f"{where}: scalar rule needs a value or a figure reducer")
@@ -234,10 +230,7 @@ def load_catalogue(directory: str | Path | None = None) -> Catalogue:
     files = sorted((root / "items").glob("*.yaml"))
     if not files:
         raise CatalogueError(f"no catalogue files under {root / 'items'}")
-    items: list[ReferenceItem] = []
-    for path in files:
-        items.extend(load_catalogue_file(path))
-    return Catalogue(items)
+    return Catalogue(item for path in files for item in load_catalogue_file(path))
 
 
 def table4(catalogue: Catalogue | None = None) -> dict[str, dict[str, float]]:
