@@ -1,13 +1,7 @@
 """From a case's simulations to the simulated value of each reference item.
 
-A case config maps item ids to extraction specs (``case.items``)::
-
-    S3.7dof.gross_weight_kN: {from: model, metric: static_kN.total}
-    S5.3.7dof.scr.wheel_domfreq_range_hz: {from: sweep, metric: domfreq_hz, channels: wheels,
-                                           reduce: all}
-    F09.tno.wheel_load.exp: {from: curves, signal: P_dyn_kN, speed_kmh: 82.73}
-
-``from``:
+A case config maps item ids to extraction specs (``case.items``), e.g.
+``{from: sweep, metric: domfreq_hz, channels: wheels, reduce: all}``. ``from``:
 
 - ``model``: a property of the models, identical in every run: a summary metric of the first
   run (``static_kN.total``, ``vehicle_damped_freq_hz.bounce``, ``bridge_freq_hz.1``) or
@@ -42,9 +36,9 @@ from validate.scoring import Seeds
 REDUCERS = {"mean": np.mean, "median": np.median, "std": np.std, "max": np.max, "min": np.min}
 
 
-def _channels(spec: Mapping, result) -> list[str]:
+def _channels(spec: Mapping, result, default: str = "wheels") -> list[str]:
     """The channels ``spec`` names, of ``result`` (a result, or its ``ChannelIds``)."""
-    which = spec.get("channels", "wheels")
+    which = spec.get("channels", default)
     if isinstance(which, list | tuple):
         return [str(c) for c in which]
     wheels = list(result.wheel_ids)
@@ -134,16 +128,16 @@ def _curves_of(out, spec: Mapping) -> dict[str, Curve]:
     t = res.t_s[mask] - res.t_s[mask][0]
     curves = {}
     if signal == "P_dyn_kN":
-        for wid in _channels({"channels": spec.get("channels", "wheels")}, res):
+        for wid in _channels(spec, res):
             m = res.wheel_window(wid)
             tw = res.t_s[m] - res.t_s[m][0]
             curves[wid] = Curve(tw, res.dynamic_load_N(wid)[m] / 1e3)
     elif signal == "acc":
-        for dof in _channels({"channels": spec.get("channels", "dofs")}, res):
+        for dof in _channels(spec, res, "dofs"):
             curves[dof] = Curve(t, res.qdd[mask, res.dof_names.index(dof)])
     elif signal in ("strain", "w_mm"):
         arr = res.response_strain if signal == "strain" else res.response_w_m * 1e3
-        for g in _channels({"channels": spec.get("channels", "girders")}, res):
+        for g in _channels(spec, res, "girders"):
             curves[g] = Curve(t, arr[mask, res.response_ids.index(g)])
     else:
         raise ValueError(f"unknown curve signal {signal!r}")
