@@ -25,11 +25,9 @@ MAX_POINTS = 4000
 
 
 def envelope(x, y, max_points: int = MAX_POINTS):
-    """``(x, y)`` reduced to at most ``max_points`` points that draw the same line: the
-    samples are cut into about ``max_points / 2`` consecutive bins and each bin keeps its
-    smallest and its largest value, in their order, besides the first and last sample (every
-    peak and trough is kept, the line's envelope is exact at the bins' resolution). A long
-    run (10^5 samples) then draws in milliseconds."""
+    """``(x, y)`` reduced to at most ``max_points`` points that draw the same line: each of
+    about ``max_points / 2`` consecutive bins keeps its smallest and largest sample, in order,
+    besides the first and last sample, so every peak and trough is kept."""
     x, y = np.asarray(x), np.asarray(y)
     n = y.size
     if n <= max_points:
@@ -46,9 +44,8 @@ def envelope(x, y, max_points: int = MAX_POINTS):
 
 
 def save(fig, path: Path) -> Path:
-    """Write ``fig`` as PNG (zlib's fastest level: the files are a little larger, written in
-    a fraction of the time) and close it. No ``bbox_inches="tight"`` (a second full render
-    of every figure): the panels are laid out by :func:`panels`."""
+    """Write ``fig`` as PNG (zlib's fastest level) and close it; no ``bbox_inches="tight"``,
+    a second full render of every figure: :func:`panels` lays the panels out."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110, pil_kwargs={"compress_level": 1})
@@ -56,20 +53,15 @@ def save(fig, path: Path) -> Path:
     return path
 
 
-#: Margins of a :func:`panels` grid [inch]: room for the tick labels and axis label on the
-#: left and bottom, the figure title and the first row's titles at the top, each panel's
-#: title between rows and its y label between columns.
-#: Linear y tick labels keep at most 6 characters (scientific notation, with the power of ten
-#: above the axis, outside 1e-3 ... 1e4), so these margins hold them.
+#: Margins and gaps of a :func:`panels` grid [inch], for tick and axis labels and titles; linear
+#: y tick labels keep at most 6 characters (scientific notation outside 1e-3 ... 1e4).
 PANEL_MARGINS_IN = {"left": 0.95, "right": 0.15, "bottom": 0.55, "top": 0.6}
 PANEL_GAPS_IN = {"between_rows": 0.45, "between_columns": 1.0}
 
 
 def panels(names: Sequence[str], draw, xlabel: str, title: str, height: float = 2.4):
-    """One panel per channel in a two-column grid; ``draw(ax, index, name)`` fills each.
-
-    The grid has fixed margins (:data:`PANEL_MARGINS_IN`): ``tight_layout`` would render
-    every figure once more to measure its labels, a third of a long run's plotting time."""
+    """One panel per channel in a two-column grid; ``draw(ax, index, name)`` fills each. The
+    margins are fixed: ``tight_layout`` would render every figure once more to measure it."""
     cols = 2 if len(names) > 1 else 1
     rows = int(np.ceil(len(names) / cols))
     width_in, height_in = 5.5 * cols, height * rows + 0.4
@@ -116,11 +108,8 @@ def wheel_loads(results: Sequence[SimulationResult], labels: Sequence[str], titl
     def draw(ax, w, wid):
         for res, lab in zip(results, labels, strict=True):
             m = res.wheel_window(wid)
-            ax.plot(
-                *envelope(res.wheel_x_m(wid)[m], res.dynamic_load_N(wid)[m] / 1e3),
-                lw=0.9,
-                label=lab,
-            )
+            curve = envelope(res.wheel_x_m(wid)[m], res.dynamic_load_N(wid)[m] / 1e3)
+            ax.plot(*curve, lw=0.9, label=lab)
         ax.set_title(f"{wid} (static {results[0].static_load_N[w] / 1e3:.1f} kN)", fontsize=9)
         ax.set_ylabel("P - P_static [kN]")
 
@@ -136,8 +125,7 @@ PSD_DECADES = 6.0
 
 def road_band_limit_hz(road: Mapping | None, speed_kmh: float) -> float | None:
     """The highest frequency the road puts into the vehicle at ``speed_kmh`` [Hz]: speed x
-    ``n_max`` [cycle/m] for a random road (ISO 8608 synthesis), speed / wavelength for a
-    sine; None when the config does not say (a measured file, a shape)."""
+    ``n_max`` [cycle/m] for ISO 8608 synthesis, speed / wavelength for a sine, else None."""
     if not road:
         return None
     speed = kmh_to_ms(float(speed_kmh))
@@ -152,12 +140,11 @@ def _mark_band_limits(ax, limits, colours, fmax_hz: float) -> None:
     for limit, colour in zip(limits, colours, strict=True):
         if limit is None or not np.isfinite(limit):
             continue
+        text = f"road band limit {limit:.1f} Hz"
         if limit <= fmax_hz:
-            ax.axvline(limit, color=colour, ls=":", lw=1.0, label=f"road band limit {limit:.1f} Hz")
-        else:  # say so in the legend rather than stretch the axis
-            ax.plot(
-                [], [], color=colour, ls=":", label=f"road band limit {limit:.1f} Hz (off axis)"
-            )
+            ax.axvline(limit, color=colour, ls=":", lw=1.0, label=text)
+        else:  # in the legend rather than stretch the axis
+            ax.plot([], [], color=colour, ls=":", label=text + " (off axis)")
 
 
 def _group_psd(group: Sequence[SimulationResult], wid: str, fmax_hz: float):
@@ -185,15 +172,11 @@ def wheel_load_psds(
     fmax_hz: float = 25.0,
     band_limits_hz: Sequence[float | None] | None = None,
 ):
-    """Welch PSD of each wheel's dynamic load over its window (as Figs. 24-29).
-
-    Each entry of ``results`` is one run or a group of runs (the seeds of one speed): a group
-    is drawn as its mean with the range over its runs shaded. The log axis spans
-    :data:`PSD_DECADES` below the highest value; ``band_limits_hz`` (one per label, None where
-    unknown, see :func:`road_band_limit_hz`) are marked as dotted lines."""
+    """Welch PSD of each wheel's dynamic load over its window (as Figs. 24-29). Each entry of
+    ``results`` is one run or a group (the seeds of one speed), drawn as its mean with the
+    range shaded; ``band_limits_hz`` (one per label, or None) are marked as dotted lines."""
     groups = [[r] if isinstance(r, SimulationResult) else list(r) for r in results]
     limits = list(band_limits_hz) if band_limits_hz is not None else [None] * len(groups)
-    first = groups[0][0]
     colours = [f"C{i % 10}" for i in range(len(groups))]
 
     def draw(ax, w, wid):
@@ -212,7 +195,7 @@ def wheel_load_psds(
                 )
             tops.append(np.nanmax(hi[f > 0]) if np.any(f > 0) else np.nanmax(hi))
         tops = [t for t in tops if np.isfinite(t) and t > 0]
-        if tops:  # PSD_DECADES below the highest value (0 Hz excluded)
+        if tops:  # 0 Hz excluded
             ax.set_ylim(max(tops) * 10.0**-PSD_DECADES, max(tops) * 2.0)
         if w == 0:
             _mark_band_limits(ax, limits, colours, fmax_hz)
@@ -220,7 +203,9 @@ def wheel_load_psds(
         ax.set_title(wid, fontsize=9)
         ax.set_ylabel("PSD [kN^2/Hz]")
 
-    return panels(first.wheel_ids, draw, "frequency [Hz]", title or "PSD of dynamic wheel loads")
+    return panels(
+        groups[0][0].wheel_ids, draw, "frequency [Hz]", title or "PSD of dynamic wheel loads"
+    )
 
 
 def metric_vs_speed(table, metric_prefix: str, ylabel: str, title: str):
@@ -253,12 +238,8 @@ def bridge_response(results: Sequence[SimulationResult], labels: Sequence[str], 
             w_mm = envelope(res.x_m[m], res.response_w_m[m, r] * 1e3)
             line = ax.plot(*w_mm, lw=0.9, label=lab)[0]
             if res.static_response_w_m is not None:
-                ax.plot(
-                    *envelope(res.x_m[m], res.static_response_w_m[m, r] * 1e3),
-                    lw=0.7,
-                    ls="--",
-                    color=line.get_color(),
-                )
+                static = envelope(res.x_m[m], res.static_response_w_m[m, r] * 1e3)
+                ax.plot(*static, lw=0.7, ls="--", color=line.get_color())
         ax.set_title(f"{rid} midspan", fontsize=9)
         ax.set_ylabel("deflection [mm]")
         ax.invert_yaxis()  # downward positive: draw it downward
@@ -281,10 +262,5 @@ def vehicle_accelerations(
         ax.set_title(dof, fontsize=9)
         ax.set_ylabel("[rad/s^2]" if rotation else "[m/s^2]")
 
-    return panels(
-        results[0].dof_names,
-        draw,
-        "time in window [s]",
-        title or "vehicle accelerations",
-        height=2.2,
-    )
+    names, xlabel = results[0].dof_names, "time in window [s]"
+    return panels(names, draw, xlabel, title or "vehicle accelerations", height=2.2)

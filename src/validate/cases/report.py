@@ -41,7 +41,6 @@ def psd_plot(cfg: Mapping, sweep: SweepResults, where: str):
     speeds = sorted(by_speed)
     nseeds = max(len(g) for g in by_speed.values())
     seeds = f" over {nseeds} seeds" if nseeds > 1 else ""
-    where = where.rsplit(", seed", 1)[0]  # all seeds are drawn
     return plots.wheel_load_psds(
         [by_speed[v] for v in speeds],
         [f"{v:g} km/h" for v in speeds],
@@ -65,31 +64,26 @@ def case_plots(cfg: Mapping, sweep: SweepResults, plot_dir: Path) -> list[Path]:
     runs = [(s, o) for s, o in runs if s.labels.get("seed") == seed]
     results = [o.result for _, o in runs]
     labels = [f"{s.labels['speed_kmh']:g} km/h" for s, _ in runs]
-    where = f"{cfg['vehicle']['name']} on {cfg['road'].get('name') or cfg['road']['type']}"
-    where += f", {cfg['bridge'].get('name', 'rigid')}" + (
-        f", seed {seed}" if seed is not None else ""
-    )
+    road = cfg["road"].get("name") or cfg["road"]["type"]
+    all_seeds = f"{cfg['vehicle']['name']} on {road}, {cfg['bridge'].get('name', 'rigid')}"
+    where = all_seeds + (f", seed {seed}" if seed is not None else "")
     save("wheel_loads", plots.wheel_loads(results, labels, f"{name}: dynamic wheel loads, {where}"))
-    save("wheel_load_psd", psd_plot(cfg, sweep, where))
+    save("wheel_load_psd", psd_plot(cfg, sweep, all_seeds))
     table = sweep.table
     nseeds = table["seed"].nunique() if "seed" in table else 1
     band = f" (line: mean of {nseeds} seeds, band: their range)" if nseeds > 1 else ""
-    rms_title = f"{name}: RMS of dynamic wheel loads{band}"
-    save(
-        "rms_vs_speed",
-        plots.metric_vs_speed(table, "rms_kN", "RMS of P - P_static [kN]", rms_title),
-    )
+
+    def vs_speed(rows, prefix: str, ylabel: str, what: str) -> None:
+        fig = plots.metric_vs_speed(rows, prefix, ylabel, f"{name}: {what}{band}")
+        save(f"{prefix.split('_')[0]}_vs_speed", fig)
+
+    vs_speed(table, "rms_kN", "RMS of P - P_static [kN]", "RMS of dynamic wheel loads")
     wheel_cols = {f"domfreq_hz.{w}" for w in results[0].wheel_ids}
     wheels = table[[c for c in table if c in wheel_cols or not c.startswith("domfreq_hz.")]]
-    f_title = f"{name}: dominant frequency of wheel loads{band}"
-    save(
-        "domfreq_vs_speed",
-        plots.metric_vs_speed(wheels, "domfreq_hz", "dominant frequency [Hz]", f_title),
-    )
+    vs_speed(wheels, "domfreq_hz", "dominant frequency [Hz]", "dominant frequency of wheel loads")
     if results[0].response_w_m is None or not any(c.startswith("dif.") for c in table):
         return files
-    dif_title = f"{name}: DIF of girder midspan deflection{band}"
-    save("dif_vs_speed", plots.metric_vs_speed(table, "dif", "DIF [-]", dif_title))
+    vs_speed(table, "dif", "DIF [-]", "DIF of girder midspan deflection")
     save("bridge_response", plots.bridge_response(results, labels, f"{name}: {where}"))
     save("vehicle_accelerations", plots.vehicle_accelerations(results, labels, f"{name}: {where}"))
     bridge = sweep.outputs[0].models.bridge
@@ -121,18 +115,12 @@ def write(cfg: Mapping, sweep: SweepResults, items, values, digitised, out_dir: 
     )
     gates = card.evaluate_gates(case.get("gates") or {})
     out_dir.mkdir(parents=True, exist_ok=True)
-    files = []
-    for name, text in (
-        ("scorecard.txt", card.to_text(gates)),
-        ("scorecard.md", card.to_markdown(gates)),
-        ("junit.xml", card.to_junit_xml(gates)),
-    ):
-        path = out_dir / name
-        path.write_text(text)
-        files.append(path)
-    card.to_csv(out_dir / "scorecard.csv")
-    sweep.table.to_csv(out_dir / "sweep_summary.csv", index=False)
+    files = [out_dir / n for n in ("scorecard.txt", "scorecard.md", "junit.xml")]
+    for path, text in zip(files, (card.to_text, card.to_markdown, card.to_junit_xml), strict=True):
+        path.write_text(text(gates))
     files += [out_dir / "scorecard.csv", out_dir / "sweep_summary.csv"]
+    card.to_csv(files[-2])
+    sweep.table.to_csv(files[-1], index=False)
     if case.get("plots", True):
         files += case_plots(cfg, sweep, out_dir / "plots")
     files.append(write_html(cfg, card, gates, items, out_dir, files))
