@@ -18,6 +18,8 @@ import threading
 import time
 from collections.abc import Iterator, Mapping
 
+from validate.text import fmt_number
+
 log = logging.getLogger("validate")
 
 #: Host and port of the ``mlflow ui`` command the summary prints.
@@ -29,9 +31,7 @@ class ConsoleFormatter(logging.Formatter):
 
     def format(self, record: logging.LogRecord) -> str:
         level = record.levelno
-        prefix = (
-            "error: " if level >= logging.ERROR else "warning: " if level >= logging.WARNING else ""
-        )
+        prefix = "error: " if level >= logging.ERROR else "warning: " * (level >= logging.WARNING)
         return prefix + super().format(record)
 
 
@@ -91,14 +91,6 @@ class Progress:
             ticker.join()
 
 
-def _number(value, fmt: str, missing: str = "-") -> str:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        return missing
-    return format(number, fmt) if math.isfinite(number) else missing
-
-
 def describe(cfg: Mapping) -> str:
     """What the run is: vehicle, road (and seed), bridge or rigid surface, speed."""
     road, bridge, vehicle = (cfg.get(group) or {} for group in ("road", "bridge", "vehicle"))
@@ -127,9 +119,9 @@ def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list
     do not vary says so and what to change, instead of zero RMS values."""
     lines = ["wheel  static kN   rms kN  max kN  min kN  dominant Hz"]
     for i in wheel_ids:
-        cells = [_number(summary.get(f"{k}.{i}"), f"{w}.{d}f").rjust(w) for k, w, d in COLUMNS]
+        cells = [fmt_number(summary.get(f"{k}.{i}"), f"{w}.{d}f").rjust(w) for k, w, d in COLUMNS]
         lines.append(f"{i:<5} " + " ".join(cells))
-    if all(_number(summary.get(f"rms_kN.{w}"), "g", "0") in ("0", "-0") for w in wheel_ids):
+    if all(fmt_number(summary.get(f"rms_kN.{w}"), "g", "0") in ("0", "-0") for w in wheel_ids):
         hint = (
             " (a smooth road on a rigid surface); for a dynamic response choose a rough "
             "road (road=scr, road=iso8608 road.iso_class=B) or a bridge "
@@ -138,12 +130,12 @@ def summary_lines(cfg: Mapping, summary: Mapping, wheel_ids, girder_ids) -> list
         rigid = (cfg.get("bridge") or {}).get("model") == "rigid"
         lines.append("no dynamic wheel load: the wheel loads stay static" + (hint if rigid else ""))
     if girder_ids:
-        difs = "  ".join(f"{g} {_number(summary.get(f'dif.{g}'), '.3f')}" for g in girder_ids)
+        difs = "  ".join(f"{g} {fmt_number(summary.get(f'dif.{g}'), '.3f')}" for g in girder_ids)
         lines.append(f"DIF per girder: {difs}")
         if summary.get("dif_external.max") is not None:
             lines.append(
-                f"DIF max external {_number(summary.get('dif_external.max'), '.3f')}, "
-                f"internal {_number(summary.get('dif_internal.max'), '.3f')}"
+                f"DIF max external {fmt_number(summary.get('dif_external.max'), '.3f')}, "
+                f"internal {fmt_number(summary.get('dif_internal.max'), '.3f')}"
             )
     else:
         lines.append("DIF: none (no bridge: the vehicle runs on a rigid surface)")

@@ -1,4 +1,5 @@
-"""Text helpers of the reports: markdown escapers and one markdown table writer.
+"""Text helpers of the reports: markdown escapers, one markdown table writer, one number
+formatter.
 
 Three escapers, by what the text is: :func:`md_literal` for plain text that must show as it is
 (a case's name and suite, an item's values and units, a gate's message: anything that came
@@ -8,6 +9,7 @@ from a config or a catalogue), :func:`md_code` for a name shown as code (an item
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Sequence
 
@@ -64,10 +66,15 @@ def md_escape(text: object) -> str:
 
 def markdown_table(header: Sequence[object], rows: Iterable[Sequence[object]]) -> str:
     """A GitHub-flavoured markdown table (cells escaped with :func:`md_escape`)."""
-    lines = [
-        "| " + " | ".join(md_escape(h) for h in header) + " |",
-        "|" + "|".join("---" for _ in header) + "|",
-    ]
-    for row in rows:
-        lines.append("| " + " | ".join(md_escape(c) for c in row) + " |")
-    return "\n".join(lines)
+    lines = [header, *rows]
+    cells = ["| " + " | ".join(md_escape(c) for c in line) + " |" for line in lines]
+    return "\n".join([cells[0], "|" + "|".join("---" for _ in header) + "|", *cells[1:]])
+
+
+def fmt_number(value: object, fmt: str, missing: str = "-") -> str:
+    """``value`` formatted with ``fmt``; ``missing`` where it is not a finite number."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return missing
+    return format(number, fmt) if math.isfinite(number) else missing

@@ -14,7 +14,7 @@ import math
 
 import pandas as pd
 
-from validate.text import markdown_table, md_code
+from validate.text import fmt_number, markdown_table, md_code
 
 #: reading name -> (the ambiguity, the adopted reading, this reading)
 READINGS = {
@@ -32,10 +32,9 @@ BY_CONSTRUCTION = {"S3.8dof.gross_weight_kN.reading_text-mass"}
 
 def _score(value) -> float:
     try:
-        number = float(value)
+        return float(value)
     except (TypeError, ValueError):
         return math.nan
-    return number
 
 
 def reading_pairs(card: pd.DataFrame) -> pd.DataFrame:
@@ -114,11 +113,6 @@ def metrics(summary: pd.DataFrame) -> dict[str, float]:
     return out
 
 
-def _fmt(value) -> str:
-    number = _score(value)
-    return "-" if not math.isfinite(number) else f"{number:.2f}"
-
-
 def reading_runs(table: pd.DataFrame) -> pd.DataFrame:
     """Per reading (``adopted`` for the study's own runs): bridge runs, runs with a wheel
     load at or below zero (``liftoff``: the linear contact is invalid there) and the mean
@@ -178,10 +172,10 @@ def readings_markdown(
                 md_code(r["item"]) + (" *" if r["by_construction"] else ""),
                 f"{r['paper_adopted'] or '-'}",
                 f"{r['ours_adopted'] or '-'}",
-                f"{_fmt(r['score_adopted'])} ({r['status_adopted'] or '-'})",
+                f"{fmt_number(r['score_adopted'], '.2f')} ({r['status_adopted'] or '-'})",
                 f"{r['paper_alternative']}",
                 f"{r['ours_alternative']}",
-                f"{_fmt(r['score_alternative'])} ({r['status_alternative']})",
+                f"{fmt_number(r['score_alternative'], '.2f')} ({r['status_alternative']})",
             ]
             for _, r in group.iterrows()
         ]
@@ -206,8 +200,8 @@ def readings_markdown(
             ),
             "",
             f"Mean score over the {verdict['pairs_scored']} pairs compared: "
-            f"{_fmt(verdict['mean_score_adopted'])} ({adopted}) against "
-            f"{_fmt(verdict['mean_score_alternative'])} ({alternative}). {says}"
+            f"{fmt_number(verdict['mean_score_adopted'], '.2f')} ({adopted}) against "
+            f"{fmt_number(verdict['mean_score_alternative'], '.2f')} ({alternative}). {says}"
             + ("" if runs is None else " " + runs_sentence(runs, verdict["reading"])),
             "",
         ]
