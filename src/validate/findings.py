@@ -97,13 +97,7 @@ def _fmt(x, digits: int = 3) -> str:
 
 
 def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) -> list[str]:
-    from validate.cases.parametric.tables import (
-        DIF_READINGS,
-        dif_reading_scores,
-        mass_reading_markdown,
-    )
-
-    masses_text = mass_reading_markdown(masses)
+    from validate.cases.parametric.tables import dif_reading_scores, mass_reading_markdown
 
     rows = []
     for _, r in t3.iterrows():
@@ -113,7 +107,7 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) 
         why = _reason(r["item"]) if verdict in ("disagrees", "partly") else ""
         score = _fmt(r["score"], 2)
         rows.append([r["column"], r["quantity"], _fmt(r["paper"]), ours, score, verdict, why])
-    scores = {k: v for k, v in dif_reading_scores(t3).items() if k in DIF_READINGS}
+    scores, masses_text = dif_reading_scores(t3), mass_reading_markdown(masses)
     if scores["A"] == scores["B"]:
         leaning = "The scores are equal: the simulation cannot tell the readings apart."
     else:

@@ -29,6 +29,15 @@ READING = "reading"
 PAIR_KEYS = ("vehicle", "road", "span", "speed_kmh", "seed")
 
 
+def pairs(table, rows=None):
+    """Bridge runs of ``rows`` (default: all of ``table``) joined with their rigid twins in
+    ``table`` (column suffixes ``_b``, ``_r``)."""
+    rows = table if rows is None else rows
+    bridge, rigid = rows[rows["surface"] == "bridge"], table[table["surface"] == "rigid"]
+    joined = bridge.merge(rigid, on=list(PAIR_KEYS), suffixes=("_b", "_r"))
+    return joined.copy()  # one block: the merge result is fragmented (slow column inserts)
+
+
 def reading_rows(table, reading: str | None = None):
     """The rows of the study (``reading`` None: the runs under the readings the catalogue
     adopts) or of the runs under ``reading``."""
@@ -120,9 +129,8 @@ def _start() -> None:
 
 class FigurePool:
     """The study's figures, drawn in one process per part of :data:`plots.PARTS` while the
-    case scores its items. The processes start with the case, so that their start and imports
-    (about 1 s of CPU each) are done when the figures are asked for; without them
-    (``background`` false, or no process can be started) :meth:`files` draws the figures."""
+    case scores its items; the processes start with the case, so that their imports (about
+    1 s of CPU each) are done by then. Without them :meth:`files` draws the figures."""
 
     def __init__(self, background: bool = True):
         import multiprocessing as mp
@@ -173,9 +181,7 @@ class FigurePool:
 def start_figure_pool(case: Mapping) -> FigurePool | None:
     """The figure processes of a case that draws the study's figures (``case.study_plots``);
     with ``case.n_jobs: 1`` they are drawn in this process."""
-    if not case.get("study_plots", True):
-        return None
-    return FigurePool(background=case.get("n_jobs") != 1)
+    return FigurePool(case.get("n_jobs") != 1) if case.get("study_plots", True) else None
 
 
 def start_plots(
@@ -186,14 +192,9 @@ def start_plots(
     pool = pool or start_figure_pool(cfg["case"])
     if pool is None:
         return None
-    table = reading_rows(sweep.table)
-    keys = set(table["key"])
-    psd_files = {
-        s.key: Path(o.run_dir) / "psd.parquet"
-        for s, o in zip(sweep.sims, sweep.outputs, strict=True)
-        if s.key in keys
-    }
-    return pool.draw(table, psd_files, out_dir / "plots")
+    runs = zip(sweep.sims, sweep.outputs, strict=True)
+    psd_files = {s.key: Path(o.run_dir) / "psd.parquet" for s, o in runs}
+    return pool.draw(reading_rows(sweep.table), psd_files, out_dir / "plots")
 
 
 def report(

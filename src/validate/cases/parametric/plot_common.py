@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from validate.cases.parametric import PAIR_KEYS
+from validate.cases.parametric import pairs as pairs
 
 #: Upper frequency of the PSD plots and histograms [Hz] (the paper's Figs. 24-29: 0-25 Hz).
 PSD_FMAX_HZ = 25.0
@@ -79,13 +79,6 @@ def bridge_runs(table) -> pd.DataFrame:
     return table[table["surface"] == "bridge"]
 
 
-def pairs(table) -> pd.DataFrame:
-    """Bridge runs joined with their rigid twins (column suffixes ``_b``, ``_r``)."""
-    rigid = table[table["surface"] == "rigid"]
-    joined = bridge_runs(table).merge(rigid, on=list(PAIR_KEYS), suffixes=("_b", "_r"))
-    return joined.copy()  # one block: the merge result is fragmented (slow column inserts)
-
-
 def by_speed(speeds, values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(speed [km/h], mean, min, max) of ``values`` over the runs (seeds) at each speed."""
     df = pd.DataFrame({"v": np.asarray(speeds, float), "y": np.asarray(values, float)}).dropna()
@@ -107,12 +100,9 @@ def unique_value(rows, col) -> float:
 
 
 class Canvas:
-    """Figure factory and writer on the Agg canvas (no pyplot state).
-
-    Margins are fixed in inches rather than left to matplotlib's constrained layout, which
-    measures every tick label of every (shared) axis several times and took most of the
-    drawing time (about 1.5 s of CPU per four-panel log-axis figure).
-    """
+    """Figure factory and writer on the Agg canvas (no pyplot state), margins fixed in inches:
+    constrained layout measures every tick label several times (about 1.5 s of CPU for a
+    four-panel log-axis figure)."""
 
     #: Margins [inch]: left (y label and tick labels), right, top (suptitle), bottom.
     MARGINS_IN = (0.75, 0.15, 0.75, 0.5)

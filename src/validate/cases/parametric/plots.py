@@ -236,16 +236,11 @@ def fig15_18(cv: Canvas, table) -> None:
 # --------------------------------------------------------------------------- Figs. 19-21
 
 
-def _hline(ax, f: float, text: str, **style) -> None:
-    """A horizontal line at frequency ``f`` [Hz] labelled ``<text> <f> Hz`` (none for NaN)."""
+def _mark(line, f: float, text: str, **style) -> None:
+    """``line`` (``ax.axhline`` or ``ax.axvline``) at frequency ``f`` [Hz] labelled
+    ``<text> <f> Hz``; none for NaN."""
     if np.isfinite(f):
-        ax.axhline(f, lw=1, label=f"{text} {f:.2f} Hz", **style)
-
-
-def _vline(ax, f: float, text: str, **style) -> None:
-    """A vertical line at frequency ``f`` [Hz] labelled ``<text> <f> Hz`` (none for NaN)."""
-    if np.isfinite(f):
-        ax.axvline(f, label=f"{text} {f:.2f} Hz", **style)
+        line(f, label=f"{text} {f:.2f} Hz", **style)
 
 
 def fig19_20(cv: Canvas, table) -> None:
@@ -271,7 +266,7 @@ def fig19_20(cv: Canvas, table) -> None:
                 offset = (k - 0.5) * 1.2  # side by side at each speed, so both axles show
                 ax.scatter(v + offset, f, s=9, color=colour, alpha=0.45, lw=0)
                 line_band(ax, v, f, f"{axle} axle ({', '.join(axles[axle])})", colour)
-            _hline(ax, f_bounce, "bounce eigenfrequency", color="k", ls="--")
+            _mark(ax.axhline, f_bounce, "bounce eigenfrequency", color="k", ls="--", lw=1)
             title(ax, f"({letter}) {label(ROAD_LABELS, road)} profile")
             ax.set_xlabel("vehicle speed [km/h]")
             ax.set_ylabel("dominant frequency of wheel load [Hz]")
@@ -311,7 +306,7 @@ def fig21(cv: Canvas, table) -> None:
                 line_band(ax, sel["speed_kmh"], sel[cols].mean(axis=1), name, *look)
             for k, ls in (("1", (0, (1, 1.5))), ("2", (0, (5, 2, 1, 2)))):
                 f = unique_value(bridge[bridge["span"] == span], f"bridge_freq_hz.{k}")
-                _hline(ax, f, f"{span}: f{k} =", color=colours[span], ls=ls)
+                _mark(ax.axhline, f, f"{span}: f{k} =", color=colours[span], ls=ls, lw=1)
         title(ax, f"({letter}) {label(ROAD_LABELS, road)} profile")
         ax.set_xlabel("vehicle speed [km/h]")
         ax.set_ylabel("dominant frequency of girder deflection [Hz]")
@@ -373,22 +368,18 @@ def fig22_23(cv: Canvas, table) -> None:
                 look = {"label": labels, "alpha": 0.75, "color": [colours[s] for s, _ in span_list]}
                 # stepfilled: one polygon per span, not a patch per bar
                 ax.hist(data, bins=bins, stacked=True, histtype="stepfilled", **look)
-                _vline(ax, f_bounce, "bounce eigenfrequency", color="k", ls="--", lw=1)
+                _mark(ax.axvline, f_bounce, "bounce eigenfrequency", color="k", ls="--", lw=1)
                 if what == "girders":
                     for s, _ in span_list:
                         f1 = unique_value(rows[rows["span"] == s], "bridge_freq_hz.1")
-                        _vline(ax, f1, f"{s}: f1 =", color=colours[s], ls=":", lw=1.6, zorder=3)
+                        style = {"color": colours[s], "ls": ":", "lw": 1.6, "zorder": 3}
+                        _mark(ax.axvline, f1, f"{s}: f1 =", **style)
                 title(ax, f"({'abc'[i]}) {label(TRUCK_LABELS, truck)}: {what}")
                 beyond = np.concatenate([d[d > bins[-1]] for d in data])
                 if beyond.size:
                     text = f"{beyond.size} more from {beyond.min():.1f} to {beyond.max():.1f} Hz"
-                    corner = {
-                        "ha": "right",
-                        "va": "bottom",
-                        "fontsize": 7,
-                        "transform": ax.transAxes,
-                    }
-                    ax.text(0.99, 0.03, text + " (off axis)", **corner)
+                    where = {"transform": ax.transAxes, "fontsize": 7}
+                    ax.text(0.99, 0.03, text + " (off axis)", ha="right", va="bottom", **where)
                 ax.set_xlim(0.0, bins[-1])
                 ax.set_ylabel("count")
                 ax.grid(alpha=0.3)

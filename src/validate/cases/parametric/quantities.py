@@ -10,9 +10,7 @@ bridge of a rigid run's pair), ``run_m``, ``speed_kmh``, ``seed``, and its summa
 A catalogue item names its quantity and its conditions (validation/items/*.yaml):
 :func:`item_value` selects the rows its conditions describe (:func:`select`) and forms the
 value its scoring rule needs, one value per roughness seed (:class:`~validate.scoring.Seeds`)
-so that the reference is scored against the seeds' spread. The readings behind each quantity
-(what is averaged over what, which runs pair with which) are stated next to each definition
-below and in the items' notes.
+so that the reference is scored against the seeds' spread.
 """
 
 from __future__ import annotations
@@ -25,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from validate.cases.parametric import PAIR_KEYS, QuantityError
+from validate.cases.parametric import QuantityError, pairs
 from validate.reference import Curve
 from validate.scoring import Seeds
 from vbisim.signals import pearson
@@ -133,8 +131,7 @@ def _channel_stat(prefix: str, channels: str, what: str, stat=np.nanmean, scale:
         else:
             cols = ch.wheel_cols(rows, prefix)
             cols = cols if channels == "wheels" else _axle(cols, channels)
-        values = _row_stat(rows, cols, what, stat)
-        return values * scale if scale != 1.0 else values
+        return _row_stat(rows, cols, what, stat) * scale
 
     return per_run
 
@@ -195,19 +192,12 @@ def _corr(rows, ch, axle: str) -> float:
     return pearson(per_run(f"rms_kN.{axle}_axle_mean", rows, ch), per_run("dif.mean", rows, ch))
 
 
-def pairs(table: pd.DataFrame, rows: pd.DataFrame) -> pd.DataFrame:
-    """Bridge runs of ``rows`` joined with their rigid twins of ``table`` (suffixes _b, _r)."""
-    bridge = rows[rows["surface"] == "bridge"]
-    rigid = table[table["surface"] == "rigid"]
-    joined = bridge.merge(rigid, on=list(PAIR_KEYS), suffixes=("_b", "_r"))
+def paired_values(table, rows, ch, prefix: str) -> tuple[np.ndarray, np.ndarray]:
+    """(rigid, bridge) values of ``prefix.<wheel>`` over every bridge run of ``rows`` and its
+    rigid twin in ``table``, and every wheel."""
+    joined = pairs(table, rows)
     if joined.empty:
         raise QuantityError("no bridge runs with rigid-surface twins in the selection")
-    return joined
-
-
-def paired_values(table, rows, ch, prefix: str) -> tuple[np.ndarray, np.ndarray]:
-    """(rigid, bridge) values of ``prefix.<wheel>`` over every pair and wheel."""
-    joined = pairs(table, rows)
     xs, ys = [], []
     for col in ch.wheel_cols(rows, prefix):
         r, b = joined[f"{col}_r"].to_numpy(float), joined[f"{col}_b"].to_numpy(float)
@@ -334,13 +324,10 @@ def quantity(name: str, table: pd.DataFrame, rows: pd.DataFrame, ch: Channels):
     that seed, where the rigid twins of a bridge run are found)."""
     if rows.empty:
         raise QuantityError(f"no runs for {name!r}")
-    value = ratio_quantity(name, table, rows, ch) if ":" in name else None
-    if value is None and name.startswith("|"):
-        value = distance_quantity(name, table, rows, ch)
-    if value is None:
-        value = pooled_quantity(name, table, rows, ch)
-    if value is not None:
-        return value
+    for form in (ratio_quantity, distance_quantity, pooled_quantity):
+        value = form(name, table, rows, ch)
+        if value is not None:
+            return value
     if name in PER_RUN:
         return float(np.nanmean(per_run(name, rows, ch)))
     if name in rows.columns:  # a per-run summary metric, e.g. static_kN.total: its mean

@@ -8,6 +8,7 @@ mean over seeds and the seeds' range.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -19,6 +20,7 @@ from validate.cases.parametric.quantities import Channels, item_value, per_run, 
 from validate.reference import table4 as paper_table4
 from validate.scoring import Seeds
 from validate.text import markdown_table
+from vbisim.signals import pearson
 
 #: Table 3's columns and the item-id stem of each.
 TABLE3_COLUMNS = (
@@ -120,10 +122,8 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
         cells = [label]
         for column in columns:
             r = frame[(frame["column"] == column) & (frame["quantity"] == label)].iloc[0]
-            if r["role"] == "calibration":
-                score = "calibration"
-            else:
-                score = "-" if r["score"] is None or pd.isna(r["score"]) else f"{r['score']:.2f}"
+            score = "-" if pd.isna(r["score"]) else f"{r['score']:.2f}"
+            score = "calibration" if r["role"] == "calibration" else score
             ours = f"{r['ours_mean']:.3f}"
             if r["n_seeds"] != 1:
                 ours += f" [{r['ours_min']:.3f}, {r['ours_max']:.3f}]"
@@ -201,7 +201,7 @@ def table4(table: pd.DataFrame) -> pd.DataFrame:
 def table4_markdown(frame: pd.DataFrame) -> str:
     body = []
     for _, r in frame.iterrows():
-        paper = "-" if r["paper_hz"] is None or pd.isna(r["paper_hz"]) else f"{r['paper_hz']:g}"
+        paper = "-" if pd.isna(r["paper_hz"]) else f"{r['paper_hz']:g}"
         body.append(
             [
                 r["vehicle"],
@@ -355,22 +355,13 @@ def correlations(catalogue: Mapping, table: pd.DataFrame, frame3: pd.DataFrame) 
     for _, r in frame3[frame3["quantity"].str.contains("correlation")].iterrows():
         stem, axle = r["item"].split(".")[1:3]
         out[f"corr.table3.{stem}.{axle}_axle"] = float(r["ours_mean"])
-    for vehicle in ("tno_7dof", "dump_8dof"):
-        key = {"tno_7dof": "7dof", "dump_8dof": "8dof"}[vehicle]
-        try:
-            value = quantity(
-                "corr.rms_kN.rigid_vs_bridge",
-                table,
-                select(table, {"vehicle": vehicle}),
-                Channels(),
-            )
+    for vehicle, key in (("tno_7dof", "7dof"), ("dump_8dof", "8dof")):
+        with contextlib.suppress(QuantityError):
+            rows = select(table, {"vehicle": vehicle})
+            value = quantity("corr.rms_kN.rigid_vs_bridge", table, rows, Channels())
             out[f"corr.rms_rigid_vs_bridge.{key}"] = float(value)
-        except QuantityError:
-            pass
     bridge = table[table["surface"] == "bridge"]
     if not bridge.empty:
-        from vbisim.signals import pearson
-
         out["corr.dif_vs_rms.all_bridge_runs"] = pearson(
             per_run("rms_kN.mean_all_wheels", bridge, Channels()),
             per_run("dif.mean", bridge, Channels()),
@@ -379,29 +370,26 @@ def correlations(catalogue: Mapping, table: pd.DataFrame, frame3: pd.DataFrame) 
 
 
 def write_tables(catalogue, table, card, out_dir: Path) -> tuple[list[Path], dict[str, float]]:
-    """Write table3.{csv,md}, table4.{csv,md}, section5_1.{csv,md}; return files and metrics."""
+    """Write table3.{csv,md}, table4.{csv,md}, table4_mass_readings.csv and section5_1.{csv,md};
+    return files and metrics."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    files: list[Path] = []
-    metrics: dict[str, float] = {}
-    f3 = table3(catalogue, table, card)
-    readings = dif_reading_scores(f3)
-    f3.to_csv(out_dir / "table3.csv", index=False)
-    (out_dir / "table3.md").write_text(table3_markdown(f3, readings))
-    files += [out_dir / "table3.csv", out_dir / "table3.md"]
-    for name, score in readings.items():
-        metrics[f"reading.table3_dif.{name}"] = score
-    f4 = table4(table)
-    f4.to_csv(out_dir / "table4.csv", index=False)
-    masses = mass_reading_table()
-    masses.to_csv(out_dir / "table4_mass_readings.csv", index=False)
-    (out_dir / "table4.md").write_text(table4_markdown(f4) + "\n" + mass_reading_markdown(masses))
-    files += [out_dir / "table4.csv", out_dir / "table4.md", out_dir / "table4_mass_readings.csv"]
+    f3, f4, s51 = table3(catalogue, table, card), table4(table), section51(catalogue, table)
+    masses, readings = mass_reading_table(), dif_reading_scores(f3)
+    files = []
+    for name, frame, text in (
+        ("table3", f3, table3_markdown(f3, readings)),
+        ("table4", f4, table4_markdown(f4) + "\n" + mass_reading_markdown(masses)),
+        ("table4_mass_readings", masses, None),
+        ("section5_1", s51, section51_markdown(s51)),
+    ):
+        frame.to_csv(out_dir / f"{name}.csv", index=False)
+        files.append(out_dir / f"{name}.csv")
+        if text is not None:
+            (out_dir / f"{name}.md").write_text(text)
+            files.append(out_dir / f"{name}.md")
+    metrics = {f"reading.table3_dif.{name}": score for name, score in readings.items()}
     for reading, error in masses.groupby("reading")["rel_error"].mean().items():
         metrics[f"reading.8dof_mass.{reading}.table4_mean_rel_error"] = float(error)
-    s51 = section51(catalogue, table)
-    s51.to_csv(out_dir / "section5_1.csv", index=False)
-    (out_dir / "section5_1.md").write_text(section51_markdown(s51))
-    files += [out_dir / "section5_1.csv", out_dir / "section5_1.md"]
     for _, r in s51.iterrows():
         key = f"s5_1.rms_mean_kN.{r['vehicle'].replace(' ', '').lower()}.{r['surface'].split()[0]}"
         metrics[key] = float(r["ours_mean_kN"])
