@@ -59,13 +59,8 @@ def span_colours(table) -> dict[str, str]:
 def channels(rows: pd.DataFrame, prefix: str, pattern: re.Pattern) -> list[str]:
     """Channel names ``<name>`` of the ``prefix.<name>`` columns with data in ``rows``
     (girders in numerical order)."""
-    names = [
-        col.split(".", 1)[1]
-        for col in rows.columns
-        if col.startswith(prefix + ".")
-        and pattern.match(col.split(".", 1)[1])
-        and rows[col].notna().any()
-    ]
+    cols = [c for c in rows.columns if c.startswith(prefix + ".") and rows[c].notna().any()]
+    names = [c.split(".", 1)[1] for c in cols if pattern.match(c.split(".", 1)[1])]
     if pattern is GIRDER:
         return sorted(names, key=lambda n: int(GIRDER.match(n).group(1)))
     return names
@@ -82,18 +77,13 @@ def bridge_runs(table) -> pd.DataFrame:
 def by_speed(speeds, values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(speed [km/h], mean, min, max) of ``values`` over the runs (seeds) at each speed."""
     df = pd.DataFrame({"v": np.asarray(speeds, float), "y": np.asarray(values, float)}).dropna()
-    g = df.groupby("v")["y"]
-    mean, lo, hi = g.mean(), g.min(), g.max()
-    return mean.index.to_numpy(), mean.to_numpy(), lo.to_numpy(), hi.to_numpy()
+    stats = df.groupby("v")["y"].agg(["mean", "min", "max"])
+    return stats.index.to_numpy(), *(stats[s].to_numpy() for s in ("mean", "min", "max"))
 
 
 def unique_value(rows, col) -> float:
     """The value of a per-truck or per-bridge column (median over rows; NaN if absent)."""
-    if col not in rows:
-        return float("nan")
-    v = rows[col].to_numpy(float)
-    v = v[np.isfinite(v)]
-    return float(np.median(v)) if v.size else float("nan")
+    return float(rows[col].median()) if col in rows else float("nan")
 
 
 # -------------------------------------------------------------------------------- drawing

@@ -76,9 +76,6 @@ def axle_sides(wheel_ids: Sequence[str]) -> dict[tuple[str, str], list[str]]:
     return groups
 
 
-# ------------------------------------------------------------------------------- Fig. 14
-
-
 def _pearson_text(x, y) -> str:
     x, y = np.asarray(x, float), np.asarray(y, float)
     ok = np.isfinite(x) & np.isfinite(y)
@@ -170,9 +167,6 @@ def fig14(cv: Canvas, table) -> None:
     cv.save(fig, "fig14_rigid_vs_bridge.png", fig_title(14, caption))
 
 
-# --------------------------------------------------------------------------- Figs. 15-18
-
-
 def _axle_panel(ax, at_span, groups, axle: str) -> None:
     """RMS [kN] against speed of the left and right wheels of ``axle``, bridge and rigid."""
     for side in ("left", "right"):
@@ -231,9 +225,6 @@ def fig15_18(cv: Canvas, table) -> None:
             )
             name = _file_name(number, f"rms_dif_vs_speed_{truck}_{road}")
             cv.save(fig, name, fig_title(number, caption))
-
-
-# --------------------------------------------------------------------------- Figs. 19-21
 
 
 def _mark(line, f: float, text: str, **style) -> None:
@@ -319,8 +310,6 @@ def fig21(cv: Canvas, table) -> None:
     cv.save(fig, "fig21_girder_domfreq_vs_speed.png", fig_title(21, caption))
 
 
-# --------------------------------------------------------------------------- Figs. 22-23
-
 #: The histograms' rows: what, and the pattern of its channels (None: the bounce motion).
 _HISTOGRAMS = (("wheel loads", WHEEL), ("bounce motion", None), ("girders", GIRDER))
 
@@ -392,8 +381,6 @@ def fig22_23(cv: Canvas, table) -> None:
         )
         cv.save(fig, _file_name(number, f"domfreq_histograms_{road}"), fig_title(number, caption))
 
-
-# ----------------------------------------------------------------------------- entry point
 
 FAMILIES = (fig14, fig15_18, fig19_20, fig21, fig22_23)
 #: The figures in two parts of about equal drawing time, which two processes can draw at once
