@@ -270,14 +270,10 @@ def render(folder: Path, source: dict) -> str:
     from validate.cases.parametric import readings
 
     folder = Path(folder)
-    card = pd.read_csv(folder / "scorecard.csv")
-    t3 = pd.read_csv(folder / "table3.csv")
-    t4 = pd.read_csv(folder / "table4.csv")
-    s51 = pd.read_csv(folder / "section5_1.csv")
-    masses = pd.read_csv(folder / "table4_mass_readings.csv")
+    t = {name: pd.read_csv(folder / f"{name}.csv") for name in TABLES.split() if name != "readings"}
     # the readings of the paper's ambiguities, each item beside its alternative
     pairs = pd.read_csv(folder / "readings.csv", keep_default_na=False, na_values=[""])
-    runs = pd.read_csv(folder / "reading_runs.csv")
+    card = t["scorecard"]
     counted = card[card["status"].isin(["scored", "invalid"]) & (card["weight"] > 0)]
     alternatives = int(card["id"].str.contains(".reading_", regex=False).sum())
     unweighted = int((card["status"].isin(["scored", "invalid"]) & (card["weight"] == 0)).sum())
@@ -299,11 +295,11 @@ def render(folder: Path, source: dict) -> str:
         f" {unweighted - alternatives} adopted-reading items this case shows beside them (the"
         " readings section below).",
         "",
-        *_table3_section(t3, masses, card),
-        *_table4_section(t4),
-        *_s51_section(s51, card),
+        *_table3_section(t["table3"], t["table4_mass_readings"], card),
+        *_table4_section(t["table4"]),
+        *_s51_section(t["section5_1"], card),
         *_claims_section(card),
-        readings.readings_markdown(pairs, readings.verdicts(pairs), runs),
+        readings.readings_markdown(pairs, readings.verdicts(pairs), t["reading_runs"]),
         "",
     ]
     return "\n".join(lines)

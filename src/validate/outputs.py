@@ -277,17 +277,14 @@ def save_result(result: SimulationResult, directory) -> list[Path]:
             fields[f.name] = {"array": {"shape": list(value.shape), "dtype": value.dtype.str}}
         else:
             fields[f.name] = {"value": _encode(value)}
-    directory = Path(directory)
-    arrays = replace_atomically(
-        directory / RESULT_ARRAYS_FILE,
-        lambda tmp: pq.write_table(
-            pa.Table.from_arrays(columns, names=names), tmp, use_dictionary=False
-        ),
-    )
+    directory, table = Path(directory), pa.Table.from_arrays(columns, names=names)
     text = json.dumps({"fields": fields}, indent=1, allow_nan=False)
     return [
-        arrays,
-        replace_atomically(directory / RESULT_FIELDS_FILE, lambda t: t.write_text(text)),
+        replace_atomically(
+            directory / RESULT_ARRAYS_FILE,
+            lambda tmp: pq.write_table(table, tmp, use_dictionary=False),
+        ),
+        replace_atomically(directory / RESULT_FIELDS_FILE, lambda tmp: tmp.write_text(text)),
     ]
 
 

@@ -21,9 +21,8 @@ def _plain_power(text: str) -> str:
 
 
 def plain_log_ticks(ax, which: str = "both") -> None:
-    """Log-axis tick labels as plain text (``10⁻³``) instead of mathtext: the same ticks
-    and labels, without parsing a TeX expression for every label (about 1.5 s of CPU over
-    the study's PSD figures)."""
+    """Plain-text log tick labels on the ``which`` axis of ``ax`` (about 1.5 s of CPU less
+    over the study's PSD figures)."""
     from matplotlib.ticker import LogFormatterSciNotation
 
     class PlainLogFormatter(LogFormatterSciNotation):

@@ -100,14 +100,13 @@ def write_readings(card, table, out_dir: Path) -> tuple[list[Path], dict]:
     ``readings.md``; the ``reading.*`` metrics (:mod:`.readings`)."""
     from validate.cases.parametric import readings
 
-    pairs = readings.reading_pairs(card.to_dataframe())
-    if pairs.empty:
+    items = readings.reading_pairs(card.to_dataframe())
+    if items.empty:
         return [], {}
-    summary = readings.verdicts(pairs)
-    runs = readings.reading_runs(table)
-    pairs.to_csv(out_dir / "readings.csv", index=False)
+    summary, runs = readings.verdicts(items), readings.reading_runs(table)
+    items.to_csv(out_dir / "readings.csv", index=False)
     runs.to_csv(out_dir / "reading_runs.csv", index=False)
-    (out_dir / "readings.md").write_text(readings.readings_markdown(pairs, summary, runs) + "\n")
+    (out_dir / "readings.md").write_text(readings.readings_markdown(items, summary, runs) + "\n")
     files = [out_dir / n for n in ("readings.csv", "reading_runs.csv", "readings.md")]
     return files, readings.metrics(summary)
 

@@ -104,13 +104,9 @@ def dif_reading_scores(frame: pd.DataFrame, tolerance: float = 0.03) -> dict[str
     from validate.scoring.functions import decay
 
     dif = frame[frame["quantity"] == "mean DIF"]
-    out = {}
-    for name in DIF_READINGS:
-        errors = np.abs(
-            dif["ours_mean"].to_numpy(float) - dif[f"paper_reading_{name}"].to_numpy(float)
-        )
-        out[name] = float(np.mean([decay(e / tolerance) for e in errors]))
-    return out
+    ours = dif["ours_mean"].to_numpy(float)
+    errors = {n: np.abs(ours - dif[f"paper_reading_{n}"].to_numpy(float)) for n in DIF_READINGS}
+    return {n: float(np.mean([decay(e / tolerance) for e in errs])) for n, errs in errors.items()}
 
 
 def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
