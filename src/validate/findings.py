@@ -156,17 +156,14 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
         v = build_vehicle(load_preset("vehicle", preset))
         statics += [p for w, p in zip(v.wheel_ids, v.static_load_N, strict=True) if w[0] == "R"]
     rear_static_kN = float(sum(statics) / len(statics)) / 1e3
-
-    def cell(column: str, quantity: str) -> pd.Series:
-        return t3[(t3["column"] == column) & (t3["quantity"] == quantity)].iloc[0]
-
+    cells = t3.set_index(["column", "quantity"])
     rows = []
     expected = {"SCR": "A", "UER": "B"}  # the catalogue's reading of 'very smooth or smooth'
     for reading, factor in (("kN (as printed)", 1.0), ("tonne-force", TONNE_FORCE_KN)):
         for road, key in (("SCR", "scr"), ("UER", "uer")):
             gd = float(load_preset("road", key)["gd_n0_m3"]) * factor**2
-            rms = float(cell(road, "rear axle: mean RMS [kN]")["ours_mean"]) * factor
-            dif = cell(road, "mean DIF")
+            rms = float(cells.loc[(road, "rear axle: mean RMS [kN]"), "ours_mean"]) * factor
+            dif = cells.loc[(road, "mean DIF")]
             tonne_force = str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-"))
             ours = f"{float(dif['ours_mean']):.3f}" if factor == 1.0 else tonne_force
             iso = iso8608_class(gd)

@@ -1,10 +1,8 @@
 """The one key cleaner: MLflow parameter, metric and tag keys.
 
-MLflow accepts keys made of ``[A-Za-z0-9_.- /]`` up to 250 characters, and refuses path
-segments that are empty, ``.`` or ``..``. Every key the app writes (flattened config keys,
-summary metrics, ``score.*`` keys of catalogue items) goes through :func:`mlflow_key`, so a key
-that is valid is left unchanged and one that is not is mapped to the same clean key everywhere.
-See ``docs/architecture.md`` (file contract: metric keys).
+Every key the app writes (flattened config keys, summary metrics, ``score.*`` keys of catalogue
+items) goes through :func:`mlflow_key`, so a key MLflow accepts is left unchanged and one it
+refuses is mapped to the same clean key everywhere (docs/architecture.md, file contract).
 """
 
 from __future__ import annotations

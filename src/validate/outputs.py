@@ -44,18 +44,15 @@ def result_metrics(result: SimulationResult | CrossingMetrics) -> dict[str, floa
     acceleration, ``domfreq_hz.<girder>`` of the dynamic midspan deflection; ``liftoff`` 1 or 0).
     """
     m = crossing_metrics(result) if isinstance(result, SimulationResult) else result
-    out: dict[str, float] = {}
-    for w, wid in enumerate(m.wheel_ids):
-        out[f"static_kN.{wid}"] = m.static_load_N[w] / 1e3
-    out["static_kN.total"] = float(m.static_load_N.sum()) / 1e3
+    out = {"static_kN.total": float(m.static_load_N.sum()) / 1e3, "liftoff": float(m.liftoff)}
     dlc = m.dynamic_load_coefficient
     for w, wid in enumerate(m.wheel_ids):
+        out[f"static_kN.{wid}"] = m.static_load_N[w] / 1e3
         out[f"rms_kN.{wid}"] = m.rms_dynamic_load_N[w] / 1e3
         out[f"dlc.{wid}"] = dlc[w]
         out[f"max_kN.{wid}"] = float(m.max_load_N[w]) / 1e3
         out[f"min_kN.{wid}"] = float(m.min_load_N[w]) / 1e3
         out[f"domfreq_hz.{wid}"] = m.load_dominant_hz[w]
-    out["liftoff"] = float(m.liftoff)
     for i, dof in enumerate(m.dof_names):
         out[f"domfreq_hz.{dof}"] = m.acceleration_dominant_hz[i]
     for r, rid in enumerate(m.response_ids):
@@ -140,21 +137,15 @@ def replace_atomically(path: Path, write) -> Path:
     return path
 
 
-def _jsonable(value):
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
+def _finite_or_none(value):
+    value = value.item() if isinstance(value, np.generic) else value
+    return None if isinstance(value, float) and not math.isfinite(value) else value
 
 
 def summary_json(summary: Mapping) -> str:
     """The text of ``summary.json``: sorted keys, indent 2, non-finite values as ``null``."""
-    return json.dumps(_jsonable(dict(summary)), indent=2, sort_keys=True)
+    flat = {str(k): _finite_or_none(v) for k, v in summary.items()}
+    return json.dumps(flat, indent=2, sort_keys=True)
 
 
 def write_summary(directory, summary: Mapping) -> Path:

@@ -113,9 +113,8 @@ def wheel_loads(results: Sequence[SimulationResult], labels: Sequence[str], titl
         ax.set_title(f"{wid} (static {results[0].static_load_N[w] / 1e3:.1f} kN)", fontsize=9)
         ax.set_ylabel("P - P_static [kN]")
 
-    return panels(
-        results[0].wheel_ids, draw, "wheel position in window [m]", title or "dynamic wheel loads"
-    )
+    xlabel = "wheel position in window [m]"
+    return panels(results[0].wheel_ids, draw, xlabel, title or "dynamic wheel loads")
 
 
 #: Decades of a PSD's log axis below the highest plotted value: the band that carries power;
@@ -203,9 +202,8 @@ def wheel_load_psds(
         ax.set_title(wid, fontsize=9)
         ax.set_ylabel("PSD [kN^2/Hz]")
 
-    return panels(
-        groups[0][0].wheel_ids, draw, "frequency [Hz]", title or "PSD of dynamic wheel loads"
-    )
+    title = title or "PSD of dynamic wheel loads"
+    return panels(groups[0][0].wheel_ids, draw, "frequency [Hz]", title)
 
 
 def metric_vs_speed(table, metric_prefix: str, ylabel: str, title: str):
@@ -244,9 +242,8 @@ def bridge_response(results: Sequence[SimulationResult], labels: Sequence[str], 
         ax.set_ylabel("deflection [mm]")
         ax.invert_yaxis()  # downward positive: draw it downward
 
-    return panels(
-        results[0].response_ids, draw, "first axle position [m]", title or "bridge response"
-    )
+    xlabel = "first axle position [m]"
+    return panels(results[0].response_ids, draw, xlabel, title or "bridge response")
 
 
 def vehicle_accelerations(

@@ -208,8 +208,7 @@ def report(
     catalogue = {item.id: item for item in load_catalogue()} | {item.id: item for item in items}
     files, metrics = write_tables(catalogue, reading_rows(sweep.table), card, out_dir)
     files_r, metrics_r = write_readings(card, sweep.table, out_dir)
-    files += files_r
-    metrics.update(metrics_r)
+    files, metrics = files + files_r, {**metrics, **metrics_r}
     if plots is None:
         plots = start_plots(cfg, sweep, out_dir)
     if plots is not None:

@@ -22,9 +22,6 @@ GIRDER = re.compile(r"^G(\d+)$")
 _SPAN_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple")
 
 
-# ----------------------------------------------------------------------------- table helpers
-
-
 def label(mapping: Mapping, name) -> str:
     return mapping.get(name, str(name))
 
@@ -84,9 +81,6 @@ def by_speed(speeds, values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 def unique_value(rows, col) -> float:
     """The value of a per-truck or per-bridge column (median over rows; NaN if absent)."""
     return float(rows[col].median()) if col in rows else float("nan")
-
-
-# -------------------------------------------------------------------------------- drawing
 
 
 class Canvas:

@@ -80,8 +80,7 @@ def verdicts(pairs: pd.DataFrame) -> pd.DataFrame:
             & (group["status_alternative"] == "scored")
             & ~group["by_construction"].astype(bool)
         ]
-        a = float(both["score_adopted"].mean()) if len(both) else math.nan
-        b = float(both["score_alternative"].mean()) if len(both) else math.nan
+        a, b = (float(both[f"score_{side}"].mean()) for side in ("adopted", "alternative"))
         first = group.iloc[0]
         if not len(both) or abs(a - b) < TIE:
             supported = "undecided"
@@ -119,19 +118,18 @@ def reading_runs(table: pd.DataFrame) -> pd.DataFrame:
     dynamic load coefficient of the rear wheels [-] (RMS / static)."""
     bridge = table[table["surface"] == "bridge"] if "surface" in table else table
     names = bridge["reading"].fillna("adopted") if "reading" in bridge else "adopted"
-    bridge = bridge.assign(reading=names)
+    liftoff = bridge["liftoff"].fillna(0).astype(bool) if "liftoff" in bridge else False
+    bridge = bridge.assign(reading=names, liftoff=liftoff)
     rear = [c for c in bridge.columns if c.startswith("dlc.R")]
     out = []
     for name, group in bridge.groupby("reading", sort=False):
-        dlc = group[rear].to_numpy(float)
+        dlc = pd.Series(group[rear].to_numpy(float).ravel()).mean() if rear else math.nan
         out.append(
             {
                 "reading": name,
                 "bridge_runs": len(group),
-                "liftoff_runs": int(group["liftoff"].fillna(0).astype(bool).sum())
-                if "liftoff" in group
-                else 0,
-                "rear_dlc_mean": float(pd.Series(dlc.ravel()).mean()) if rear else math.nan,
+                "liftoff_runs": int(group["liftoff"].sum()),
+                "rear_dlc_mean": float(dlc),
             }
         )
     return pd.DataFrame(out)

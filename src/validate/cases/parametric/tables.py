@@ -61,11 +61,13 @@ TABLE4_MOTIONS = (
 VEHICLE_LABEL = {"tno_7dof": "7 DOF", "dump_8dof": "8 DOF"}
 
 
-def _stats(value) -> tuple[float, float, float, int]:
-    """(mean, min, max, n) over seeds of a scalar or Seeds value."""
+def _stats(value, unit: str = "") -> dict:
+    """``ours_mean<unit>``, ``ours_min<unit>``, ``ours_max<unit>`` and ``n_seeds`` over the
+    seeds of a scalar or Seeds value."""
     values = value.values if isinstance(value, Seeds) else (value,)
     arr = np.asarray([float(v) for v in values], dtype=float)
-    return float(np.mean(arr)), float(np.min(arr)), float(np.max(arr)), arr.size
+    stats = {"mean": np.mean(arr), "min": np.min(arr), "max": np.max(arr)}
+    return {**{f"ours_{k}{unit}": float(v) for k, v in stats.items()}, "n_seeds": arr.size}
 
 
 def table3(catalogue: Mapping, table: pd.DataFrame, card) -> pd.DataFrame:
@@ -76,17 +78,13 @@ def table3(catalogue: Mapping, table: pd.DataFrame, card) -> pd.DataFrame:
         for label, suffix in TABLE3_ROWS:
             item_id = f"T3.{stem}.{suffix}"
             item = catalogue[item_id]
-            mean, lo, hi, n = _stats(item_value(item, table))
             result = scored.get(item_id)
             row = {
                 "column": column,
                 "quantity": label,
                 "item": item_id,
                 "paper": item.value,
-                "ours_mean": mean,
-                "ours_min": lo,
-                "ours_max": hi,
-                "n_seeds": n,
+                **_stats(item_value(item, table)),
                 "status": result.status if result is not None else "not scored",
                 "score": result.score if result is not None else None,
                 "role": item.role,
@@ -128,6 +126,8 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
     dif = frame[frame["quantity"] == "mean DIF"]
     body.append(["mean DIF, reading B (paper)", *(f"{v:g}" for v in dif["paper_reading_B"])])
     best = max(readings, key=readings.get)
+    tie = " (the scores are equal: the simulation cannot tell them apart)."
+    tie = tie if len(set(readings.values())) == 1 else "."
     lines = [
         "# Table 3 recomputed: correlation between RMS values and DIF",
         "",
@@ -151,12 +151,7 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
         "",
         "The readings differ by at most 0.016 per cell, inside the items' 0.03 tolerance, so"
         " the scores separate them only where the simulation is already off. "
-        f"The simulation agrees better with reading {best}"
-        + (
-            " (the scores are equal: the simulation cannot tell them apart)."
-            if len(set(readings.values())) == 1
-            else "."
-        ),
+        f"The simulation agrees better with reading {best}{tie}",
         "",
     ]
     return "\n".join(lines)
@@ -198,15 +193,8 @@ def table4_markdown(frame: pd.DataFrame) -> str:
     body = []
     for _, r in frame.iterrows():
         paper = "-" if pd.isna(r["paper_hz"]) else f"{r['paper_hz']:g}"
-        body.append(
-            [
-                r["vehicle"],
-                r["motion"],
-                paper,
-                f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
-                f"{r['eigen_hz']:.2f}",
-            ]
-        )
+        spread = f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]"
+        body.append([r["vehicle"], r["motion"], paper, spread, f"{r['eigen_hz']:.2f}"])
     return "\n".join(
         [
             "# Table 4 recomputed: typical dominant frequencies of vehicle motion [Hz]",
@@ -265,15 +253,10 @@ def mass_reading_markdown(frame: pd.DataFrame) -> str:
     )
     body = frame[frame["motion"].str.startswith("body")].groupby("reading")["rel_error"].mean()
     best = summary["error"].idxmin()
+    pct = "{:.1f} %".format
     rows = [
-        [
-            r,
-            MASS_READINGS[r],
-            f"{summary.loc[r, 'weight']:.1f}",
-            f"{100 * body[r]:.1f} %",
-            f"{100 * summary.loc[r, 'error']:.1f} %",
-        ]
-        for r in summary.index
+        [r, MASS_READINGS[r], f"{s['weight']:.1f}", pct(100 * body[r]), pct(100 * s["error"])]
+        for r, s in summary.iterrows()
     ]
     return "\n".join(
         [
@@ -305,32 +288,16 @@ def section51(catalogue: Mapping, table: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for vehicle, surface, item_id in S51_CELLS:
         item = catalogue[item_id]
-        mean, lo, hi, n = _stats(item_value(item, table))
-        rows.append(
-            {
-                "vehicle": vehicle,
-                "surface": surface,
-                "item": item_id,
-                "paper_kN": item.value,
-                "ours_mean_kN": mean,
-                "ours_min_kN": lo,
-                "ours_max_kN": hi,
-                "n_seeds": n,
-            }
-        )
+        cell = {"vehicle": vehicle, "surface": surface, "item": item_id, "paper_kN": item.value}
+        rows.append({**cell, **_stats(item_value(item, table), "_kN")})
     return pd.DataFrame(rows)
 
 
 def section51_markdown(frame: pd.DataFrame) -> str:
-    body = [
-        [
-            r["vehicle"],
-            r["surface"],
-            f"{r['paper_kN']:g}",
-            f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]",
-        ]
-        for _, r in frame.iterrows()
-    ]
+    body = []
+    for _, r in frame.iterrows():
+        ours = f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]"
+        body.append([r["vehicle"], r["surface"], f"{r['paper_kN']:g}", ours])
     return "\n".join(
         [
             "# Section 5.1: mean RMS of the dynamic wheel loads, rigid surface vs bridge [kN]",
