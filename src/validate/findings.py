@@ -97,13 +97,7 @@ def _fmt(x, digits: int = 3) -> str:
 
 
 def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) -> list[str]:
-    from validate.cases.parametric.tables import (
-        DIF_READINGS,
-        dif_reading_scores,
-        mass_reading_markdown,
-    )
-
-    masses_text = mass_reading_markdown(masses)
+    from validate.cases.parametric.tables import dif_reading_scores, mass_reading_markdown
 
     rows = []
     for _, r in t3.iterrows():
@@ -113,7 +107,7 @@ def _table3_section(t3: pd.DataFrame, masses: pd.DataFrame, card: pd.DataFrame) 
         why = _reason(r["item"]) if verdict in ("disagrees", "partly") else ""
         score = _fmt(r["score"], 2)
         rows.append([r["column"], r["quantity"], _fmt(r["paper"]), ours, score, verdict, why])
-    scores = {k: v for k, v in dif_reading_scores(t3).items() if k in DIF_READINGS}
+    scores, masses_text = dif_reading_scores(t3), mass_reading_markdown(masses)
     if scores["A"] == scores["B"]:
         leaning = "The scores are equal: the simulation cannot tell the readings apart."
     else:
@@ -162,17 +156,14 @@ def _unit_reading_lines(t3: pd.DataFrame, card: pd.DataFrame) -> list[str]:
         v = build_vehicle(load_preset("vehicle", preset))
         statics += [p for w, p in zip(v.wheel_ids, v.static_load_N, strict=True) if w[0] == "R"]
     rear_static_kN = float(sum(statics) / len(statics)) / 1e3
-
-    def cell(column: str, quantity: str) -> pd.Series:
-        return t3[(t3["column"] == column) & (t3["quantity"] == quantity)].iloc[0]
-
+    cells = t3.set_index(["column", "quantity"])
     rows = []
     expected = {"SCR": "A", "UER": "B"}  # the catalogue's reading of 'very smooth or smooth'
     for reading, factor in (("kN (as printed)", 1.0), ("tonne-force", TONNE_FORCE_KN)):
         for road, key in (("SCR", "scr"), ("UER", "uer")):
             gd = float(load_preset("road", key)["gd_n0_m3"]) * factor**2
-            rms = float(cell(road, "rear axle: mean RMS [kN]")["ours_mean"]) * factor
-            dif = cell(road, "mean DIF")
+            rms = float(cells.loc[(road, "rear axle: mean RMS [kN]"), "ours_mean"]) * factor
+            dif = cells.loc[(road, "mean DIF")]
             tonne_force = str(simulated.get(f"T3.{key}.dif_mean.reading_tonne-force", "-"))
             ours = f"{float(dif['ours_mean']):.3f}" if factor == 1.0 else tonne_force
             iso = iso8608_class(gd)
@@ -276,14 +267,10 @@ def render(folder: Path, source: dict) -> str:
     from validate.cases.parametric import readings
 
     folder = Path(folder)
-    card = pd.read_csv(folder / "scorecard.csv")
-    t3 = pd.read_csv(folder / "table3.csv")
-    t4 = pd.read_csv(folder / "table4.csv")
-    s51 = pd.read_csv(folder / "section5_1.csv")
-    masses = pd.read_csv(folder / "table4_mass_readings.csv")
+    t = {name: pd.read_csv(folder / f"{name}.csv") for name in TABLES.split() if name != "readings"}
     # the readings of the paper's ambiguities, each item beside its alternative
     pairs = pd.read_csv(folder / "readings.csv", keep_default_na=False, na_values=[""])
-    runs = pd.read_csv(folder / "reading_runs.csv")
+    card = t["scorecard"]
     counted = card[card["status"].isin(["scored", "invalid"]) & (card["weight"] > 0)]
     alternatives = int(card["id"].str.contains(".reading_", regex=False).sum())
     unweighted = int((card["status"].isin(["scored", "invalid"]) & (card["weight"] == 0)).sum())
@@ -305,11 +292,11 @@ def render(folder: Path, source: dict) -> str:
         f" {unweighted - alternatives} adopted-reading items this case shows beside them (the"
         " readings section below).",
         "",
-        *_table3_section(t3, masses, card),
-        *_table4_section(t4),
-        *_s51_section(s51, card),
+        *_table3_section(t["table3"], t["table4_mass_readings"], card),
+        *_table4_section(t["table4"]),
+        *_s51_section(t["section5_1"], card),
         *_claims_section(card),
-        readings.readings_markdown(pairs, readings.verdicts(pairs), runs),
+        readings.readings_markdown(pairs, readings.verdicts(pairs), t["reading_runs"]),
         "",
     ]
     return "\n".join(lines)

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from validate.cases.parametric import PAIR_KEYS
+from validate.cases.parametric import pairs as pairs
 
 #: Upper frequency of the PSD plots and histograms [Hz] (the paper's Figs. 24-29: 0-25 Hz).
 PSD_FMAX_HZ = 25.0
@@ -20,9 +20,6 @@ DPI = 110
 WHEEL = re.compile(r"^[FR][FR]?[LR]$")  # FL FR RL RR (7 DOF); RFL RFR RRL RRR (8 DOF)
 GIRDER = re.compile(r"^G(\d+)$")
 _SPAN_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple")
-
-
-# ----------------------------------------------------------------------------- table helpers
 
 
 def label(mapping: Mapping, name) -> str:
@@ -59,13 +56,8 @@ def span_colours(table) -> dict[str, str]:
 def channels(rows: pd.DataFrame, prefix: str, pattern: re.Pattern) -> list[str]:
     """Channel names ``<name>`` of the ``prefix.<name>`` columns with data in ``rows``
     (girders in numerical order)."""
-    names = [
-        col.split(".", 1)[1]
-        for col in rows.columns
-        if col.startswith(prefix + ".")
-        and pattern.match(col.split(".", 1)[1])
-        and rows[col].notna().any()
-    ]
+    cols = [c for c in rows.columns if c.startswith(prefix + ".") and rows[c].notna().any()]
+    names = [c.split(".", 1)[1] for c in cols if pattern.match(c.split(".", 1)[1])]
     if pattern is GIRDER:
         return sorted(names, key=lambda n: int(GIRDER.match(n).group(1)))
     return names
@@ -79,40 +71,22 @@ def bridge_runs(table) -> pd.DataFrame:
     return table[table["surface"] == "bridge"]
 
 
-def pairs(table) -> pd.DataFrame:
-    """Bridge runs joined with their rigid twins (column suffixes ``_b``, ``_r``)."""
-    rigid = table[table["surface"] == "rigid"]
-    joined = bridge_runs(table).merge(rigid, on=list(PAIR_KEYS), suffixes=("_b", "_r"))
-    return joined.copy()  # one block: the merge result is fragmented (slow column inserts)
-
-
 def by_speed(speeds, values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(speed [km/h], mean, min, max) of ``values`` over the runs (seeds) at each speed."""
     df = pd.DataFrame({"v": np.asarray(speeds, float), "y": np.asarray(values, float)}).dropna()
-    g = df.groupby("v")["y"]
-    mean, lo, hi = g.mean(), g.min(), g.max()
-    return mean.index.to_numpy(), mean.to_numpy(), lo.to_numpy(), hi.to_numpy()
+    stats = df.groupby("v")["y"].agg(["mean", "min", "max"])
+    return stats.index.to_numpy(), *(stats[s].to_numpy() for s in ("mean", "min", "max"))
 
 
 def unique_value(rows, col) -> float:
     """The value of a per-truck or per-bridge column (median over rows; NaN if absent)."""
-    if col not in rows:
-        return float("nan")
-    v = rows[col].to_numpy(float)
-    v = v[np.isfinite(v)]
-    return float(np.median(v)) if v.size else float("nan")
-
-
-# -------------------------------------------------------------------------------- drawing
+    return float(rows[col].median()) if col in rows else float("nan")
 
 
 class Canvas:
-    """Figure factory and writer on the Agg canvas (no pyplot state).
-
-    Margins are fixed in inches rather than left to matplotlib's constrained layout, which
-    measures every tick label of every (shared) axis several times and took most of the
-    drawing time (about 1.5 s of CPU per four-panel log-axis figure).
-    """
+    """Figure factory and writer on the Agg canvas (no pyplot state), margins fixed in inches:
+    constrained layout measures every tick label several times (about 1.5 s of CPU for a
+    four-panel log-axis figure)."""
 
     #: Margins [inch]: left (y label and tick labels), right, top (suptitle), bottom.
     MARGINS_IN = (0.75, 0.15, 0.75, 0.5)

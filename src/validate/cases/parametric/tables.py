@@ -8,6 +8,7 @@ mean over seeds and the seeds' range.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -19,6 +20,7 @@ from validate.cases.parametric.quantities import Channels, item_value, per_run, 
 from validate.reference import table4 as paper_table4
 from validate.scoring import Seeds
 from validate.text import markdown_table
+from vbisim.signals import pearson
 
 #: Table 3's columns and the item-id stem of each.
 TABLE3_COLUMNS = (
@@ -59,11 +61,13 @@ TABLE4_MOTIONS = (
 VEHICLE_LABEL = {"tno_7dof": "7 DOF", "dump_8dof": "8 DOF"}
 
 
-def _stats(value) -> tuple[float, float, float, int]:
-    """(mean, min, max, n) over seeds of a scalar or Seeds value."""
+def _stats(value, unit: str = "") -> dict:
+    """``ours_mean<unit>``, ``ours_min<unit>``, ``ours_max<unit>`` and ``n_seeds`` over the
+    seeds of a scalar or Seeds value."""
     values = value.values if isinstance(value, Seeds) else (value,)
     arr = np.asarray([float(v) for v in values], dtype=float)
-    return float(np.mean(arr)), float(np.min(arr)), float(np.max(arr)), arr.size
+    stats = {"mean": np.mean(arr), "min": np.min(arr), "max": np.max(arr)}
+    return {**{f"ours_{k}{unit}": float(v) for k, v in stats.items()}, "n_seeds": arr.size}
 
 
 def table3(catalogue: Mapping, table: pd.DataFrame, card) -> pd.DataFrame:
@@ -74,17 +78,13 @@ def table3(catalogue: Mapping, table: pd.DataFrame, card) -> pd.DataFrame:
         for label, suffix in TABLE3_ROWS:
             item_id = f"T3.{stem}.{suffix}"
             item = catalogue[item_id]
-            mean, lo, hi, n = _stats(item_value(item, table))
             result = scored.get(item_id)
             row = {
                 "column": column,
                 "quantity": label,
                 "item": item_id,
                 "paper": item.value,
-                "ours_mean": mean,
-                "ours_min": lo,
-                "ours_max": hi,
-                "n_seeds": n,
+                **_stats(item_value(item, table)),
                 "status": result.status if result is not None else "not scored",
                 "score": result.score if result is not None else None,
                 "role": item.role,
@@ -102,13 +102,9 @@ def dif_reading_scores(frame: pd.DataFrame, tolerance: float = 0.03) -> dict[str
     from validate.scoring.functions import decay
 
     dif = frame[frame["quantity"] == "mean DIF"]
-    out = {}
-    for name in DIF_READINGS:
-        errors = np.abs(
-            dif["ours_mean"].to_numpy(float) - dif[f"paper_reading_{name}"].to_numpy(float)
-        )
-        out[name] = float(np.mean([decay(e / tolerance) for e in errors]))
-    return out
+    ours = dif["ours_mean"].to_numpy(float)
+    errors = {n: np.abs(ours - dif[f"paper_reading_{n}"].to_numpy(float)) for n in DIF_READINGS}
+    return {n: float(np.mean([decay(e / tolerance) for e in errs])) for n, errs in errors.items()}
 
 
 def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
@@ -120,10 +116,8 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
         cells = [label]
         for column in columns:
             r = frame[(frame["column"] == column) & (frame["quantity"] == label)].iloc[0]
-            if r["role"] == "calibration":
-                score = "calibration"
-            else:
-                score = "-" if r["score"] is None or pd.isna(r["score"]) else f"{r['score']:.2f}"
+            score = "-" if pd.isna(r["score"]) else f"{r['score']:.2f}"
+            score = "calibration" if r["role"] == "calibration" else score
             ours = f"{r['ours_mean']:.3f}"
             if r["n_seeds"] != 1:
                 ours += f" [{r['ours_min']:.3f}, {r['ours_max']:.3f}]"
@@ -132,6 +126,8 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
     dif = frame[frame["quantity"] == "mean DIF"]
     body.append(["mean DIF, reading B (paper)", *(f"{v:g}" for v in dif["paper_reading_B"])])
     best = max(readings, key=readings.get)
+    tie = " (the scores are equal: the simulation cannot tell them apart)."
+    tie = tie if len(set(readings.values())) == 1 else "."
     lines = [
         "# Table 3 recomputed: correlation between RMS values and DIF",
         "",
@@ -155,12 +151,7 @@ def table3_markdown(frame: pd.DataFrame, readings: Mapping[str, float]) -> str:
         "",
         "The readings differ by at most 0.016 per cell, inside the items' 0.03 tolerance, so"
         " the scores separate them only where the simulation is already off. "
-        f"The simulation agrees better with reading {best}"
-        + (
-            " (the scores are equal: the simulation cannot tell them apart)."
-            if len(set(readings.values())) == 1
-            else "."
-        ),
+        f"The simulation agrees better with reading {best}{tie}",
         "",
     ]
     return "\n".join(lines)
@@ -201,16 +192,9 @@ def table4(table: pd.DataFrame) -> pd.DataFrame:
 def table4_markdown(frame: pd.DataFrame) -> str:
     body = []
     for _, r in frame.iterrows():
-        paper = "-" if r["paper_hz"] is None or pd.isna(r["paper_hz"]) else f"{r['paper_hz']:g}"
-        body.append(
-            [
-                r["vehicle"],
-                r["motion"],
-                paper,
-                f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]",
-                f"{r['eigen_hz']:.2f}",
-            ]
-        )
+        paper = "-" if pd.isna(r["paper_hz"]) else f"{r['paper_hz']:g}"
+        spread = f"{r['psd_median_hz']:.2f} [{r['psd_q25_hz']:.2f}, {r['psd_q75_hz']:.2f}]"
+        body.append([r["vehicle"], r["motion"], paper, spread, f"{r['eigen_hz']:.2f}"])
     return "\n".join(
         [
             "# Table 4 recomputed: typical dominant frequencies of vehicle motion [Hz]",
@@ -269,15 +253,10 @@ def mass_reading_markdown(frame: pd.DataFrame) -> str:
     )
     body = frame[frame["motion"].str.startswith("body")].groupby("reading")["rel_error"].mean()
     best = summary["error"].idxmin()
+    pct = "{:.1f} %".format
     rows = [
-        [
-            r,
-            MASS_READINGS[r],
-            f"{summary.loc[r, 'weight']:.1f}",
-            f"{100 * body[r]:.1f} %",
-            f"{100 * summary.loc[r, 'error']:.1f} %",
-        ]
-        for r in summary.index
+        [r, MASS_READINGS[r], f"{s['weight']:.1f}", pct(100 * body[r]), pct(100 * s["error"])]
+        for r, s in summary.iterrows()
     ]
     return "\n".join(
         [
@@ -309,32 +288,16 @@ def section51(catalogue: Mapping, table: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for vehicle, surface, item_id in S51_CELLS:
         item = catalogue[item_id]
-        mean, lo, hi, n = _stats(item_value(item, table))
-        rows.append(
-            {
-                "vehicle": vehicle,
-                "surface": surface,
-                "item": item_id,
-                "paper_kN": item.value,
-                "ours_mean_kN": mean,
-                "ours_min_kN": lo,
-                "ours_max_kN": hi,
-                "n_seeds": n,
-            }
-        )
+        cell = {"vehicle": vehicle, "surface": surface, "item": item_id, "paper_kN": item.value}
+        rows.append({**cell, **_stats(item_value(item, table), "_kN")})
     return pd.DataFrame(rows)
 
 
 def section51_markdown(frame: pd.DataFrame) -> str:
-    body = [
-        [
-            r["vehicle"],
-            r["surface"],
-            f"{r['paper_kN']:g}",
-            f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]",
-        ]
-        for _, r in frame.iterrows()
-    ]
+    body = []
+    for _, r in frame.iterrows():
+        ours = f"{r['ours_mean_kN']:.3f} [{r['ours_min_kN']:.3f}, {r['ours_max_kN']:.3f}]"
+        body.append([r["vehicle"], r["surface"], f"{r['paper_kN']:g}", ours])
     return "\n".join(
         [
             "# Section 5.1: mean RMS of the dynamic wheel loads, rigid surface vs bridge [kN]",
@@ -355,22 +318,13 @@ def correlations(catalogue: Mapping, table: pd.DataFrame, frame3: pd.DataFrame) 
     for _, r in frame3[frame3["quantity"].str.contains("correlation")].iterrows():
         stem, axle = r["item"].split(".")[1:3]
         out[f"corr.table3.{stem}.{axle}_axle"] = float(r["ours_mean"])
-    for vehicle in ("tno_7dof", "dump_8dof"):
-        key = {"tno_7dof": "7dof", "dump_8dof": "8dof"}[vehicle]
-        try:
-            value = quantity(
-                "corr.rms_kN.rigid_vs_bridge",
-                table,
-                select(table, {"vehicle": vehicle}),
-                Channels(),
-            )
+    for vehicle, key in (("tno_7dof", "7dof"), ("dump_8dof", "8dof")):
+        with contextlib.suppress(QuantityError):
+            rows = select(table, {"vehicle": vehicle})
+            value = quantity("corr.rms_kN.rigid_vs_bridge", table, rows, Channels())
             out[f"corr.rms_rigid_vs_bridge.{key}"] = float(value)
-        except QuantityError:
-            pass
     bridge = table[table["surface"] == "bridge"]
     if not bridge.empty:
-        from vbisim.signals import pearson
-
         out["corr.dif_vs_rms.all_bridge_runs"] = pearson(
             per_run("rms_kN.mean_all_wheels", bridge, Channels()),
             per_run("dif.mean", bridge, Channels()),
@@ -379,29 +333,26 @@ def correlations(catalogue: Mapping, table: pd.DataFrame, frame3: pd.DataFrame) 
 
 
 def write_tables(catalogue, table, card, out_dir: Path) -> tuple[list[Path], dict[str, float]]:
-    """Write table3.{csv,md}, table4.{csv,md}, section5_1.{csv,md}; return files and metrics."""
+    """Write table3.{csv,md}, table4.{csv,md}, table4_mass_readings.csv and section5_1.{csv,md};
+    return files and metrics."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    files: list[Path] = []
-    metrics: dict[str, float] = {}
-    f3 = table3(catalogue, table, card)
-    readings = dif_reading_scores(f3)
-    f3.to_csv(out_dir / "table3.csv", index=False)
-    (out_dir / "table3.md").write_text(table3_markdown(f3, readings))
-    files += [out_dir / "table3.csv", out_dir / "table3.md"]
-    for name, score in readings.items():
-        metrics[f"reading.table3_dif.{name}"] = score
-    f4 = table4(table)
-    f4.to_csv(out_dir / "table4.csv", index=False)
-    masses = mass_reading_table()
-    masses.to_csv(out_dir / "table4_mass_readings.csv", index=False)
-    (out_dir / "table4.md").write_text(table4_markdown(f4) + "\n" + mass_reading_markdown(masses))
-    files += [out_dir / "table4.csv", out_dir / "table4.md", out_dir / "table4_mass_readings.csv"]
+    f3, f4, s51 = table3(catalogue, table, card), table4(table), section51(catalogue, table)
+    masses, readings = mass_reading_table(), dif_reading_scores(f3)
+    files = []
+    for name, frame, text in (
+        ("table3", f3, table3_markdown(f3, readings)),
+        ("table4", f4, table4_markdown(f4) + "\n" + mass_reading_markdown(masses)),
+        ("table4_mass_readings", masses, None),
+        ("section5_1", s51, section51_markdown(s51)),
+    ):
+        frame.to_csv(out_dir / f"{name}.csv", index=False)
+        files.append(out_dir / f"{name}.csv")
+        if text is not None:
+            (out_dir / f"{name}.md").write_text(text)
+            files.append(out_dir / f"{name}.md")
+    metrics = {f"reading.table3_dif.{name}": score for name, score in readings.items()}
     for reading, error in masses.groupby("reading")["rel_error"].mean().items():
         metrics[f"reading.8dof_mass.{reading}.table4_mean_rel_error"] = float(error)
-    s51 = section51(catalogue, table)
-    s51.to_csv(out_dir / "section5_1.csv", index=False)
-    (out_dir / "section5_1.md").write_text(section51_markdown(s51))
-    files += [out_dir / "section5_1.csv", out_dir / "section5_1.md"]
     for _, r in s51.iterrows():
         key = f"s5_1.rms_mean_kN.{r['vehicle'].replace(' ', '').lower()}.{r['surface'].split()[0]}"
         metrics[key] = float(r["ours_mean_kN"])
