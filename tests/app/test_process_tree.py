@@ -91,7 +91,7 @@ def small_disk(tmp_path):
         yield mount
 
 
-@pytest.mark.parametrize("full_error", ["", pytest.param("1", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("full_error", ["", "1"])
 def test_a_full_disk_while_the_store_is_created_ends_with_exit_3(tmp_path, small_disk, full_error):
     """The store cannot be created (its disk is full): the case still writes every file, then
     exits 3 within seconds with one line naming the store; no scratch file is left beside it;
