@@ -4,6 +4,10 @@ traceback instead of the one line)."""
 
 from __future__ import annotations
 
+import contextlib
+import errno
+from collections.abc import Iterator
+
 EXIT_OK = 0
 EXIT_GATE_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -71,6 +75,18 @@ class Refused(BaseException):  # noqa: N818 - not an error of its own: a carrier
         return (type(self), (self.error,))
 
 
+@contextlib.contextmanager
+def naming(path) -> Iterator[None]:
+    """An ``OSError`` of the block that names no file (a full disk, say) names ``path``, so
+    that :func:`one_line` can say where it could not write."""
+    try:
+        yield
+    except OSError as exc:
+        if exc.filename is None:
+            raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from exc
+        raise
+
+
 def one_line(exc: BaseException) -> tuple[int, str]:
     """Exit code and a single-line message for an exception reaching the command line."""
     from hydra.errors import HydraException, MissingConfigException
@@ -85,8 +101,10 @@ def one_line(exc: BaseException) -> tuple[int, str]:
         return EXIT_BAD_INPUT, f"error: {flat(str(exc))}"
     if isinstance(exc, TrackingFailed):
         return EXIT_INTERNAL, f"error: {flat(str(exc))[:500]}"
-    if isinstance(exc, OSError) and exc.filename and exc.strerror:  # a full disk, say
-        return EXIT_INTERNAL, f"error: cannot write {exc.filename}: {exc.strerror}"
+    if isinstance(exc, OSError) and exc.filename and exc.strerror:
+        if exc.errno in (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EFBIG):
+            return EXIT_INTERNAL, f"error: cannot write {exc.filename}: {exc.strerror}"
+        return EXIT_INTERNAL, f"error: {exc.filename}: {exc.strerror}"
     if isinstance(exc, MissingConfigException):
         options = sorted(o for o in exc.options or () if not o.endswith("_schema"))
         hint = f"; available: {', '.join(options)}" if options else ""

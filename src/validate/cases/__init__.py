@@ -19,12 +19,11 @@ Exit code: 0 when every gate passes, 1 when one fails (the scorecard names it).
 
 from __future__ import annotations
 
-import contextlib
 import sys
 from collections.abc import Mapping
 from pathlib import Path
 
-from validate.errors import EXIT_GATE_FAILED, EXIT_OK, ConfigError
+from validate.errors import EXIT_GATE_FAILED, EXIT_OK, ConfigError, naming
 from validate.reference import catalogue_dir, digitised_dir, load_catalogue, load_digitised
 
 # validate.tracking is imported where a case runs: a figure process of the parametric case
@@ -161,7 +160,7 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
         plots = parametric.start_plots(cfg, sweep, out_dir, figures)  # while items are scored
         extra = parametric.sources(items)
     values = simulated_values(sweep, case.get("items") or {}, extra=extra, digitised=digitised)
-    with _writing(out_dir):
+    with naming(out_dir):  # a full disk, say, names the folder
         card, gates, files = report.write(cfg, sweep, items, values, digitised, out_dir)
         study_metrics = {}
         if study == "parametric":
@@ -187,18 +186,6 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
         )
         _point_at_runs_page(session)
     return EXIT_OK if gates.passed else EXIT_GATE_FAILED
-
-
-@contextlib.contextmanager
-def _writing(out_dir: Path):
-    """An error writing the case's files (a full disk) names the folder where the file did
-    not say."""
-    try:
-        yield
-    except OSError as exc:
-        if exc.filename is None:
-            raise OSError(exc.errno, exc.strerror or str(exc), str(out_dir)) from exc
-        raise
 
 
 def _point_at_runs_page(session) -> None:

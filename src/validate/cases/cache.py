@@ -19,7 +19,6 @@ whose files do not parse, is a miss: it is computed again and replaced, never re
 
 from __future__ import annotations
 
-import errno
 import hashlib
 import json
 import os
@@ -28,6 +27,8 @@ from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
+
+from validate.errors import naming
 
 MANIFEST, RECORD, SUMMARY = "manifest.json", "record.json", "summary.json"
 #: The full result (``case.keep_results``), written by :func:`validate.outputs.save_result`.
@@ -68,8 +69,8 @@ def _canonical(value: Any) -> Any:
 
 @lru_cache(maxsize=64)
 def _file_digest(path: str, mtime_ns: int, size: int) -> str:
-    with open(path, "rb") as handle:
-        return hashlib.file_digest(handle, "sha256").hexdigest()
+    """:func:`_sha256` of a file, once per version of it (its time and size) per process."""
+    return _sha256(Path(path))
 
 
 def config_hash(cfg: Mapping, drop=NOT_HASHED) -> str:
@@ -168,27 +169,24 @@ def compute_entry(
         scratch = entry.with_name(f".{entry.name}.tmp-{os.getpid()}")
         shutil.rmtree(scratch, ignore_errors=True)
         try:
-            out = simulate_config(cfg, scratch, make_plots=False)
-            if keep_result:
-                save_result(out.result, scratch)
-            record = {
-                "seconds": out.seconds,
-                "artifacts": [p.relative_to(scratch).as_posix() for p in out.artifacts],
-                "tags": model_tags(out.models),
-            }
-            (scratch / RECORD).write_text(json.dumps(record))
-            files = {name: _sha256(scratch / name) for name in _files(scratch)}
-            (scratch / MANIFEST).write_text(json.dumps({"key": key, "files": files}, indent=1))
-            if entry.exists():  # an entry that did not verify, or resume off
-                stale = entry.with_name(f".{entry.name}.old-{os.getpid()}")
-                os.replace(entry, stale)
-                shutil.rmtree(stale, ignore_errors=True)
-            os.replace(scratch, entry)
-        except OSError as exc:
-            shutil.rmtree(scratch, ignore_errors=True)
-            if exc.errno == errno.ENOSPC:
-                raise OSError(exc.errno, "no space left on the cache's device", str(entry)) from exc
-            raise
+            with naming(entry):  # a full disk, say, names the entry
+                out = simulate_config(cfg, scratch, make_plots=False)
+                if keep_result:
+                    save_result(out.result, scratch)
+                record = {
+                    "seconds": out.seconds,
+                    "artifacts": [p.relative_to(scratch).as_posix() for p in out.artifacts],
+                    "tags": model_tags(out.models),
+                }
+                (scratch / RECORD).write_text(json.dumps(record))
+                files = {name: _sha256(scratch / name) for name in _files(scratch)}
+                manifest = json.dumps({"key": key, "files": files}, indent=1)
+                (scratch / MANIFEST).write_text(manifest)
+                if entry.exists():  # an entry that did not verify, or resume off
+                    stale = entry.with_name(f".{entry.name}.old-{os.getpid()}")
+                    os.replace(entry, stale)
+                    shutil.rmtree(stale, ignore_errors=True)
+                os.replace(scratch, entry)
         except BaseException:
             shutil.rmtree(scratch, ignore_errors=True)
             raise
