@@ -43,6 +43,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
     are drawn after the metrics, and logged with them.
     """
     from validate import console, tracking
+    from validate.outputs import model_tags
 
     multirun = HydraConfig.get().mode == RunMode.MULTIRUN
     # a multirun's jobs show their results only: the sweep prints a progress line per job
@@ -60,7 +61,7 @@ def run_single(cfg: dict, out_dir: Path) -> None:
         return
     tags = {
         **tracking.case_tags(cfg),
-        **out.tags,
+        **model_tags(out.models),
         tracking.NOTE_TAG: tracking.simulation_note(cfg, out.summary),
     }
     with progress.stage("logging to MLflow"):
@@ -86,7 +87,6 @@ def _simulate(cfg: dict, out_dir: Path, progress, multirun: bool):
 
     with progress.stage(_build_stage(cfg)):
         from validate.build import build_models
-        from validate.outputs import model_tags
         from validate.run import draw_run_plots, simulate_config
 
         models = build_models(cfg)
@@ -99,7 +99,6 @@ def _simulate(cfg: dict, out_dir: Path, progress, multirun: bool):
         elif advice.message:
             log.warning("%s", advice.message)
     out = simulate_config(cfg, out_dir, make_plots=False, models=models, progress=progress)
-    out.tags = model_tags(models)
     result = out.result
     for line in console.summary_lines(cfg, out.summary, result.wheel_ids, result.response_ids):
         log.info("%s", line)

@@ -121,10 +121,14 @@ def _run_case(cfg: Mapping, out_dir: Path, session) -> int:
     )
     swept = _swept(sims) if session is not None else []
     if session is not None:
+        # the first simulation's model tags: kept in its cache entry, else from its models,
+        # which the input check has built
+        reused = plan.records[0]
+        first_tags = reused.tags if reused is not None else model_tags(sims[0].models)
         session.ready()  # a deleted experiment is refused here, before anything runs
         session.start_parent(
             f"{case['name']} ({len(sims)} simulations)",
-            tags={**tracking.case_tags(cfg), **model_tags(sims[0].models)},
+            tags={**tracking.case_tags(cfg), **first_tags},
             params={k: v for k, v in cfg.items() if k != "hydra"},
             case_key=case_key(cfg) if case.get("resume", True) else None,
         )

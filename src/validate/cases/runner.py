@@ -28,6 +28,7 @@ from typing import Any
 
 from validate.cases import executors
 from validate.cases.cache import (  # noqa: F401 - part of this module's interface
+    RESULT_FILES,
     InvalidEntry,
     case_key,
     code_hash,
@@ -86,7 +87,7 @@ class RunRecord:
 
         result = self._result() if self._result is not None else None
         if result is None:
-            if not all((self.run_dir / name).is_file() for name in ("result.parquet",)):
+            if not (self.run_dir / RESULT_FILES[0]).is_file():
                 raise RuntimeError(
                     f"{self.run_dir}: the full result was not kept (case.keep_results: false); "
                     "this case's items and plots must use summary metrics"
@@ -279,10 +280,10 @@ def run_simulations(
 
     def collect(i: int, computed: bool) -> None:
         """Record the finished entry of simulation ``i`` (and of its identical twins)."""
+        data = read_entry(plan.entries[i], plan.keys[i], keep_results)  # twins share it
+        if data is None:
+            raise RuntimeError(f"simulation {sims[i].key}: no entry at {plan.entries[i]}")
         for j in (i, *twins.get(i, ())):
-            data = read_entry(plan.entries[j], plan.keys[j], keep_results)
-            if data is None:
-                raise RuntimeError(f"simulation {sims[j].key}: no entry at {plan.entries[j]}")
             finish(j, _record(plan.entries[j], data, not computed, plan.keys[j]))
             progress.report(sims[j].key, float(data.get("seconds", 0.0)))
 
