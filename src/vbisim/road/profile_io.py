@@ -117,21 +117,26 @@ LENGTH_UNITS_M = {
 _CSV_ROW = f"3 numeric columns {','.join(CSV_HEADER)}"
 
 
+def _content(lines: list[str], first: int, comments: list[str]):
+    """``(index, line number, line, stripped)`` of the lines of a block that are neither blank
+    nor comments; the comments' text goes to ``comments`` as they pass."""
+    for i, raw in enumerate(lines):
+        stripped = raw.strip()
+        if stripped.startswith("#"):
+            comments.append(stripped[1:].strip())
+        elif stripped:
+            yield i, first + i, raw, stripped
+
+
 def _csv_header(path, lines: list[str], first: int, comments: list[str]) -> int | None:
     """Index in ``lines`` of the line after the header, or None if the block has none;
     comment lines before it go to ``comments``."""
-    for i, raw in enumerate(lines):
-        stripped = raw.strip()
-        if not stripped:
-            continue
-        if stripped.startswith("#"):
-            comments.append(stripped[1:].strip())
-            continue
+    for i, line_no, raw, stripped in _content(lines, first, comments):
         if tuple(f.strip().lower() for f in stripped.split(",")) != CSV_HEADER:
             raise ProfileFileError(
                 path,
                 f"expected the header line {','.join(CSV_HEADER)!r}, got {printable(raw)!r}",
-                first + i,
+                line_no,
             )
         return i + 1
     return None
@@ -140,13 +145,7 @@ def _csv_header(path, lines: list[str], first: int, comments: list[str]) -> int 
 def _csv_lines(path, lines: list[str], first: int):
     """The data lines of a CSV block one by one: ``(rows, line numbers, comments)``."""
     rows, row_lines, comments = [], [], []
-    for line_no, raw in enumerate(lines, start=first):
-        stripped = raw.strip()
-        if not stripped:
-            continue
-        if stripped.startswith("#"):
-            comments.append(stripped[1:].strip())
-            continue
+    for _, line_no, raw, stripped in _content(lines, first, comments):
         fields = [f.strip() for f in stripped.split(",")]
         if len(fields) != 3:
             raise ProfileFileError(path, f"expected {_CSV_ROW}, got {printable(raw)!r}", line_no)
